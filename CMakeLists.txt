@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(moorspec VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Catch2 2 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenMP)
+# SuiteSparse (CHOLMOD) from Debian ships no CMake config in bookworm: find it by hand.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+
+# The library: every module under src/ (one concept per file), public headers in include/moorspec/.
+file(GLOB_RECURSE MOORSPEC_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER MOORSPEC_LIB_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
+add_library(moorspec_lib STATIC ${MOORSPEC_LIB_SOURCES})
+target_include_directories(moorspec_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(moorspec_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt
+                      ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(moorspec_lib PUBLIC OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(moorspec_lib PRIVATE -Wall -Wextra)
+target_compile_definitions(moorspec_lib PUBLIC MOORSPEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The command line: a thin layer, one file per subcommand, each registering itself.
+file(GLOB MOORSPEC_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(moorspec ${MOORSPEC_CLI_SOURCES})
+target_link_libraries(moorspec PRIVATE moorspec_lib CLI11::CLI11)
+target_compile_options(moorspec PRIVATE -Wall -Wextra)
+
+# Tests: one Catch2 executable per tests/test_*.cpp, each registered with CTest.
+enable_testing()
+add_library(moorspec_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/catch_main.cpp)
+target_link_libraries(moorspec_catch_main PUBLIC Catch2::Catch2)
+file(GLOB MOORSPEC_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
+foreach(test_source ${MOORSPEC_TEST_SOURCES})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_include_directories(${test_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(${test_name} PRIVATE moorspec_lib moorspec_catch_main)
+  add_test(NAME ${test_name} COMMAND ${test_name})
+  set_tests_properties(${test_name} PROPERTIES
+    ENVIRONMENT "MOORSPEC_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;MOORSPEC_CLI=$<TARGET_FILE:moorspec>"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+
+# Benchmarks: not part of the timed tests (scripts/bench runs them).
+file(GLOB MOORSPEC_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
+add_custom_target(benchmarks)
+foreach(bench_source ${MOORSPEC_BENCH_SOURCES})
+  get_filename_component(bench_name ${bench_source} NAME_WE)
+  add_executable(${bench_name} EXCLUDE_FROM_ALL ${bench_source})
+  target_link_libraries(${bench_name} PRIVATE moorspec_lib)
+  add_dependencies(benchmarks ${bench_name})
+endforeach()
