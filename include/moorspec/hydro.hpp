@@ -1,0 +1,225 @@
+// Hydrodynamic database of one hull at one loading condition and one water depth: the linear
+// frequency-domain coefficients the response solver needs (added mass, radiation damping,
+// wave excitation, hydrostatic restoring, mass) plus optional mean drift.
+//
+// Conventions (the same as WAMIT, see docs/hydro-format.md):
+//  * SI throughout: kg, N, m, s, rad. Rotational modes use rad, moments N m.
+//  * Modes 1..6 = surge, sway, heave, roll, pitch, yaw about the database origin (WAMIT body
+//    axes: x forward, y to port, z up, z = 0 on the still waterline).
+//  * Time dependence Re[X e^{+i w t}]; excitation phases are relative to the incident-wave
+//    elevation at x = y = 0 (positive = lead).
+//  * Heading beta = direction the waves travel TO, counter-clockwise from +x: 0 following seas,
+//    pi/2 travelling to port, pi head seas. Stored headings are normalised to [0, 2 pi).
+//  * Frequencies omega [rad/s] strictly ascending and finite; the omega = 0 and omega = inf
+//    added-mass limits are stored apart.
+//
+// Table layout (exposed for the solver's hot loop): per-frequency 6x6 matrices are
+// `std::vector<Mat6>` indexed by frequency; per-(frequency, heading) 6-vectors are a flat
+// `std::vector<Vec6c>` indexed `i_omega * heading_count() + i_heading`.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "moorspec/core.hpp"
+
+namespace moorspec {
+
+/// Complex 6-vectors per (frequency, heading) of a HydroDatabase grid, with a mask of the modes
+/// the source actually provided (a WAMIT .8 gives only surge, sway and yaw).
+struct ModeTable {
+  /// values[i_omega * n_heading + i_heading]; units depend on the quantity (see the member).
+  std::vector<Vec6c> values;
+  /// Which of the six modes were present in the source (absent ones are stored as 0).
+  std::array<bool, 6> mode_present{};
+
+  bool empty() const { return values.empty(); }
+};
+
+/// How to interpolate the complex excitation between tabulated frequencies.
+enum class ExcitationInterpolation {
+  /// Linear interpolation of the real and imaginary parts. Simple, but under-estimates |X|
+  /// between points where the phase turns quickly (long hulls, short waves).
+  real_imag,
+  /// Linear interpolation of |X| and of the phase along the shorter arc. Keeps the modulus
+  /// between points; falls back to real/imag when one end is below 1e-9 of the other (phase
+  /// undefined). Default: smallest leave-one-out error on the tanker data (docs/hydro-format.md).
+  modulus_phase,
+};
+
+/// Position of a frequency in the table: value = (1 - w) * table[lower] + w * table[upper].
+struct FrequencyBracket {
+  std::size_t lower = 0;
+  std::size_t upper = 0;
+  double weight_upper = 0.0;  // in [0, 1]
+};
+
+/// The hydrodynamic coefficients of one hull/loading/water depth, dimensional (SI).
+///
+/// A plain value type: fill the tables (a reader or the BEM does it), then call validate().
+/// Interpolating accessors throw ModelError outside the tabulated frequency range or for a
+/// heading that neither the table nor port/starboard symmetry can provide.
+struct HydroDatabase {
+  // --- metadata -----------------------------------------------------------------------------
+  std::string source;                  ///< where it came from (file stem, solver, version)
+  std::vector<std::string> notes;      ///< informational notes written by readers
+  double rho_kg_m3 = units::rho_seawater_kg_m3;  ///< water density used by the source [kg/m^3]
+  double g_m_s2 = units::gravity_m_s2;           ///< gravity used by the source [m/s^2]
+  double ulen_m = 1.0;                 ///< WAMIT length scale used for (non)dimensionalising [m]
+  /// Water depth [m]; +inf for deep water; NaN when no source stated it.
+  double water_depth_m = std::numeric_limits<double>::quiet_NaN();
+  /// Hull is port/starboard symmetric (about y = 0): enables beta -> -beta completion.
+  bool port_starboard_symmetric = false;
+
+  // --- grid -----------------------------------------------------------------------------------
+  std::vector<double> omega_rad_s;     ///< strictly ascending, finite, > 0 [rad/s]
+  std::vector<double> heading_rad;     ///< strictly ascending in [0, 2 pi) [rad]
+
+  // --- radiation ------------------------------------------------------------------------------
+  std::vector<Mat6> added_mass;        ///< A(w) per frequency [kg, kg m, kg m^2]
+  std::vector<Mat6> radiation_damping; ///< B(w) per frequency [N s/m, N s, N m s/rad]
+  std::optional<Mat6> added_mass_zero_frequency;      ///< A(w -> 0) row (WAMIT PER = -1)
+  std::optional<Mat6> added_mass_infinite_frequency;  ///< A(w -> inf) row (WAMIT PER = 0)
+  /// False when the "zero frequency" row is not the true w -> 0 limit (finite depth: heave,
+  /// roll and pitch are evaluated at a small but finite kh, see notes/finite-depth-bem.md).
+  bool zero_frequency_is_true_limit = true;
+
+  // --- excitation (per unit wave amplitude) ---------------------------------------------------
+  ModeTable excitation;                ///< diffraction X(w, beta) (.3) [N/m, N m/m]
+  ModeTable excitation_haskind;        ///< Haskind X(w, beta) (.2), optional [N/m, N m/m]
+
+  // --- statics and mass -----------------------------------------------------------------------
+  /// Hydrostatic (and, if the source included it, gravitational) restoring, kept exactly as
+  /// read: not symmetrised (WAMIT C46 != C64 in general) [N/m, N, N m/rad].
+  Mat6 hydrostatic_stiffness = Mat6::Zero();
+  bool has_hydrostatics = false;
+  std::optional<Mat6> mass_matrix;        ///< rigid-body mass about the origin [kg, kg m, kg m^2]
+  std::optional<Mat6> external_damping;   ///< linear external damping (.frc) [SI]
+  std::optional<Mat6> external_stiffness; ///< external stiffness (.frc) [SI]
+  std::optional<Vec3> centre_of_gravity_m;
+  std::optional<Vec3> centre_of_buoyancy_m;
+  std::optional<double> displaced_volume_m3;
+
+  // --- second order (mean drift per unit amplitude squared) and reference RAOs --------------
+  ModeTable mean_drift_momentum;       ///< .8 (surge, sway, yaw) [N/m^2, N m/m^2]
+  ModeTable mean_drift_pressure;       ///< .9, global axes [N/m^2, N m/m^2]
+  ModeTable mean_drift_pressure_body;  ///< .9 negative indices: moments in body axes (4..6)
+  ModeTable reference_rao;             ///< .4 motions per unit amplitude [m/m, rad/m], compare only
+
+  // --- sizes and raw access -------------------------------------------------------------------
+  std::size_t frequency_count() const { return omega_rad_s.size(); }
+  std::size_t heading_count() const { return heading_rad.size(); }
+  std::size_t flat_index(std::size_t i_omega, std::size_t i_heading) const {
+    return i_omega * heading_rad.size() + i_heading;
+  }
+
+  /// Throws ModelError naming the first broken invariant: sizes consistent with the grid,
+  /// ascending grid, headings in [0, 2 pi), finite values, rho, g, ulen > 0.
+  void validate() const;
+
+  // --- interpolation --------------------------------------------------------------------------
+  /// Bracket of omega in the table; ModelError outside [omega_min, omega_max] naming omega and
+  /// the range. No allocation.
+  FrequencyBracket bracket(double omega_rad_s) const;
+
+  /// A(w) linearly interpolated [SI]. ModelError outside the table.
+  Mat6 added_mass_at(double omega_rad_s) const;
+  /// B(w) linearly interpolated [SI]. ModelError outside the table.
+  Mat6 radiation_damping_at(double omega_rad_s) const;
+
+  /// X(w, beta) per unit amplitude [N/m, N m/m]: frequency interpolation per `method`, then
+  /// linear interpolation in heading (periodic when the table closes the circle), using the
+  /// port/starboard reflection beta -> -beta with signs {+,-,+,-,+,-} for headings only the
+  /// mirror image covers (symmetric hulls). ModelError when the heading cannot be provided.
+  Vec6c excitation_at(double omega_rad_s, double beta_rad,
+                      ExcitationInterpolation method = ExcitationInterpolation::modulus_phase) const;
+
+  /// X at frequency omega for every stored heading, written into `out` (size heading_count(),
+  /// caller-owned so the hot loop does not allocate).
+  void excitation_all_headings(double omega_rad_s, std::span<Vec6c> out,
+                               ExcitationInterpolation method =
+                                   ExcitationInterpolation::modulus_phase) const;
+
+  /// True when the stored headings close the circle (the wrap-around gap is no larger than
+  /// the largest gap between neighbours), so heading interpolation is periodic.
+  bool headings_cover_circle() const;
+};
+
+/// Port/starboard sign of mode i (0-based) under y -> -y: +1 for surge, heave, pitch; -1 for
+/// sway, roll, yaw.
+inline constexpr std::array<double, 6> kMirrorSigns = {+1, -1, +1, -1, +1, -1};
+
+/// Returns a copy with the heading set completed by port/starboard reflection: every stored
+/// beta gets its mirror -beta (mod 2 pi) with the mode signs kMirrorSigns, applied to all
+/// heading-dependent tables. Headings present on both sides are kept as stored.
+/// ModelError when db.port_starboard_symmetric is false.
+HydroDatabase complete_headings_by_symmetry(const HydroDatabase& db);
+
+// --- checks ---------------------------------------------------------------------------------
+
+/// Thresholds of the plausibility checks (warnings, not errors).
+struct HydroCheckOptions {
+  double asymmetry_tolerance = 0.02;   ///< max |M_ij - M_ji| / max(|M_ii M_jj|^0.5) for A, B [-]
+  double damping_eigen_tolerance = 1e-3;  ///< min eig(B) >= -tol * max eig(B) [-]
+  double symmetric_excitation_tolerance = 1e-3;  ///< |X2,4,6| at beta 0/pi relative to max |X|
+  double haskind_tolerance = 0.05;     ///< |X_haskind - X_diffraction| / max |X| per mode [-]
+};
+
+/// Plausibility checks; each warning is one human-readable line with the numbers that
+/// triggered it: A/B asymmetry, B not positive semi-definite, A(0) < A(inf) on a diagonal,
+/// non-zero X2/X4/X6 at beta 0 and pi for a symmetric hull, beta vs -beta mismatch, Haskind
+/// vs diffraction disagreement, unknown water depth, missing mass.
+std::vector<std::string> check_database(const HydroDatabase& db, const HydroCheckOptions& options = {});
+
+// --- free-floating response -----------------------------------------------------------------
+
+/// Options of the free-floating RAO and natural-period computations.
+struct FreeFloatingOptions {
+  Mat6 additional_stiffness = Mat6::Zero();  ///< added to C (e.g. a mooring diagonal) [SI]
+  Mat6 additional_damping = Mat6::Zero();    ///< added to B + B_ext [SI]
+  bool include_external_damping = true;      ///< use db.external_damping when present
+  bool include_external_stiffness = true;    ///< use db.external_stiffness when present
+};
+
+/// Free-floating RAO at the tabulated frequency i_omega and heading i_heading:
+/// [-w^2 (M + A) + i w (B + B_ext) + C + C_ext] xi = X  (WAMIT manual ch. 3), xi per unit wave
+/// amplitude [m/m, rad/m]. ModelError without a mass matrix or for a singular system.
+Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, std::size_t i_heading,
+                        const FreeFloatingOptions& options = {});
+
+/// RAOs for every tabulated (frequency, heading) in the ModeTable layout of `db`.
+ModeTable free_floating_raos(const HydroDatabase& db, const FreeFloatingOptions& options = {});
+
+/// Relative-error statistics of a complex RAO table against a reference (e.g. WAMIT .4).
+struct RaoComparison {
+  std::size_t component_count = 0;  ///< components compared
+  double median_relative_error = 0, p90_relative_error = 0, p99_relative_error = 0,
+         max_relative_error = 0;   ///< |xi - xi_ref| / |xi_ref| [-]
+};
+
+/// Compares components with period >= min_period_s whose |xi_ref| exceeds
+/// `relative_threshold` times the largest |xi_ref| of the same (frequency, heading).
+/// Translations and rotations are compared as stored ([m/m], [rad/m]).
+RaoComparison compare_raos(const HydroDatabase& db, const ModeTable& computed,
+                           const ModeTable& reference, double min_period_s = 5.0,
+                           double relative_threshold = 0.01);
+
+/// Uncoupled natural period of one mode.
+struct NaturalPeriod {
+  double period_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN if none
+  bool converged = false;
+  std::string note;  ///< why there is none, or that A was taken at a table end
+};
+
+/// Fixed point T = 2 pi sqrt((M_ii + A_ii(2 pi / T)) / C_ii) per mode, with C including
+/// external and additional stiffness. A outside the table: the nearest limit row or table end
+/// (noted). Modes with C_ii <= 0 have no period (note says so).
+std::array<NaturalPeriod, 6> natural_periods(const HydroDatabase& db,
+                                             const FreeFloatingOptions& options = {});
+
+}  // namespace moorspec
