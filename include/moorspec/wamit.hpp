@@ -121,35 +121,16 @@ ForceControlData read_force_control(const std::string& path,
 /// required). Grids must agree between files (InputError otherwise).
 HydroDatabase read_database(const std::string& stem, const ReadOptions& options = {});
 
-// --- writers ----------------------------------------------------------------------------------
-
-/// Options of the writers.
-struct WriteOptions {
-  double ulen_m = 1.0;  ///< ULEN used to non-dimensionalise [m]
-  int significant_digits = 7;  ///< E format mantissa digits (WAMIT v7 writes 7)
-  bool header_line = false;    ///< NUMHDR = 1 style text line first
-};
-
-/// Writes stem.1 (+ .3, .2, .4, .8, .9, .hst, .frc when the database has them) and stem.json
-/// if `sidecar` is given. Files are WAMIT-conformant (periods, non-dimensional values, limit
-/// rows with 4 columns, full 6x6 pairs except exact zeros, headings in degrees).
-void write_database(const std::string& stem, const HydroDatabase& db,
-                    const WriteOptions& options = {});
-void write_radiation(const std::string& path, const HydroDatabase& db, const WriteOptions& options = {});
-void write_mode_grid(const std::string& path, const HydroDatabase& db, const ModeTable& table,
-                     ModeFile kind, const WriteOptions& options = {});
-void write_hydrostatics(const std::string& path, const HydroDatabase& db,
-                        const WriteOptions& options = {});
-/// IALTFRC = 2 .frc with mass, external damping and stiffness (zeros when absent).
-void write_force_control(const std::string& path, const HydroDatabase& db);
-
 // --- JSON sidecar -----------------------------------------------------------------------------
 
 /// stem.json: what a database is, so the solver can pick by draft and depth.
 struct Sidecar {
   double water_depth_m = std::numeric_limits<double>::infinity();  ///< +inf deep [m]
   std::optional<double> draft_m;         ///< mean draft [m]
-  std::optional<double> displacement_t;  ///< [t] mass
+  std::optional<double> displacement_t;  ///< [t] mass (gives the IALTFRC=1 mass matrix)
+  std::optional<double> displaced_volume_m3;   ///< [m^3]
+  std::optional<Vec3> centre_of_gravity_m;     ///< [m] database axes
+  std::optional<Vec3> centre_of_buoyancy_m;    ///< [m] database axes
   std::string hull;                      ///< hull / loading condition name
   std::string solver;                    ///< e.g. "WAMIT 6.314", "moorspec-bem 0.1"
   std::string solver_version;
@@ -161,9 +142,36 @@ struct Sidecar {
 };
 
 /// Reads and validates stem.json (keys: water_depth_m (number or "infinite"), draft_m,
-/// displacement_t, hull, solver, solver_version, ulen_m, rho_kg_m3, g_m_s2,
-/// port_starboard_symmetric, notes). Unknown keys are errors.
+/// displacement_t, displaced_volume_m3, centre_of_gravity_m, centre_of_buoyancy_m, hull, solver,
+/// solver_version, ulen_m, rho_kg_m3, g_m_s2, port_starboard_symmetric, notes). Unknown keys
+/// are errors. read_database() requires the sidecar's ulen/rho/g to equal the read options.
 Sidecar read_sidecar(const std::string& path);
 void write_sidecar(const std::string& path, const Sidecar& sidecar);
+
+// --- writers ----------------------------------------------------------------------------------
+
+/// Options of the writers.
+struct WriteOptions {
+  int significant_digits = 7;  ///< E format mantissa digits (WAMIT v7 writes 7)
+  bool header_line = false;    ///< NUMHDR = 1 style text line first
+  std::optional<Sidecar> sidecar;  ///< written as stem.json by write_database when set
+};
+
+/// Writes stem.1 (+ .3, .2, .4, .8, .9, .hst, .frc when the database has them) and stem.json
+/// if options.sidecar is set. Values are non-dimensionalised with db.rho_kg_m3, db.g_m_s2 and
+/// db.ulen_m. Files are WAMIT-conformant (periods, non-dimensional values, limit
+/// rows with 4 columns, full 6x6 pairs except exact zeros, headings in degrees).
+void write_database(const std::string& stem, const HydroDatabase& db,
+                    const WriteOptions& options = {});
+void write_radiation(const std::string& path, const HydroDatabase& db, const WriteOptions& options = {});
+/// One .2/.3/.4/.8/.9 file from `table` on the grid of `db`; for .9, `body_axes` (if given and
+/// not empty) adds the negative-index rows (moments in body axes).
+void write_mode_grid(const std::string& path, const HydroDatabase& db, const ModeTable& table,
+                     ModeFile kind, const WriteOptions& options = {},
+                     const ModeTable* body_axes = nullptr);
+void write_hydrostatics(const std::string& path, const HydroDatabase& db,
+                        const WriteOptions& options = {});
+/// IALTFRC = 2 .frc with mass, external damping and stiffness (zeros when absent).
+void write_force_control(const std::string& path, const HydroDatabase& db);
 
 }  // namespace moorspec::wamit

@@ -1,0 +1,218 @@
+// Plausibility checks on a HydroDatabase (warnings; hard errors are HydroDatabase::validate).
+// The checks are the invariants of linear potential flow (Newman 1977, Marine Hydrodynamics,
+// ch. 6): A and B symmetric, B positive semi-definite (radiated energy >= 0), Haskind relation
+// between radiation and diffraction, and port/starboard symmetry of a symmetric hull.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "hydro_internal.hpp"
+#include "moorspec/hydro.hpp"
+
+namespace moorspec {
+
+namespace hydro_internal {
+
+std::string fmt(double v, int precision) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+  return buf;
+}
+
+namespace {
+constexpr bool is_symmetric_mode(int i) { return i == 0 || i == 2 || i == 4; }  // 0-based
+
+// Index of the stored heading equal to beta (mod 2 pi), or -1.
+long find_heading(const HydroDatabase& db, double beta) {
+  for (std::size_t k = 0; k < db.heading_count(); ++k) {
+    double d = std::abs(db.heading_rad[k] - beta);
+    d = std::min(d, 2 * units::pi - d);
+    if (d < 1e-7) return static_cast<long>(k);
+  }
+  return -1;
+}
+}  // namespace
+
+SymmetryMeasures measure_symmetry(const HydroDatabase& db) {
+  SymmetryMeasures m;
+  for (std::size_t f = 0; f < db.frequency_count(); ++f) {
+    for (const Mat6* mat : {&db.added_mass[f], &db.radiation_damping[f]}) {
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+          if (is_symmetric_mode(i) == is_symmetric_mode(j)) continue;
+          const double scale = std::sqrt(std::abs((*mat)(i, i) * (*mat)(j, j)));
+          if (scale <= 0) continue;
+          const double r = std::abs((*mat)(i, j)) / scale;
+          if (r > m.radiation_coupling) {
+            m.radiation_coupling = r;
+            m.radiation_worst_omega_rad_s = db.omega_rad_s[f];
+          }
+        }
+    }
+  }
+  if (db.excitation.empty()) return m;
+  std::array<double, 6> max_mod{};
+  for (const Vec6c& v : db.excitation.values)
+    for (int i = 0; i < 6; ++i) max_mod[i] = std::max(max_mod[i], std::abs(v[i]));
+  for (double beta : {0.0, units::pi}) {
+    const long k = find_heading(db, beta);
+    if (k < 0) continue;
+    m.excitation_antisymmetric = std::max(m.excitation_antisymmetric, 0.0);
+    for (std::size_t f = 0; f < db.frequency_count(); ++f)
+      for (int i : {1, 3, 5}) {
+        if (max_mod[i] <= 0) continue;
+        const double r = std::abs(db.excitation.values[db.flat_index(f, k)][i]) / max_mod[i];
+        if (r > m.excitation_antisymmetric) {
+          m.excitation_antisymmetric = r;
+          m.excitation_worst_mode = i + 1;
+        }
+      }
+  }
+  for (std::size_t k = 0; k < db.heading_count(); ++k) {
+    const double beta = db.heading_rad[k];
+    const long km = find_heading(db, std::fmod(2 * units::pi - beta, 2 * units::pi));
+    if (km < 0 || static_cast<std::size_t>(km) == k) continue;
+    m.excitation_mirror = std::max(m.excitation_mirror, 0.0);
+    for (std::size_t f = 0; f < db.frequency_count(); ++f)
+      for (int i = 0; i < 6; ++i) {
+        if (max_mod[i] <= 0) continue;
+        const Complex a = db.excitation.values[db.flat_index(f, k)][i];
+        const Complex b = db.excitation.values[db.flat_index(f, km)][i];
+        const double r = std::abs(a - kMirrorSigns[i] * b) / max_mod[i];
+        if (r > m.excitation_mirror) {
+          m.excitation_mirror = r;
+          m.excitation_mirror_worst_mode = i + 1;
+          m.excitation_mirror_worst_beta_deg = units::to_deg(beta);
+        }
+      }
+  }
+  return m;
+}
+
+}  // namespace hydro_internal
+
+using hydro_internal::fmt;
+
+std::vector<std::string> check_database(const HydroDatabase& db, const HydroCheckOptions& opt) {
+  std::vector<std::string> warnings;
+  db.validate();
+
+  // 1. Symmetry of A and B: relative to the geometric mean of the diagonal, so the measure
+  //    does not depend on units or ULEN.
+  for (int which = 0; which < 2; ++which) {
+    const auto& tables = which == 0 ? db.added_mass : db.radiation_damping;
+    double worst = 0.0, worst_omega = 0.0;
+    int wi = 0, wj = 0;
+    for (std::size_t f = 0; f < tables.size(); ++f) {
+      const Mat6& m = tables[f];
+      for (int i = 0; i < 6; ++i)
+        for (int j = i + 1; j < 6; ++j) {
+          const double scale = std::sqrt(std::abs(m(i, i) * m(j, j)));
+          const double diff = std::abs(m(i, j) - m(j, i));
+          if (scale <= 0 || diff == 0) continue;
+          if (diff / scale > worst) {
+            worst = diff / scale;
+            worst_omega = db.omega_rad_s[f];
+            wi = i;
+            wj = j;
+          }
+        }
+    }
+    if (worst > opt.asymmetry_tolerance)
+      warnings.push_back(std::string(which == 0 ? "added mass" : "radiation damping") +
+                         " not symmetric: |M" + std::to_string(wi + 1) + std::to_string(wj + 1) + " - M" +
+                         std::to_string(wj + 1) + std::to_string(wi + 1) + "| / sqrt(|M" +
+                         std::to_string(wi + 1) + std::to_string(wi + 1) + " M" + std::to_string(wj + 1) +
+                         std::to_string(wj + 1) + "|) = " + fmt(worst, 3) + " at " + fmt(worst_omega, 5) +
+                         " rad/s (tolerance " + fmt(opt.asymmetry_tolerance, 3) + ")");
+  }
+
+  // 2. B positive semi-definite: eigenvalues of the symmetric part after diagonal scaling
+  //    D^-1/2 B D^-1/2 (dimensionless; the diagonal becomes 1).
+  {
+    double worst = 0.0, worst_omega = 0.0;
+    for (std::size_t f = 0; f < db.frequency_count(); ++f) {
+      const Mat6& b = db.radiation_damping[f];
+      Vec6 s;
+      for (int i = 0; i < 6; ++i) s[i] = b(i, i) > 0 ? 1.0 / std::sqrt(b(i, i)) : 1.0;
+      const Mat6 scaled = s.asDiagonal() * (0.5 * (b + b.transpose())) * s.asDiagonal();
+      if (scaled.norm() == 0) continue;
+      const Eigen::SelfAdjointEigenSolver<Mat6> eig(scaled, Eigen::EigenvaluesOnly);
+      const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
+      const double rel = lmax > 0 ? -lmin / lmax : -lmin;
+      if (rel > worst) {
+        worst = rel;
+        worst_omega = db.omega_rad_s[f];
+      }
+    }
+    if (worst > opt.damping_eigen_tolerance)
+      warnings.push_back("radiation damping not positive semi-definite: scaled eigenvalue " +
+                         fmt(-worst, 3) + " (relative to the largest) at " + fmt(worst_omega, 5) +
+                         " rad/s (tolerance " + fmt(opt.damping_eigen_tolerance, 3) + ")");
+  }
+
+  // 3. Limits: heave added mass at omega -> 0 exceeds the omega -> inf value for surface
+  //    piercing hulls (notes/wamit-format.md §7 c).
+  if (db.added_mass_zero_frequency && db.added_mass_infinite_frequency &&
+      (*db.added_mass_zero_frequency)(2, 2) <= (*db.added_mass_infinite_frequency)(2, 2))
+    warnings.push_back("A33(omega=0) = " + fmt((*db.added_mass_zero_frequency)(2, 2)) +
+                       " kg does not exceed A33(inf) = " + fmt((*db.added_mass_infinite_frequency)(2, 2)) +
+                       " kg (limit rows swapped? pitfall 1)");
+  if (db.added_mass_zero_frequency && !db.zero_frequency_is_true_limit)
+    warnings.push_back("A(omega=0) row in finite depth is not the omega -> 0 limit for heave, roll "
+                       "and pitch (logarithmic growth); use a long-period row instead");
+
+  // 4. Port/starboard symmetry of the excitation.
+  const auto sym = hydro_internal::measure_symmetry(db);
+  if (db.port_starboard_symmetric) {
+    if (sym.radiation_coupling > opt.asymmetry_tolerance)
+      warnings.push_back("hull declared symmetric but A/B couple symmetric and antisymmetric modes: "
+                         "relative coupling " + fmt(sym.radiation_coupling, 3) + " at " +
+                         fmt(sym.radiation_worst_omega_rad_s, 5) + " rad/s");
+    if (sym.excitation_antisymmetric > opt.symmetric_excitation_tolerance)
+      warnings.push_back("hull declared symmetric but |X" + std::to_string(sym.excitation_worst_mode) +
+                         "| at beta 0/180 deg is " + fmt(sym.excitation_antisymmetric, 3) +
+                         " of its maximum (expected ~0)");
+    if (sym.excitation_mirror > opt.symmetric_excitation_tolerance)
+      warnings.push_back("hull declared symmetric but X" + std::to_string(sym.excitation_mirror_worst_mode) +
+                         "(beta) and its mirror at -beta differ by " + fmt(sym.excitation_mirror, 3) +
+                         " of max |X| at beta = " + fmt(sym.excitation_mirror_worst_beta_deg, 4) + " deg");
+  }
+
+  // 5. Haskind (.2) vs diffraction (.3), per mode relative to that mode's largest |X|.
+  if (!db.excitation_haskind.empty() && !db.excitation.empty()) {
+    for (int i = 0; i < 6; ++i) {
+      double max_mod = 0, worst = 0;
+      std::size_t worst_n = 0;
+      for (const Vec6c& v : db.excitation.values) max_mod = std::max(max_mod, std::abs(v[i]));
+      if (max_mod <= 0) continue;
+      for (std::size_t n = 0; n < db.excitation.values.size(); ++n) {
+        const double d = std::abs(db.excitation.values[n][i] - db.excitation_haskind.values[n][i]);
+        if (d > worst) {
+          worst = d;
+          worst_n = n;
+        }
+      }
+      if (worst / max_mod > opt.haskind_tolerance)
+        warnings.push_back("Haskind and diffraction excitation disagree in mode " + std::to_string(i + 1) +
+                           ": " + fmt(100 * worst / max_mod, 3) + " % of max |X| at " +
+                           fmt(db.omega_rad_s[worst_n / db.heading_count()], 5) + " rad/s, beta " +
+                           fmt(units::to_deg(db.heading_rad[worst_n % db.heading_count()]), 4) + " deg");
+    }
+  }
+
+  // 6. Completeness.
+  if (std::isnan(db.water_depth_m)) warnings.push_back("water depth unknown (no sidecar, .pot or option)");
+  if (!db.mass_matrix) warnings.push_back("no mass matrix (.frc without IMASS): RAOs need one");
+  if (!db.has_hydrostatics) warnings.push_back("no hydrostatic restoring (.hst missing)");
+  if (db.excitation.empty()) warnings.push_back("no excitation table (.3 or .2 missing)");
+  for (int i : {3, 4})
+    if (db.has_hydrostatics && db.hydrostatic_stiffness(i, i) < 0)
+      warnings.push_back(std::string("C") + std::to_string(i + 1) + std::to_string(i + 1) + " = " +
+                         fmt(db.hydrostatic_stiffness(i, i)) +
+                         " < 0: hydrostatics without (or with zero-VCG) gravity terms, kept as read");
+  return warnings;
+}
+
+}  // namespace moorspec
