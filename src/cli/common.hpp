@@ -1,0 +1,59 @@
+// Helpers shared by the CLI commands (parsing lists, formatting tables, JSON of matrices).
+#pragma once
+
+#include <Eigen/Dense>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "moorspec/core.hpp"
+
+namespace moorspec::cli {
+
+/// "1,2.5,-3" -> {1, 2.5, -3}; throws InputError naming the option.
+inline std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError("<command line>", option, "expected a comma-separated list of numbers, got \"" + item + "\"");
+    }
+  }
+  if (out.empty()) throw InputError("<command line>", option, "expected at least one number");
+  return out;
+}
+
+template <typename Derived>
+nlohmann::json matrix_json(const Eigen::MatrixBase<Derived>& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+template <typename Derived>
+nlohmann::json vector_json(const Eigen::MatrixBase<Derived>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+inline std::string fixed(double v, int precision) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(precision) << v;
+  return o.str();
+}
+
+}  // namespace moorspec::cli
