@@ -65,3 +65,11 @@ foreach(bench_source ${MOORSPEC_BENCH_SOURCES})
   target_link_libraries(${bench_name} PRIVATE moorspec_lib)
   add_dependencies(benchmarks ${bench_name})
 endforeach()
+
+# One-off engineering tools (e.g. the Withnell Bay geometry calibration): built on request.
+file(GLOB MOORSPEC_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+foreach(tool_source ${MOORSPEC_TOOL_SOURCES})
+  get_filename_component(tool_name ${tool_source} NAME_WE)
+  add_executable(${tool_name} EXCLUDE_FROM_ALL ${tool_source})
+  target_link_libraries(${tool_name} PRIVATE moorspec_lib)
+endforeach()

@@ -334,7 +334,7 @@ void check_restraint(const Mat6& K, const MooringModel& model) {
 
 Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& options,
                               const Eigen::VectorXd* initial_state) {
-  model.check_line_lengths();
+  if (options.check_line_lengths) model.check_line_lengths();
   const int n = model.dof_count();
   Eigen::VectorXd u = initial_state ? *initial_state : Eigen::VectorXd::Zero(n);
   Eigen::SparseMatrix<double> K;
@@ -599,6 +599,10 @@ std::vector<TideRow> tide_study(const Design& design, const std::vector<double>&
   ref.water_level_m = design.pretension_reference.water_level_m;
   ref.loading_pct = design.pretension_reference.loading_pct;
   const Equilibrium eq0 = solve_equilibrium(MooringModel(design, ref), options);
+  // Away from the reference state a line may be driven past its MBL: that is a result (warned
+  // about), not bad input.
+  StaticOptions study = options;
+  study.check_line_lengths = false;
   std::vector<TideRow> rows;
   for (double level : levels)
     for (double loading : loadings) {
@@ -606,7 +610,7 @@ std::vector<TideRow> tide_study(const Design& design, const std::vector<double>&
       c.water_level_m = level;
       c.loading_pct = loading;
       const MooringModel model(design, c);
-      const Equilibrium eq = solve_equilibrium(model, options, &eq0.state);
+      const Equilibrium eq = solve_equilibrium(model, study, &eq0.state);
       TideRow row;
       row.water_level_m = level;
       row.loading_pct = loading;
@@ -617,6 +621,74 @@ std::vector<TideRow> tide_study(const Design& design, const std::vector<double>&
       rows.push_back(row);
     }
   return rows;
+}
+
+}  // namespace moorspec
+
+#include "moorspec/json_input.hpp"
+#include <nlohmann/json.hpp>
+
+namespace moorspec {
+
+TideReferenceTable load_tide_reference(const std::string& path) {
+  const nlohmann::json j = parse_json_file(path);
+  JsonView root(j, path);
+  root.allow_only({"source", "reference", "cases", "rows"});
+  TideReferenceTable t;
+  t.source = root.string_or("source", path);
+  JsonView ref = root.at("reference");
+  ref.allow_only({"water_level_m", "loading_pct"});
+  t.reference.water_level_m = ref.number("water_level_m", "m", -20, 20);
+  t.reference.loading_pct = ref.number("loading_pct", "%", 0, 100);
+  JsonView rows = root.at("rows");
+  rows.expect_array(1);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    JsonView r = rows.at(i);
+    r.allow_only({"case", "water_level_m", "loading_pct", "delta_tension_t"});
+    TideReferenceTable::Row row;
+    row.name = r.string_or("case", "case " + std::to_string(i + 1));
+    row.water_level_m = r.number("water_level_m", "m", -20, 20);
+    row.loading_pct = r.number("loading_pct", "%", 0, 100);
+    for (double v : r.number_list("delta_tension_t", 1, "t", -1e4, 1e4)) row.delta_tension_N.push_back(units::tonnef_to_N(v));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+TideComparison compare_tide_table(const Design& design, const TideReferenceTable& table, const StaticOptions& options) {
+  TideComparison c;
+  BerthCondition ref;
+  ref.water_level_m = table.reference.water_level_m;
+  ref.loading_pct = table.reference.loading_pct;
+  const Equilibrium eq0 = solve_equilibrium(MooringModel(design, ref), options);
+  c.reference_k66_N_m_rad = eq0.mooring_stiffness(5, 5);
+  StaticOptions study = options;
+  study.check_line_lengths = false;
+  double sse = 0;
+  int count = 0;
+  for (const auto& row : table.rows) {
+    if (row.delta_tension_N.size() != design.lines.size())
+      throw InputError("", "", "reference row \"" + row.name + "\" has " + std::to_string(row.delta_tension_N.size()) +
+                                   " legs, the design " + std::to_string(design.lines.size()));
+    BerthCondition bc = ref;
+    bc.water_level_m = row.water_level_m;
+    bc.loading_pct = row.loading_pct;
+    const Equilibrium eq = solve_equilibrium(MooringModel(design, bc), study, &eq0.state);
+    TideReferenceTable::Row m = row;
+    for (std::size_t i = 0; i < eq.lines.size(); ++i) {
+      m.delta_tension_N[i] = eq.lines[i].tension_N - eq0.lines[i].tension_N;
+      const double e = units::N_to_tonnef(m.delta_tension_N[i] - row.delta_tension_N[i]);
+      sse += e * e;
+      c.max_abs_error_t = std::max(c.max_abs_error_t, std::abs(e));
+      ++count;
+    }
+    for (const auto& w : eq.warnings) c.warnings.push_back(row.name + ": " + w);
+    c.reference.push_back(row);
+    c.model.push_back(m);
+  }
+  c.sum_squared_error_t2 = sse;
+  c.rms_error_t = std::sqrt(sse / std::max(count, 1));
+  return c;
 }
 
 }  // namespace moorspec

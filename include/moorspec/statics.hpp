@@ -68,6 +68,7 @@ struct StaticOptions {
   double force_tolerance_N = 0.5;        // on every generalised force component (moments / 100 m)
   double step_tolerance_m = 1e-9;
   bool include_hydrostatics = true;
+  bool check_line_lengths = true;        // reject lines that cannot reach their hooks (bad input)
 };
 
 struct Equilibrium {
@@ -166,5 +167,35 @@ struct TideRow {
 /// to the pretension reference state (line lengths fixed at that state).
 std::vector<TideRow> tide_study(const Design& design_with_lengths, const std::vector<double>& levels_m,
                                 const std::vector<double>& loadings_pct, const StaticOptions& options = {});
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+/// A reference table of line-force changes (e.g. the report's Table B.1), read from JSON:
+/// {"reference": {"water_level_m", "loading_pct"}, "rows": [{"case", "water_level_m", "loading_pct",
+/// "delta_tension_t": [per line]}]}.
+struct TideReferenceTable {
+  std::string source;
+  PretensionReference reference;
+  struct Row {
+    std::string name;
+    double water_level_m = 0.0, loading_pct = 0.0;
+    std::vector<double> delta_tension_N;
+  };
+  std::vector<Row> rows;
+};
+TideReferenceTable load_tide_reference(const std::string& path);
+
+struct TideComparison {
+  std::vector<TideReferenceTable::Row> reference, model;  // same layout
+  double rms_error_t = 0.0, max_abs_error_t = 0.0, sum_squared_error_t2 = 0.0;
+  double reference_k66_N_m_rad = 0.0;  // mooring yaw stiffness at the reference state
+  std::vector<std::string> warnings;
+};
+
+/// Runs the tide study at the table's cases and compares per leg (errors in tonnes-force).
+TideComparison compare_tide_table(const Design& design_with_lengths, const TideReferenceTable& table,
+                                  const StaticOptions& options = {});
 
 }  // namespace moorspec
