@@ -11,7 +11,7 @@
 // every free-surface Green function when BOTH points approach the free surface (gradient ~ 1/r').
 //
 // Evaluation: John's eigenfunction series (propagating + evanescent modes) for R >= R_switch
-// (default 0.5 h), with the evanescent sum tabulated per frequency on a 2-D grid in
+// (default 1.0 h), with the evanescent sum tabulated per frequency on a 2-D grid in
 // (R, z + zeta) and (R, z - zeta); below R_switch the integral form with the Rankine terms,
 // the pole and the 1/kappa^j large-wavenumber behaviour subtracted analytically, its smooth
 // remainder tabulated per frequency. Tables are built in the constructor (tens of ms); the object
@@ -38,8 +38,9 @@ struct FiniteDepthGreenOptions {
   /// Gravity used for nu = omega^2/g [m/s^2].
   double gravity_m_s2 = units::gravity_m_s2;
   /// Horizontal distance, as a fraction of the depth, from which John's series is used; below it
-  /// the tabulated near-field integral. The series needs ~ 25/(pi R/h) terms for 1e-12.
-  double series_min_R_over_h = 0.5;
+  /// the tabulated near-field integral. At 1.0 the evanescent modes of the series table are
+  /// already smooth (e^{-pi R/h}), which keeps its gradients accurate to ~1e-6.
+  double series_min_R_over_h = 1.0;
   /// Table nodes per length scale L = min(h, 1/k) (both directions). Bicubic Hermite error
   /// scales like (1/points)^4: 16 gives ~1e-8 relative, 24 ~ 2e-9.
   int table_points_per_length = 16;
