@@ -66,7 +66,9 @@ class RayleighMaximaDistribution {
   double cdf(double a) const;         ///< F(a) (eq. 6.3)
   double pdf(double a) const;         ///< dF/da
   double quantile(double p) const;    ///< a with F(a) = p, p in (exp(-N), 1)
-  double mode() const;                ///< most probable maximum sigma sqrt(2 ln N)
+  /// Most probable maximum sigma sqrt(2 ln N): the mode of a^2's Gumbel distribution (eq. 8.11);
+  /// the mode of the density in a itself is higher by a factor ~ 1 + 1/(4 ln^2 N).
+  double mode() const;
   double mean_exact() const;          ///< E[a] = integral_0^inf (1 - F) da (Gauss-Legendre)
   double std_exact() const;           ///< sqrt(E[a^2] - E[a]^2), E[a^2] = int 2a (1 - F) da
   double rms_exact() const;           ///< sqrt(E[a^2])
