@@ -114,22 +114,25 @@ TEST_CASE("degenerate panels: zero area, collapsed vertices; warped quads") {
   for (Vec3& v : point_panel.panels[0].vertices) v = point_panel.panels[0].vertices[0];
   CHECK(find_issue(check_mesh(point_panel), "degenerate_panel") != nullptr);
 
-  // Strong warp: lift one vertex of a 4 x 4 m bottom panel by 4 m (it stays below z = 0). The
-  // mean plane sits 4/4 = 1 m from every vertex: warp ratio 1 / (half-diagonal 2.83 m) = 0.35.
-  Mesh warped = make_box_mesh(20, 8, 5, 5, 2, 3, true);
-  warped.panels[0].vertices[2].z() += 4.0;
-  const MeshCheckReport rw = check_mesh(warped);
+  // Strong warp: the vertices of a 4 x 4 m bottom panel alternately 1 m above and below its
+  // plane: the mean plane stays horizontal, warp 1 m, ratio 1 / (half-diagonal 2.83 m) = 0.354.
+  auto warp_first_panel = [](double w) {
+    Mesh m = make_box_mesh(20, 8, 5, 5, 2, 3, true);
+    for (int k = 0; k < 4; ++k) m.panels[0].vertices[k].z() += (k % 2 == 0 ? w : -w);
+    return m;
+  };
+  const MeshCheckReport rw = check_mesh(warp_first_panel(1.0));
   const MeshIssue* w = find_issue(rw, "warped_panel");
   REQUIRE(w);
   CHECK(w->severity == MeshIssueSeverity::error);
   CHECK(w->panel_index == 0u);
   CHECK(rw.max_warp_ratio == Approx(1.0 / std::sqrt(8.0)).epsilon(1e-9));
-  // A mild warp is only a warning: 0.8 m lift, ratio 0.2 / 2.83 = 0.071.
-  Mesh mild = make_box_mesh(20, 8, 5, 5, 2, 3, true);
-  mild.panels[0].vertices[2].z() += 0.8;
-  const MeshIssue* wm = find_issue(check_mesh(mild), "warped_panel");
+  // A mild warp (0.2 m: ratio 0.071) is only a warning.
+  const MeshCheckReport rm = check_mesh(warp_first_panel(0.2));
+  const MeshIssue* wm = find_issue(rm, "warped_panel");
   REQUIRE(wm);
   CHECK(wm->severity == MeshIssueSeverity::warning);
+  CHECK(rm.max_warp_ratio == Approx(0.2 / std::sqrt(8.0)).epsilon(1e-9));
 }
 
 TEST_CASE("draft deeper than the water") {
