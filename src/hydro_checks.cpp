@@ -98,58 +98,87 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
   std::vector<std::string> warnings;
   db.validate();
 
-  // 1. Symmetry of A and B: relative to the geometric mean of the diagonal, so the measure
-  //    does not depend on units or ULEN.
+  // Per-mode scale over the whole table, S_i = max_w |M_ii(w)|: relative measures below are
+  // independent of units and ULEN, and a matrix that is ~0 at some frequency (B at very short
+  // periods) is not blown up by its own tiny diagonal.
+  auto mode_scale = [](const std::vector<Mat6>& tables) {
+    Vec6 s = Vec6::Zero();
+    for (const Mat6& m : tables)
+      for (int i = 0; i < 6; ++i) s[i] = std::max(s[i], std::abs(m(i, i)));
+    return s;
+  };
+  auto period_range = [&](const std::vector<std::size_t>& freqs) {
+    double tmin = INFINITY, tmax = 0;
+    for (std::size_t f : freqs) {
+      const double t = 2 * units::pi / db.omega_rad_s[f];
+      tmin = std::min(tmin, t);
+      tmax = std::max(tmax, t);
+    }
+    return std::to_string(freqs.size()) + " of " + std::to_string(db.frequency_count()) + " frequencies, periods " +
+           fmt(tmin, 4) + " .. " + fmt(tmax, 4) + " s";
+  };
+
+  // 1. Symmetry of A and B (reciprocity, Newman 1977 §6.17).
   for (int which = 0; which < 2; ++which) {
     const auto& tables = which == 0 ? db.added_mass : db.radiation_damping;
+    const Vec6 scale = mode_scale(tables);
     double worst = 0.0, worst_omega = 0.0;
     int wi = 0, wj = 0;
+    std::vector<std::size_t> bad;
     for (std::size_t f = 0; f < tables.size(); ++f) {
       const Mat6& m = tables[f];
+      bool flagged = false;
       for (int i = 0; i < 6; ++i)
         for (int j = i + 1; j < 6; ++j) {
-          const double scale = std::sqrt(std::abs(m(i, i) * m(j, j)));
-          const double diff = std::abs(m(i, j) - m(j, i));
-          if (scale <= 0 || diff == 0) continue;
-          if (diff / scale > worst) {
-            worst = diff / scale;
+          const double ref = std::sqrt(scale[i] * scale[j]);
+          if (ref <= 0) continue;
+          const double r = std::abs(m(i, j) - m(j, i)) / ref;
+          if (r > opt.asymmetry_tolerance) flagged = true;
+          if (r > worst) {
+            worst = r;
             worst_omega = db.omega_rad_s[f];
             wi = i;
             wj = j;
           }
         }
+      if (flagged) bad.push_back(f);
     }
-    if (worst > opt.asymmetry_tolerance)
-      warnings.push_back(std::string(which == 0 ? "added mass" : "radiation damping") +
-                         " not symmetric: |M" + std::to_string(wi + 1) + std::to_string(wj + 1) + " - M" +
-                         std::to_string(wj + 1) + std::to_string(wi + 1) + "| / sqrt(|M" +
-                         std::to_string(wi + 1) + std::to_string(wi + 1) + " M" + std::to_string(wj + 1) +
-                         std::to_string(wj + 1) + "|) = " + fmt(worst, 3) + " at " + fmt(worst_omega, 5) +
-                         " rad/s (tolerance " + fmt(opt.asymmetry_tolerance, 3) + ")");
+    if (!bad.empty()) {
+      const std::string ij = std::to_string(wi + 1) + std::to_string(wj + 1);
+      const std::string ji = std::to_string(wj + 1) + std::to_string(wi + 1);
+      warnings.push_back(std::string(which == 0 ? "added mass" : "radiation damping") + " not symmetric at " +
+                         period_range(bad) + ": worst |M" + ij + " - M" + ji + "| = " + fmt(worst, 3) +
+                         " of sqrt(max|M" + std::to_string(wi + 1) + std::to_string(wi + 1) + "| max|M" +
+                         std::to_string(wj + 1) + std::to_string(wj + 1) + "|) at T = " +
+                         fmt(2 * units::pi / worst_omega, 4) + " s (tolerance " + fmt(opt.asymmetry_tolerance, 3) +
+                         ")");
+    }
   }
 
-  // 2. B positive semi-definite: eigenvalues of the symmetric part after diagonal scaling
-  //    D^-1/2 B D^-1/2 (dimensionless; the diagonal becomes 1).
+  // 2. B positive semi-definite (the radiated power w^2 xi^H B xi / 2 cannot be negative):
+  //    eigenvalues of the symmetric part of D^-1/2 B D^-1/2 with D = diag(S).
   {
+    const Vec6 scale = mode_scale(db.radiation_damping);
+    Vec6 s;
+    for (int i = 0; i < 6; ++i) s[i] = scale[i] > 0 ? 1.0 / std::sqrt(scale[i]) : 1.0;
     double worst = 0.0, worst_omega = 0.0;
+    std::vector<std::size_t> bad;
     for (std::size_t f = 0; f < db.frequency_count(); ++f) {
       const Mat6& b = db.radiation_damping[f];
-      Vec6 s;
-      for (int i = 0; i < 6; ++i) s[i] = b(i, i) > 0 ? 1.0 / std::sqrt(b(i, i)) : 1.0;
       const Mat6 scaled = s.asDiagonal() * (0.5 * (b + b.transpose())) * s.asDiagonal();
-      if (scaled.norm() == 0) continue;
       const Eigen::SelfAdjointEigenSolver<Mat6> eig(scaled, Eigen::EigenvaluesOnly);
-      const double lmin = eig.eigenvalues().minCoeff(), lmax = eig.eigenvalues().maxCoeff();
-      const double rel = lmax > 0 ? -lmin / lmax : -lmin;
-      if (rel > worst) {
-        worst = rel;
+      const double lmin = eig.eigenvalues().minCoeff();
+      if (-lmin > opt.damping_eigen_tolerance) bad.push_back(f);
+      if (-lmin > worst) {
+        worst = -lmin;
         worst_omega = db.omega_rad_s[f];
       }
     }
-    if (worst > opt.damping_eigen_tolerance)
-      warnings.push_back("radiation damping not positive semi-definite: scaled eigenvalue " +
-                         fmt(-worst, 3) + " (relative to the largest) at " + fmt(worst_omega, 5) +
-                         " rad/s (tolerance " + fmt(opt.damping_eigen_tolerance, 3) + ")");
+    if (!bad.empty())
+      warnings.push_back("radiation damping not positive semi-definite at " + period_range(bad) +
+                         ": worst scaled eigenvalue " + fmt(-worst, 3) + " at T = " +
+                         fmt(2 * units::pi / worst_omega, 4) + " s (tolerance " +
+                         fmt(opt.damping_eigen_tolerance, 3) + "; such periods are not usable)");
   }
 
   // 3. Limits: heave added mass at omega -> 0 exceeds the omega -> inf value for surface

@@ -44,10 +44,16 @@ double percentile(std::vector<double> v, double q) {
 
 Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, std::size_t i_heading,
                         const FreeFloatingOptions& options) {
-  if (!db.mass_matrix) throw ModelError(label(db) + ": free-floating RAO needs a mass matrix (.frc)");
   if (db.excitation.empty()) throw ModelError(label(db) + ": free-floating RAO needs excitation (.3)");
-  if (i_omega >= db.frequency_count() || i_heading >= db.heading_count())
-    throw ModelError(label(db) + ": RAO index out of range");
+  if (i_heading >= db.heading_count()) throw ModelError(label(db) + ": RAO heading index out of range");
+  if (i_omega >= db.frequency_count()) throw ModelError(label(db) + ": RAO frequency index out of range");
+  return free_floating_rao(db, i_omega, db.excitation.values[db.flat_index(i_omega, i_heading)], options);
+}
+
+Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, const Vec6c& excitation,
+                        const FreeFloatingOptions& options) {
+  if (!db.mass_matrix) throw ModelError(label(db) + ": free-floating RAO needs a mass matrix (.frc)");
+  if (i_omega >= db.frequency_count()) throw ModelError(label(db) + ": RAO frequency index out of range");
   const double w = db.omega_rad_s[i_omega];
   const Mat6 inertia = *db.mass_matrix + db.added_mass[i_omega];                  // M + A(w)
   const Mat6 damping = db.radiation_damping[i_omega] + extra_damping(db, options);  // B + B_ext
@@ -57,7 +63,7 @@ Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, std::size_
   if (!lu.isInvertible() || lu.rcond() < 1e-14)
     throw ModelError(label(db) + ": motion equation singular at " + fmt(w) + " rad/s (rcond " +
                      fmt(lu.rcond(), 3) + "); an unrestrained mode without damping?");
-  return lu.solve(db.excitation.values[db.flat_index(i_omega, i_heading)]);
+  return lu.solve(excitation);
 }
 
 ModeTable free_floating_raos(const HydroDatabase& db, const FreeFloatingOptions& options) {

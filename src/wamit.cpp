@@ -317,22 +317,35 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
     out.body_axes.values.assign(n, Vec6c::Zero());
     out.body_axes.mode_present = present_body;
   }
-  std::vector<char> filled(n, 0);
+  // Every (period, heading) must list the same modes: a missing row would otherwise read as 0.
+  std::vector<unsigned> mask(n, 0u);
+  unsigned expected_mask = 0u;
+  for (int i = 0; i < 6; ++i) {
+    if (present[i]) expected_mask |= 1u << i;
+    if (present_body[i]) expected_mask |= 1u << (6 + i);
+  }
   for (const auto& [key, e] : entries) {
     const auto& [omega, slot, signed_mode] = key;
     const std::size_t flat = omega_index[omega] * nh + position[slot];
     if (signed_mode > 0) {
       out.table.values[flat][signed_mode - 1] = e.value;
+      mask[flat] |= 1u << (signed_mode - 1);
     } else {
       out.body_axes.values[flat][-signed_mode - 1] = e.value;
+      mask[flat] |= 1u << (6 - signed_mode - 1);
     }
-    filled[flat] = 1;
   }
   for (std::size_t flat = 0; flat < n; ++flat)
-    if (!filled[flat])
-      throw InputError(path, "", "incomplete grid: no row for period " +
-                                     fmt(kTwoPi / out.omega_rad_s[flat / nh]) + " s, heading " +
-                                     fmt(units::to_deg(out.heading_rad[flat % nh])) + " deg");
+    if (mask[flat] != expected_mask) {
+      std::string missing;
+      for (int b = 0; b < 12; ++b)
+        if ((expected_mask & ~mask[flat]) & (1u << b))
+          missing += (missing.empty() ? "" : ", ") + std::to_string(b < 6 ? b + 1 : -(b - 6 + 1));
+      throw InputError(path, "", "incomplete grid: period " + fmt(kTwoPi / out.omega_rad_s[flat / nh]) +
+                                     " s, heading " + fmt(units::to_deg(out.heading_rad[flat % nh])) +
+                                     " deg has no row for mode(s) " + (missing.empty() ? "all" : missing) +
+                                     " (other periods/headings have them)");
+    }
   if (skipped_bidirectional > 0)
     out.notes.push_back(path + ": " + std::to_string(skipped_bidirectional) +
                         " rows with beta1 != beta2 (bidirectional drift) not stored");

@@ -164,8 +164,10 @@ HydroDatabase complete_headings_by_symmetry(const HydroDatabase& db);
 
 /// Thresholds of the plausibility checks (warnings, not errors).
 struct HydroCheckOptions {
-  double asymmetry_tolerance = 0.02;   ///< max |M_ij - M_ji| / max(|M_ii M_jj|^0.5) for A, B [-]
-  double damping_eigen_tolerance = 1e-3;  ///< min eig(B) >= -tol * max eig(B) [-]
+  /// max |M_ij - M_ji| / sqrt(S_i S_j) for A and B, with S_i = max over frequencies of |M_ii| [-]
+  double asymmetry_tolerance = 0.02;
+  /// B is flagged when an eigenvalue of sym(D^-1/2 B D^-1/2), D = diag(S), is below -tol [-]
+  double damping_eigen_tolerance = 1e-3;
   double symmetric_excitation_tolerance = 1e-3;  ///< |X2,4,6| at beta 0/pi relative to max |X|
   double haskind_tolerance = 0.05;     ///< |X_haskind - X_diffraction| / max |X| per mode [-]
 };
@@ -190,6 +192,11 @@ struct FreeFloatingOptions {
 /// [-w^2 (M + A) + i w (B + B_ext) + C + C_ext] xi = X  (WAMIT manual ch. 3), xi per unit wave
 /// amplitude [m/m, rad/m]. ModelError without a mass matrix or for a singular system.
 Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, std::size_t i_heading,
+                        const FreeFloatingOptions& options = {});
+
+/// Same system at the tabulated frequency i_omega for a given excitation `excitation` [N/m,
+/// N m/m], e.g. db.excitation_at(db.omega_rad_s[i_omega], beta) for an untabulated heading.
+Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, const Vec6c& excitation,
                         const FreeFloatingOptions& options = {});
 
 /// RAOs for every tabulated (frequency, heading) in the ModeTable layout of `db`.
