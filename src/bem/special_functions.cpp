@@ -182,6 +182,31 @@ BesselJY01 bessel_jy01(double x) {
   return r;
 }
 
+void bessel_y01_smooth(double x, double& yt0, double& yt1) {
+  double j0, j1;
+  bessel_j01(x, j0, j1);
+  yt0 = smooth_y0(x, j0);
+  yt1 = smooth_y1(x);
+}
+
+void struve_h01(double x, double& h0, double& h1) {
+  // H_nu(x) = sum_k (-1)^k (x/2)^{2k+nu+1} / (Gamma(k + 3/2) Gamma(k + nu + 3/2))
+  const double q = 0.25 * x * x;
+  double g32 = 0.5 * std::sqrt(std::numbers::pi);  // Gamma(k + 3/2) at k = 0
+  double p = 0.5 * x;                               // (x/2)^{2k+1}
+  h0 = h1 = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const double g52 = g32 * (k + 1.5);  // Gamma(k + 5/2)
+    const double sign = (k % 2) ? -1.0 : 1.0;
+    const double t0 = sign * p / (g32 * g32), t1 = sign * p * 0.5 * x / (g32 * g52);
+    h0 += t0;
+    h1 += t1;
+    if (std::abs(t0) + std::abs(t1) < 1e-18) break;
+    p *= q;
+    g32 = g52;
+  }
+}
+
 void bessel_j01(double x, double& j0, double& j1) {
   const ChebyshevTables& tb = tables();
   if (x < kIntervals) {

@@ -22,6 +22,13 @@ struct BesselJY01 {
 /// J0(x), J1(x), Y0(x), Y1(x) for x > 0 (x = 0 gives Y0 = Y1 = -inf). Dimensionless.
 BesselJY01 bessel_jy01(double x);
 
+/// Smooth parts of Y0, Y1 for 0 <= x <= 2 (A&S 9.1.11, 9.1.13, power series):
+/// Yt0 = Y0 - (2/pi) ln(x/2) J0,  Yt1 = Y1 - (2/pi) ln(x/2) J1 + 2/(pi x).
+void bessel_y01_smooth(double x, double& yt0, double& yt1);
+
+/// Struve functions H0(x), H1(x) for 0 <= x <= 4 (A&S 12.1.3 power series).
+void struve_h01(double x, double& h0, double& h1);
+
 /// J0(x), J1(x) only, x >= 0 (cheaper: no logarithm).
 void bessel_j01(double x, double& j0, double& j1);
 
