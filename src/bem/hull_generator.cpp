@@ -318,13 +318,25 @@ HullSurfaceHydrostatics ParametricHull::surface_hydrostatics(double T) const {
 }
 
 HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions& options) {
+  // Small fixed-capacity matrices: 3 or 4 unknowns, 3 residuals.
+  using Params = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+  using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 4>;
+  using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
   const auto& p = particulars;
   const double L = p.lpp_m;
   const double T = p.design_draft_m;
   const double target_volume = p.block_coefficient * L * p.beam_m * T;
+  const double max_keel_fullness = std::max(p.bow.keel_fullness, p.stern.keel_fullness);
+  // In this family the half-breadth never decreases upwards (keel fullness <= 1), so V <= A_w T,
+  // i.e. C_B <= C_WP: reject impossible targets before searching.
+  if (p.target_waterplane_coefficient && *p.target_waterplane_coefficient < p.block_coefficient)
+    throw ModelError("hull '" + p.name + "': target_waterplane_coefficient " +
+                     std::to_string(*p.target_waterplane_coefficient) + " is below the block coefficient " +
+                     std::to_string(p.block_coefficient) +
+                     "; hull sections that never narrow upwards need C_WP >= C_B");
 
-  // Unknowns q = (entrance / L, run / L, p_wl), bounded.
-  auto clamp_q = [&](Eigen::Vector3d q) {
+  // Unknowns q = (entrance / L, run / L, p_wl[, keel-fullness scale]), bounded.
+  auto clamp_q = [&](Params q) {
     q[0] = std::clamp(q[0], 0.03, 0.60);
     q[1] = std::clamp(q[1], 0.03, 0.60);
     if (q[0] + q[1] > 0.98) {
@@ -333,16 +345,22 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
       q[1] *= s;
     }
     q[2] = std::clamp(q[2], 1.0, 12.0);
+    if (q.size() > 3) q[3] = std::clamp(q[3], 0.1, 1.0 / max_keel_fullness);
     return q;
   };
-  auto make_hull = [&](const Eigen::Vector3d& q) {
+  auto make_hull = [&](const Params& q) {
     HullShape s;
     s.entrance_length_m = q[0] * L;
     s.run_length_m = q[1] * L;
     s.waterline_exponent = q[2];
-    return ParametricHull(p, s);
+    HullParticulars scaled = p;
+    if (q.size() > 3) {
+      scaled.bow.keel_fullness = std::min(1.0, p.bow.keel_fullness * q[3]);
+      scaled.stern.keel_fullness = std::min(1.0, p.stern.keel_fullness * q[3]);
+    }
+    return ParametricHull(scaled, s);
   };
-  auto residual = [&](const Eigen::Vector3d& q) {
+  auto residual = [&](const Params& q) {
     const HullSurfaceHydrostatics h = make_hull(q).surface_hydrostatics(T);
     Eigen::Vector3d r;
     r[0] = h.volume_m3 / target_volume - 1.0;
@@ -356,25 +374,29 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
            std::abs(r[2]) < options.waterplane_tolerance;
   };
 
-  // Damped Gauss-Newton from one start; returns the end point and whether it converged.
-  auto solve_from = [&](Eigen::Vector3d q, Eigen::Vector3d& r, int& iteration) {
+  // Levenberg-Marquardt with backtracking from one start (with 4 unknowns the small damping
+  // makes the step the minimum-norm Gauss-Newton step: the section shape changes no more than
+  // needed).
+  auto solve_from = [&](Params q, Eigen::Vector3d& r, int& iteration) {
+    const auto n = q.size();
     r = residual(q);
     iteration = 0;
     bool ok = converged(r);
     for (; iteration < options.max_iterations && !ok; ++iteration) {
-      Eigen::Matrix3d jac;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d dq = Eigen::Vector3d::Zero();
+      Jacobian jac(3, n);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        Params dq = Params::Zero(n);
         dq[k] = k < 2 ? 1e-5 : 1e-4;
         jac.col(k) = (residual(clamp_q(q + dq)) - residual(clamp_q(q - dq))) / (2.0 * dq[k]);
       }
-      // Levenberg-Marquardt step (robust when a bound makes the Jacobian nearly singular).
-      const Eigen::Matrix3d jtj = jac.transpose() * jac;
-      const Eigen::Vector3d step = -(jtj + 1e-10 * Eigen::Matrix3d::Identity()).ldlt().solve(jac.transpose() * r);
+      const Normal jtj = jac.transpose() * jac;
+      const double damping = 1e-10 * std::max(1e-30, jtj.diagonal().maxCoeff());
+      const Params step =
+          -(jtj + damping * Normal::Identity(n, n)).ldlt().solve(jac.transpose() * r);
       double lambda = 1.0;
       bool improved = false;
       for (int back = 0; back < 30; ++back) {
-        const Eigen::Vector3d trial = clamp_q(q + lambda * step);
+        const Params trial = clamp_q(q + lambda * step);
         const Eigen::Vector3d rt = residual(trial);
         if (rt.norm() < r.norm()) {
           q = trial;
@@ -389,34 +411,47 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
     }
     return q;
   };
-  // The bounds make single starts stall on the p_wl = 1 bound for some targets: try a small grid
-  // of starts (fine long ends ... blunt short ends) and keep the best.
-  Eigen::Vector3d q = Eigen::Vector3d::Zero(), r = Eigen::Vector3d::Constant(1.0);
+  // The bounds make single starts stall for some targets: try a small grid of starts (fine long
+  // ends ... blunt short ends) and keep the best. If the user's end-section fullness cannot give
+  // the targets (C_B / C_WP is mostly set by it), the keel fullness of both ends is scaled too.
+  Params q = Params::Zero(3);
+  Eigen::Vector3d r = Eigen::Vector3d::Constant(1.0);
   int iteration = 0;
   bool ok = false;
   double best = std::numeric_limits<double>::infinity();
-  for (double ends : {0.3, 0.2, 0.4}) {
-    for (double exponent : {2.5, 1.5, 4.0}) {
-      Eigen::Vector3d rs;
-      int its = 0;
-      const Eigen::Vector3d qs = solve_from(Eigen::Vector3d(ends, ends, exponent), rs, its);
-      if (rs.norm() < best) {
-        best = rs.norm();
-        q = qs;
-        r = rs;
-        iteration = its;
-        ok = converged(rs);
+  for (int unknowns : {3, 4}) {
+    for (double ends : {0.3, 0.2, 0.4}) {
+      for (double exponent : {2.5, 1.5, 4.0}) {
+        Params start(unknowns);
+        start.head(3) << ends, ends, exponent;
+        if (unknowns == 4) start[3] = 1.0;
+        Eigen::Vector3d rs;
+        int its = 0;
+        const Params qs = solve_from(start, rs, its);
+        if (rs.norm() < best) {
+          best = rs.norm();
+          q = qs;
+          r = rs;
+          iteration = its;
+          ok = converged(rs);
+        }
+        if (ok) break;
       }
       if (ok) break;
     }
     if (ok) break;
   }
-  HullFitResult result{make_hull(q), ok, iteration, make_hull(q).surface_hydrostatics(T), ""};
+  const ParametricHull hull = make_hull(q);
+  HullFitResult result{hull, ok, iteration, hull.surface_hydrostatics(T), ""};
   std::ostringstream msg;
   msg << (ok ? "targets met" : "targets not met") << " after " << iteration << " iterations: volume "
       << r[0] * 100.0 << " %, LCB " << r[1] * L << " m, "
       << (p.target_waterplane_coefficient ? "C_WP " + std::to_string(r[2]) : "KM_T " + std::to_string(r[2] * p.beam_m) + " m")
-      << " (entrance " << q[0] * L << " m, run " << q[1] * L << " m, p_wl " << q[2] << ")";
+      << " (entrance " << q[0] * L << " m, run " << q[1] * L << " m, p_wl " << q[2];
+  if (q.size() > 3)
+    msg << "; keel fullness changed to bow " << hull.particulars().bow.keel_fullness << ", stern "
+        << hull.particulars().stern.keel_fullness;
+  msg << ")";
   result.message = msg.str();
   if (!ok && (std::abs(r[0]) > 1e-3 || std::abs(r[1]) > 1e-3 || std::abs(r[2]) > 1e-3))
     throw ModelError("hull '" + p.name + "': the shape family cannot meet the targets: " + result.message);
@@ -443,10 +478,14 @@ Mesh mesh_hull(const ParametricHull& hull, const HullMeshOptions& o) {
   const double len_bilge = R * theta_max;
   const double len_side = T - bilge_top;
   const double weighted_total = len_bottom + o.bilge_refinement * len_bilge + len_side;
-  auto share = [&](double len) { return len > 1e-9 ? std::max(1, int(std::lround(o.panels_girth * len / weighted_total))) : 0; };
+  // Shares of panels_girth: bilge and bottom at least one each (when present), the side the rest.
+  auto share = [&](double len) {
+    return len > 1e-9 ? std::max(1, int(std::lround(o.panels_girth * len / weighted_total))) : 0;
+  };
   const int n_bottom = share(len_bottom);
   const int n_bilge = share(o.bilge_refinement * len_bilge);
-  const int n_side = share(len_side);
+  int n_side = len_side > 1e-9 ? std::max(1, o.panels_girth - n_bottom - n_bilge) : 0;
+  if (n_side == 0 && n_bottom + n_bilge == 0) n_side = 1;
 
   // Stations: blend of uniform and cosine spacing (fine at the stem and stern posts).
   std::vector<double> xs(o.panels_length + 1);

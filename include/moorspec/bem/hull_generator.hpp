@@ -140,9 +140,12 @@ struct HullFitResult {
   std::string message;  // why it stopped (targets met, or which bound / residual limited it)
 };
 
-/// Tunes entrance and run lengths and the waterline exponent to the targets (damped Newton on
-/// the surface hydrostatics, bounded: each end 3-60 % of Lpp, together at most 98 %,
-/// 1 <= p_wl <= 12). Throws ModelError if the targets cannot be met within 1e-3 (relative).
+/// Tunes entrance and run lengths and the waterline exponent to the targets (Levenberg-Marquardt
+/// on the surface hydrostatics from a few starts, bounded: each end 3-60 % of Lpp, together at
+/// most 98 %, 1 <= p_wl <= 12). If the given end-section fullness makes the targets unreachable,
+/// the keel fullness of both ends is scaled as a fourth unknown (reported in `message`; the
+/// hull's particulars() then hold the values used). Throws ModelError if the targets cannot be
+/// met within 1e-3 (relative).
 HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions& options = {});
 
 struct HullMeshOptions {

@@ -1,0 +1,141 @@
+// Parametric LNG-carrier hulls: the generated MESHES (hydrostatics recomputed from the panels,
+// not from the generator's bookkeeping) hit the report's particulars.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "moorspec/bem/hull_generator.hpp"
+#include "moorspec/bem/mesh_checks.hpp"
+#include "moorspec/bem/mesh_hydrostatics.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::bem;
+
+namespace {
+const double kRhoTonnePerM3 = 1.025;  // report: displacement [t] = 1.025 t/m^3 x volume
+
+MeshHydrostatics mesh_hydrostatics_at(const ParametricHull& hull, double draft_m, int nl, int ng) {
+  HullMeshOptions o;
+  o.draft_m = draft_m;
+  o.panels_length = nl;
+  o.panels_girth = ng;
+  const Mesh mesh = mesh_hull(hull, o);
+  REQUIRE_FALSE(check_mesh(mesh).has_errors());
+  return compute_mesh_hydrostatics(mesh, {PanelQuadrature::exact_flat});
+}
+double km(const MeshHydrostatics& h) { return h.kb_m + h.bm_transverse_m; }
+}  // namespace
+
+TEST_CASE("hull surface: midship section, closed ends, midship coefficient") {
+  const HullParticulars p = read_hull_particulars(test::source_path("designs/withnell-bay/hull-northwest.json"));
+  const HullFitResult fit = fit_hull(p);
+  const ParametricHull& hull = fit.hull;
+  const double R = hull.shape().bilge_radius_m;
+  // C_M = 1 - 2 (1 - pi/4) R^2 / (B T) inverted for the bilge radius.
+  CHECK(1.0 - 2.0 * (1.0 - units::pi / 4.0) * R * R / (p.beam_m * p.design_draft_m) == Approx(0.99).epsilon(1e-12));
+  CHECK(fit.at_design_draft.midship_coefficient == Approx(0.99).epsilon(1e-6));
+  CHECK(hull.half_breadth_m(0.0, 5.0) == Approx(p.beam_m / 2));
+  CHECK(hull.half_breadth_m(0.0, 0.0) == Approx(p.beam_m / 2 - R));
+  CHECK(hull.half_breadth_m(0.0, R) == Approx(p.beam_m / 2));
+  CHECK(hull.half_breadth_m(p.lpp_m / 2, 5.0) == 0.0);
+  CHECK(hull.half_breadth_m(-p.lpp_m / 2, 5.0) == 0.0);
+  // Finer at the keel than at the waterline in the entrance (keel_fullness < 1).
+  const double x = p.lpp_m / 2 - 0.3 * hull.shape().entrance_length_m;
+  CHECK(hull.half_breadth_m(x, R) / hull.half_breadth_m(0.0, R) <
+        hull.half_breadth_m(x, p.design_draft_m) / hull.half_breadth_m(0.0, p.design_draft_m));
+}
+
+TEST_CASE("Northwest hull: NWSandp condition (T 9.5 m) and the Appendix E drafts from one shape") {
+  const HullParticulars p = read_hull_particulars(test::source_path("designs/withnell-bay/hull-northwest.json"));
+  const HullFitResult fit = fit_hull(p);
+  REQUIRE(fit.converged);
+  const MeshHydrostatics coarse = mesh_hydrostatics_at(fit.hull, 9.5, 60, 20);
+  const MeshHydrostatics fine = mesh_hydrostatics_at(fit.hull, 9.5, 120, 40);
+  // Table 6.1: volume 79,015 m^3, LCG 1.77 m forward of station 10 (= LCB floating level),
+  // GM 4.70 m with KG 16.00 m. Flat panels inscribed in the surface lose volume as h^2: the
+  // 120 x 40 mesh is within 0.05 %, and halving the panel size cuts the error about 4 times.
+  CHECK(fine.volume_m3 == Approx(79015.0).epsilon(5e-4));
+  const double err_coarse = std::abs(coarse.volume_m3 / 79015.0 - 1.0);
+  const double err_fine = std::abs(fine.volume_m3 / 79015.0 - 1.0);
+  CHECK(err_coarse / err_fine == Approx(4.0).epsilon(0.25));
+  CHECK(fine.centre_of_buoyancy_m.x() == Approx(1.77).margin(0.01));
+  CHECK(km(fine) - 16.00 == Approx(4.70).margin(0.01));
+  CHECK(fine.volume_x_m3 == Approx(fine.volume_z_m3).epsilon(1e-6));  // closed (watertight) mesh
+
+  // Appendix E: ballast 9.00 m / 76,636 t, laden 10.95 m / 93,240 t. The shape fitted at 9.5 m gives
+  // -0.13 % and +0.74 % (the report's numbers imply a waterplane of 8,240 m^2 between 9.5 and
+  // 10.95 m, less than at 9.5 m; this wall-sided family keeps 8,707 m^2): documented, bound 1 %.
+  const double ballast_t = kRhoTonnePerM3 * mesh_hydrostatics_at(fit.hull, 9.0, 120, 40).volume_m3;
+  const double laden_t = kRhoTonnePerM3 * mesh_hydrostatics_at(fit.hull, 10.95, 120, 40).volume_m3;
+  CHECK(ballast_t == Approx(76636.0).epsilon(0.01));
+  CHECK(laden_t == Approx(93240.0).epsilon(0.01));
+  CHECK(ballast_t < laden_t);
+}
+
+TEST_CASE("S125 hull: volume, LCB and GM at T 11.3 m") {
+  const HullParticulars p = read_hull_particulars(test::source_path("designs/withnell-bay/hull-s125.json"));
+  const HullFitResult fit = fit_hull(p);
+  REQUIRE(fit.converged);
+  const MeshHydrostatics h = mesh_hydrostatics_at(fit.hull, 11.3, 120, 40);
+  CHECK(h.volume_m3 == Approx(103858.0).epsilon(5e-4));
+  CHECK(h.centre_of_buoyancy_m.x() == Approx(0.41).margin(0.01));
+  CHECK(km(h) - 18.94 == Approx(3.09).margin(0.01));
+}
+
+TEST_CASE("hull mesh: structure, symmetry, resolution controls") {
+  const HullParticulars p = read_hull_particulars(test::source_path("designs/withnell-bay/hull-s125.json"));
+  const HullFitResult fit = fit_hull(p);
+  HullMeshOptions o;
+  o.draft_m = 11.3;
+  o.panels_length = 40;
+  o.panels_girth = 12;
+  const Mesh mesh = mesh_hull(fit.hull, o);
+  CHECK(mesh.symmetric_y);
+  CHECK(mesh.size() <= 40u * 12u);
+  CHECK(mesh.size() >= 40u * 12u - 2u * 12u);  // only rows collapsing at the posts may drop
+  double max_y = -1, min_z = 1, max_z = -1;
+  for (const Panel& panel : mesh.panels)
+    for (const Vec3& v : panel.vertices) {
+      max_y = std::max(max_y, v.y());
+      min_z = std::min(min_z, v.z());
+      max_z = std::max(max_z, v.z());
+    }
+  CHECK(max_y <= 0.0);
+  CHECK(min_z == Approx(-11.3));
+  CHECK(max_z == 0.0);
+  // End clustering: the station spacing at the posts is finer than at midship.
+  MeshCheckOptions co;
+  co.min_wave_period_s = 5.0;
+  co.water_depth_m = 16.0;
+  const MeshCheckReport r = check_mesh(mesh, co);
+  CHECK_FALSE(r.has_errors());
+  REQUIRE(r.panels_per_wavelength);
+  o.panels_length = 160;
+  o.panels_girth = 30;
+  const MeshCheckReport fine = check_mesh(mesh_hull(fit.hull, o), co);
+  CHECK(*fine.panels_per_wavelength > *r.panels_per_wavelength);
+
+  o.draft_m = 30.0;  // deeper than depth_m 27
+  CHECK_THROWS_AS(mesh_hull(fit.hull, o), InputError);
+}
+
+TEST_CASE("hull JSON: precise errors") {
+  const std::string base =
+      R"({"lpp_m": 100, "beam_m": 20, "depth_m": 10, "design_draft_m": 5, "block_coefficient": 0.7,)"
+      R"( "midship_coefficient": 0.98, "target_lcb_m": 0.5, "target_waterplane_coefficient": 0.76)";
+  const HullParticulars ok = parse_hull_particulars(base + "}", "ok.json");
+  CHECK(ok.lpp_m == 100.0);
+  const HullFitResult fit = fit_hull(ok);
+  CHECK(fit.at_design_draft.waterplane_coefficient == Approx(0.76).epsilon(1e-5));
+  CHECK(fit.at_design_draft.block_coefficient == Approx(0.7).epsilon(1e-5));
+  CHECK_THROWS_WITH(parse_hull_particulars(base + R"(, "bilge_radius_m": 2})", "both.json"),
+                    Catch::Contains("both.json") && Catch::Contains("exactly one of midship_coefficient"));
+  CHECK_THROWS_WITH(parse_hull_particulars(base + R"(, "lcb_typo": 2})", "typo.json"), Catch::Contains("lcb_typo"));
+  CHECK_THROWS_WITH(parse_hull_particulars(R"({"lpp_m": 100})", "short.json"), Catch::Contains("short.json"));
+  CHECK_THROWS_WITH(parse_hull_particulars(base + R"(, "target_km_transverse_m": 9})", "two.json"),
+                    Catch::Contains("exactly one of target_waterplane_coefficient"));
+  // Infeasible targets: C_WP below C_B / C_M cannot be met by this family.
+  HullParticulars bad = ok;
+  bad.target_waterplane_coefficient = 0.55;
+  CHECK_THROWS_AS(fit_hull(bad), ModelError);
+}
