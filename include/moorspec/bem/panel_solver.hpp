@@ -1,0 +1,111 @@
+// Constant-panel source method for the linear radiation and diffraction problems (bem module).
+//
+// Formulation (docs/panel-method.md). Time factor e^{+i omega t} (WAMIT). The potential is a
+// source distribution over the mean wetted surface S of the body,
+//     phi(x) = int_S sigma(xi) G(x, xi) dS(xi),
+// with G the free-surface Green function (green_function.hpp, G ~ 1/r). With n the unit normal out
+// of the body INTO the fluid (Mesh convention) the Neumann condition at a collocation point
+// (panel centroid) on the fluid side is
+//     -2 pi sigma(x) + PV int_S sigma(xi) dG/dn_x(x, xi) dS = V_n(x).
+// Radiation, mode j = 1..6 per unit velocity: V_n = n_j, (n_1..n_3) = n, (n_4..n_6) = (x - x_ref) x n.
+// Diffraction: V_n = -d phi_0/dn with the incident potential per unit amplitude
+//     phi_0 = (i g / omega) cosh k(z + h)/cosh kh e^{-i k (x cos beta + y sin beta)}   (e^{kz} deep).
+// Loads (p = -rho i omega phi, F_k = -int p n_k dS):
+//     A_kj - (i/omega) B_kj  =  -rho int_S phi_j n_k dS
+//     X_k  = i omega rho int_S (phi_0 + phi_7) n_k dS                       (pressure integration)
+//     X_k  = i omega rho int_S (phi_0 n_k - phi_k d phi_0/dn) dS            (Haskind, notes sec. 6)
+// X is per unit wave amplitude, phase relative to the incident elevation at x = y = 0.
+//
+// Influence coefficients: each Rankine image of G is integrated exactly over the image of the
+// source panel (panel_integrals.hpp); the smooth regular part is integrated with one point, or with
+// the panel's Gauss points when the field point is close to the panel or its free-surface image.
+// A y-symmetric mesh (half hull y <= 0) gives two half-size systems (symmetric, antisymmetric).
+// One dense complex LU per parity and frequency serves 6 radiation + N_beta diffraction problems.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "moorspec/bem/green_function.hpp"
+#include "moorspec/bem/mesh.hpp"
+#include "moorspec/bem/panel_integrals.hpp"
+#include "moorspec/core.hpp"
+
+namespace moorspec::bem {
+
+struct PanelSolverOptions {
+  double rho_kg_m3 = units::rho_seawater_kg_m3;
+  double gravity_m_s2 = units::gravity_m_s2;
+  /// Point about which moments and rotational modes are taken [m] (body frame).
+  Vec3 reference_point_m = Vec3::Zero();
+  /// Wave headings beta [rad] of the diffraction problems (direction of propagation from +x).
+  std::vector<double> headings_rad;
+  /// Solve the diffraction problems (pressure-integration X). Haskind X is always computed.
+  bool solve_diffraction = true;
+  /// Where exact Rankine integration gives way to quadrature / monopole.
+  PanelIntegralOptions integrals;
+  /// The regular part is integrated at the panel's Gauss points (instead of its centroid) when the
+  /// field point lies within this many source-panel diameters of the source centroid or of its
+  /// free-surface image (logarithmic behaviour of G near the free surface).
+  double regular_quadrature_within_diameters = 2.0;
+
+  /// True when every option is usable; otherwise false with a reason in *error (if non-null).
+  bool IsValid(std::string* error) const;
+};
+
+/// Results at one frequency. Matrices in SI, modes surge, sway, heave, roll, pitch, yaw.
+struct FrequencyResult {
+  double omega_rad_s = 0.0;
+  double wavenumber_rad_m = 0.0;
+  double depth_m = 0.0;                       // +inf for deep water
+  Mat6 added_mass = Mat6::Zero();             // A_kj [kg, kg m, kg m^2]
+  Mat6 damping = Mat6::Zero();                // B_kj [N s/m, N s, N m s] (0 for the Rankine limits)
+  std::vector<double> headings_rad;
+  std::vector<Vec6c> excitation_diffraction;  // X_k(beta) per unit amplitude [N/m, N m/m]
+  std::vector<Vec6c> excitation_haskind;      // same from the radiation potentials
+  /// Radiation potentials per unit velocity phi_j [m^2/s / (m/s)] = [m] at the centroid of every
+  /// panel of the full body (the stored half first, then its mirror images), 6 columns.
+  Eigen::Matrix<Complex, Eigen::Dynamic, 6> radiation_potential_m;
+  double assembly_s = 0.0, factorization_s = 0.0, total_s = 0.0;  // wall time [s]
+};
+
+class PanelSolver {
+ public:
+  /// Prepares the flat panels of `mesh`. Throws InputError-free ModelError for an empty or
+  /// degenerate mesh or invalid options.
+  PanelSolver(const Mesh& mesh, PanelSolverOptions options);
+
+  /// Solves radiation (and diffraction) at the frequency of `green` (omega, k, h from it).
+  /// For pure-Rankine limits (no regular part) only A is meaningful (B = 0, no X).
+  FrequencyResult solve(const GreenFunction& green) const;
+
+  /// Haskind exciting force for any heading beta [rad] from a solved frequency [N/m, N m/m].
+  Vec6c haskind_excitation(const FrequencyResult& result, double heading_rad) const;
+
+  /// Number of panels of the full body (twice the stored ones for a y-symmetric mesh).
+  int full_panel_count() const { return static_cast<int>(full_centroid_.size()); }
+  /// Unknowns per linear system.
+  int system_size() const { return static_cast<int>(panels_.size()); }
+  const PanelSolverOptions& options() const { return options_; }
+
+ private:
+  PanelSolverOptions options_;
+  bool symmetric_ = false;
+  std::vector<FlatPanel> panels_;   // stored panels (the half for a symmetric mesh)
+  std::vector<FlatPanel> mirrors_;  // their y-mirror images (symmetric mesh only)
+  // Full-body collocation data: centroid, unit normal, area, generalised normals n_1..n_6.
+  std::vector<Vec3> full_centroid_, full_normal_;
+  std::vector<double> full_area_;
+  std::vector<Vec6> full_generalised_normal_;
+};
+
+/// Incident potential per unit amplitude and its gradient at x [m] (WAMIT convention, see above).
+/// depth_m = +inf for deep water. phi0 [m^2/s], gradient [m/s].
+void incident_potential(const Vec3& x_m, double omega_rad_s, double wavenumber_rad_m, double depth_m,
+                        double heading_rad, double gravity_m_s2, Complex& phi0, Vec3c& gradient);
+
+/// Group velocity c_g [m/s] of the propagating mode (deep water when depth is +inf).
+double group_velocity_m_s(double omega_rad_s, double wavenumber_rad_m, double depth_m);
+
+}  // namespace moorspec::bem

@@ -1,0 +1,272 @@
+// Constant-panel source method: assembly, factorisation, radiation/diffraction loads (see
+// panel_solver.hpp and docs/panel-method.md for the formulation and sign conventions).
+#include "moorspec/bem/panel_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace moorspec::bem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+using MatrixXc = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic>;
+
+bool is_identity(const RankineImage& im) { return im.z_factor > 0.0 && im.z_offset_m == 0.0; }
+
+// Generalised normal (n, (x - x_ref) x n) of a point with unit normal n.
+Vec6 generalised_normal(const Vec3& x, const Vec3& n, const Vec3& ref) {
+  Vec6 g;
+  g.head<3>() = n;
+  g.tail<3>() = (x - ref).cross(n);
+  return g;
+}
+
+}  // namespace
+
+bool PanelSolverOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(rho_kg_m3 > 0.0) || !std::isfinite(rho_kg_m3)) return fail("rho_kg_m3 must be positive and finite");
+  if (!(gravity_m_s2 > 0.0) || !std::isfinite(gravity_m_s2)) return fail("gravity_m_s2 must be positive and finite");
+  if (!reference_point_m.allFinite()) return fail("reference_point_m must be finite");
+  for (double b : headings_rad)
+    if (!std::isfinite(b)) return fail("headings_rad must be finite");
+  if (!(integrals.exact_within_diameters >= 1.0)) return fail("integrals.exact_within_diameters must be >= 1");
+  if (!(integrals.quadrature_within_diameters >= integrals.exact_within_diameters))
+    return fail("integrals.quadrature_within_diameters must be >= exact_within_diameters");
+  if (!(regular_quadrature_within_diameters >= 0.0)) return fail("regular_quadrature_within_diameters must be >= 0");
+  return true;
+}
+
+PanelSolver::PanelSolver(const Mesh& mesh, PanelSolverOptions options) : options_(std::move(options)) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw ModelError("bem panel solver options: " + why);
+  if (mesh.panels.empty()) throw ModelError("bem panel solver: mesh '" + mesh.name + "' has no panels");
+  symmetric_ = mesh.symmetric_y;
+  panels_.reserve(mesh.panels.size());
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    try {
+      panels_.push_back(make_flat_panel(mesh.panels[i].vertices));
+    } catch (const ModelError& e) {
+      throw ModelError("bem panel solver: mesh '" + mesh.name + "' panel " + std::to_string(i + 1) + ": " + e.what());
+    }
+  }
+  if (symmetric_)
+    for (const auto& p : panels_) mirrors_.push_back(mirror_panel_y(p));
+  auto add_full = [&](const FlatPanel& p) {
+    full_centroid_.push_back(p.centroid);
+    full_normal_.push_back(p.normal);
+    full_area_.push_back(p.area_m2);
+    full_generalised_normal_.push_back(generalised_normal(p.centroid, p.normal, options_.reference_point_m));
+  };
+  for (const auto& p : panels_) add_full(p);
+  for (const auto& p : mirrors_) add_full(p);
+}
+
+void incident_potential(const Vec3& x, double omega, double k, double h, double beta, double g, Complex& phi0,
+                        Vec3c& gradient) {
+  const double phase = -k * (x.x() * std::cos(beta) + x.y() * std::sin(beta));
+  const Complex e(std::cos(phase), std::sin(phase));
+  const Complex amp = Complex(0.0, g / omega) * e;  // (i g / omega) e^{-ik(x cos b + y sin b)}
+  double vertical, vertical_dz;  // cosh k(z+h)/cosh kh and its z-derivative / k
+  if (std::isinf(h)) {
+    vertical = vertical_dz = std::exp(k * x.z());
+  } else {
+    // Overflow-free forms: cosh k(z+h)/cosh kh = (e^{kz} + e^{-k(z+2h)})/(1 + e^{-2kh}).
+    const double a = std::exp(k * x.z()), b = std::exp(-k * (x.z() + 2.0 * h)), c = 1.0 + std::exp(-2.0 * k * h);
+    vertical = (a + b) / c;
+    vertical_dz = (a - b) / c;
+  }
+  phi0 = amp * vertical;
+  gradient = Vec3c(Complex(0.0, -k * std::cos(beta)) * phi0, Complex(0.0, -k * std::sin(beta)) * phi0,
+                   amp * (k * vertical_dz));
+}
+
+double group_velocity_m_s(double omega, double k, double h) {
+  const double c = omega / k;
+  if (std::isinf(h) || k * h > 350.0) return 0.5 * c;
+  return 0.5 * c * (1.0 + 2.0 * k * h / std::sinh(2.0 * k * h));
+}
+
+FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
+  const auto t_start = Clock::now();
+  const int n = system_size();
+  const int n_full = full_panel_count();
+  const bool regular = green.has_regular_part();
+  const double omega = green.omega_rad_s();
+  const double k = green.wavenumber_rad_m();
+  const double h = green.depth_m();
+  const bool wave_problem = regular && std::isfinite(omega) && omega > 0.0;
+  const double rho = options_.rho_kg_m3;
+  const auto& images = green.rankine_images();
+  const int n_images = static_cast<int>(images.size());
+  const int n_sides = symmetric_ ? 2 : 1;
+
+  FrequencyResult out;
+  out.omega_rad_s = omega;
+  out.wavenumber_rad_m = k;
+  out.depth_m = h;
+
+  // Image panels: image_panels[side][image][j]; the identity image reuses the panel itself.
+  std::vector<std::vector<std::vector<FlatPanel>>> image_panels(n_sides);
+  for (int side = 0; side < n_sides; ++side) {
+    const auto& source = side == 0 ? panels_ : mirrors_;
+    image_panels[side].resize(n_images);
+    for (int m = 0; m < n_images; ++m) {
+      if (is_identity(images[m])) continue;
+      image_panels[side][m].reserve(n);
+      for (const auto& p : source) image_panels[side][m].push_back(image_panel_z(p, images[m].z_factor, images[m].z_offset_m));
+    }
+  }
+
+  // Influence matrices: potential S and normal derivative D, for the symmetric (+) and
+  // antisymmetric (-) parity: S+- = S(direct panel) +- S(mirror panel).
+  const auto t_assembly = Clock::now();
+  std::vector<MatrixXc> S(n_sides, MatrixXc(n, n)), D(n_sides, MatrixXc(n, n));
+  const PanelIntegralOptions& iopt = options_.integrals;
+  const double q_reg = options_.regular_quadrature_within_diameters;
+
+  // Columns (source panels) in parallel: each thread writes whole contiguous columns.
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const Vec3& x = panels_[i].centroid;
+      const Vec3& nx = panels_[i].normal;
+      Complex s_side[2], d_side[2];
+      for (int side = 0; side < n_sides; ++side) {
+        const FlatPanel& src = side == 0 ? panels_[j] : mirrors_[j];
+        double sv = 0.0;
+        Vec3 gv = Vec3::Zero();
+        for (int m = 0; m < n_images; ++m) {
+          const FlatPanel& ip = is_identity(images[m]) ? src : image_panels[side][m][j];
+          const bool self = side == 0 && i == j && is_identity(images[m]);
+          const RankineIntegral r = rankine_integral(ip, x, iopt, self);
+          sv += images[m].coefficient * r.value_m;
+          gv += images[m].coefficient * r.gradient;
+        }
+        Complex s = sv, d = nx.dot(gv);
+        if (regular) {
+          const Vec3& c = src.centroid;
+          const Vec3 c_fs(c.x(), c.y(), -c.z());
+          const double lim2 = q_reg * q_reg * src.diameter_m * src.diameter_m;
+          Complex val;
+          Vec3c grad;
+          if ((x - c).squaredNorm() < lim2 || (x - c_fs).squaredNorm() < lim2) {
+            for (int q = 0; q < src.n_gauss; ++q) {
+              green.regular_part(x, src.gauss_points[q], val, grad);
+              s += src.gauss_weights_m2[q] * val;
+              d += src.gauss_weights_m2[q] * (nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z());
+            }
+          } else {
+            green.regular_part(x, c, val, grad);
+            s += src.area_m2 * val;
+            d += src.area_m2 * (nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z());
+          }
+        }
+        s_side[side] = s;
+        d_side[side] = d;
+      }
+      if (symmetric_) {
+        S[0](i, j) = s_side[0] + s_side[1];
+        D[0](i, j) = d_side[0] + d_side[1];
+        S[1](i, j) = s_side[0] - s_side[1];
+        D[1](i, j) = d_side[0] - d_side[1];
+      } else {
+        S[0](i, j) = s_side[0];
+        D[0](i, j) = d_side[0];
+      }
+    }
+  }
+  out.assembly_s = seconds_since(t_assembly);
+
+  // Right-hand sides on the full body: 6 radiation modes, then the diffraction headings.
+  const std::vector<double> headings = wave_problem && options_.solve_diffraction ? options_.headings_rad
+                                                                                   : std::vector<double>{};
+  const int n_beta = static_cast<int>(headings.size());
+  const int n_rhs = 6 + n_beta;
+  MatrixXc f(n_full, n_rhs);
+  MatrixXc phi0_full(n_full, n_beta);
+  for (int p = 0; p < n_full; ++p) {
+    for (int jm = 0; jm < 6; ++jm) f(p, jm) = full_generalised_normal_[p][jm];
+    for (int b = 0; b < n_beta; ++b) {
+      Complex phi0;
+      Vec3c grad;
+      incident_potential(full_centroid_[p], omega, k, h, headings[b], options_.gravity_m_s2, phi0, grad);
+      phi0_full(p, b) = phi0;
+      f(p, 6 + b) = -(full_normal_[p].x() * grad.x() + full_normal_[p].y() * grad.y() + full_normal_[p].z() * grad.z());
+    }
+  }
+
+  // Solve per parity and recombine potentials on the full body.
+  MatrixXc phi_full(n_full, n_rhs);
+  const auto t_factor = Clock::now();
+  if (symmetric_) {
+    const MatrixXc f_sym = 0.5 * (f.topRows(n) + f.bottomRows(n));
+    const MatrixXc f_anti = 0.5 * (f.topRows(n) - f.bottomRows(n));
+    Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu_sym(D[0]);
+    const MatrixXc sigma_sym = lu_sym.solve(f_sym);
+    Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu_anti(D[1]);
+    const MatrixXc sigma_anti = lu_anti.solve(f_anti);
+    const MatrixXc phi_sym = S[0] * sigma_sym;
+    const MatrixXc phi_anti = S[1] * sigma_anti;
+    phi_full.topRows(n) = phi_sym + phi_anti;
+    phi_full.bottomRows(n) = phi_sym - phi_anti;
+  } else {
+    Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[0]);
+    const MatrixXc sigma = lu.solve(f);
+    phi_full = S[0] * sigma;
+  }
+  out.factorization_s = seconds_since(t_factor);
+
+  // Loads. I_kj = int phi_j n_k dS; A - (i/omega) B = -rho I.
+  Mat6c I = Mat6c::Zero();
+  for (int p = 0; p < n_full; ++p)
+    for (int jm = 0; jm < 6; ++jm)
+      for (int km = 0; km < 6; ++km) I(km, jm) += phi_full(p, jm) * (full_generalised_normal_[p][km] * full_area_[p]);
+  out.added_mass = -rho * I.real();
+  out.damping = wave_problem ? Mat6(rho * omega * I.imag()) : Mat6::Zero();
+  out.radiation_potential_m = phi_full.leftCols(6);
+
+  if (wave_problem) {
+    out.headings_rad = options_.headings_rad;
+    for (int b = 0; b < n_beta; ++b) {
+      Vec6c X = Vec6c::Zero();
+      for (int p = 0; p < n_full; ++p) {
+        const Complex total = phi0_full(p, b) + phi_full(p, 6 + b);
+        X += (total * full_area_[p]) * full_generalised_normal_[p].cast<Complex>();
+      }
+      out.excitation_diffraction.push_back(Complex(0.0, omega * rho) * X);
+    }
+    for (double beta : options_.headings_rad) out.excitation_haskind.push_back(haskind_excitation(out, beta));
+  }
+  out.total_s = seconds_since(t_start);
+  return out;
+}
+
+Vec6c PanelSolver::haskind_excitation(const FrequencyResult& r, double beta) const {
+  if (r.radiation_potential_m.rows() != full_panel_count())
+    throw ModelError("bem haskind_excitation: result does not belong to this solver");
+  Vec6c X = Vec6c::Zero();
+  for (int p = 0; p < full_panel_count(); ++p) {
+    Complex phi0;
+    Vec3c grad;
+    incident_potential(full_centroid_[p], r.omega_rad_s, r.wavenumber_rad_m, r.depth_m, beta, options_.gravity_m_s2,
+                       phi0, grad);
+    const Vec3& nn = full_normal_[p];
+    const Complex dphi0_dn = nn.x() * grad.x() + nn.y() * grad.y() + nn.z() * grad.z();
+    for (int km = 0; km < 6; ++km)
+      X[km] += (phi0 * full_generalised_normal_[p][km] - r.radiation_potential_m(p, km) * dphi0_dn) * full_area_[p];
+  }
+  return Complex(0.0, r.omega_rad_s * options_.rho_kg_m3) * X;
+}
+
+}  // namespace moorspec::bem
