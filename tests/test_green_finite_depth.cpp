@@ -192,10 +192,142 @@ TEST_CASE("agrees with a plain John series at interior points, kh 0.01 to 20", "
       worst = std::max(worst, e);
       INFO("kh " << kh << " R " << R << " z " << z << " zeta " << zeta << " G " << g << " ref " << rg << " dR " << gR
                  << " ref " << rgR << " dz " << gz << " ref " << rgz);
-      // Measured (docs/green-function.md): ~1e-7 on G and ~3e-6 on the gradient for kh <= 3
-      // with the default 16 table points per length; at kh = 20 the near table degrades.
-      CHECK(e < (kh > 10 ? 2e-3 : 5e-6));
+      // Measured (docs/green-function.md): ~5e-7 for kh <= 3 with the default 24 table points
+      // per length; at kh = 20 (deep water in practice) the near-surface table degrades.
+      CHECK(e < (kh > 10 ? 2e-5 : 2e-6));
     }
     WARN("kh " << kh << ": max relative difference to the plain series " << worst);
   }
+}
+
+TEST_CASE("branch switch at R = R_switch is continuous (values and gradients)", "[green][switch]") {
+  const double h = 16.0;
+  for (double kh : {0.05, 0.5, 2.0}) {
+    const double k = kh / h, nu = k * std::tanh(kh);
+    const FiniteDepthGreenFunction G(omega_for_nu(nu), h);
+    const double Rs = FiniteDepthGreenOptions{}.series_min_R_over_h * h;
+    double worst = 0;
+    for (double z : {0.0, -1.0, -5.0, -11.0, -16.0})
+      for (double zeta : {-0.5, -4.7, -11.3, -16.0}) {
+        Complex a, b;
+        Vec3c ga, gb;
+        G.regular_part(Vec3(Rs * (1 - 1e-12), 0, z), Vec3(0, 0, zeta), a, ga);
+        G.regular_part(Vec3(Rs * (1 + 1e-12), 0, z), Vec3(0, 0, zeta), b, gb);
+        // scale: the total G and gradient at this distance (~1/R, 1/R^2)
+        const double e = std::max(std::abs(a - b) * Rs, (ga - gb).norm() * Rs * Rs);
+        worst = std::max(worst, e);
+        INFO("kh " << kh << " z " << z << " zeta " << zeta << " near " << a << " far " << b);
+        // measured 2e-7 (kh <= 0.5) and 2.7e-6 (kh = 2) with 24 table points per length
+        CHECK(e < (kh > 1 ? 4e-6 : 1e-6));
+      }
+    WARN("kh " << kh << ": max jump at the switch (relative to 1/R, 1/R^2) " << worst);
+  }
+}
+
+TEST_CASE("free-surface and bed conditions by finite differences; gradient and Laplace by FD",
+          "[green][bc]") {
+  const double h = 16.0;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uz(-h + 1.0, -1.0), ua(0.0, 2 * kPi);
+  for (double kh : {0.05, 0.7, 3.0}) {
+    const double k = kh / h, nu = k * std::tanh(kh);
+    const FiniteDepthGreenFunction G(omega_for_nu(nu), h);
+    auto val = [&](const Vec3& x, const Vec3& xi) {
+      Complex g;
+      Vec3c gr;
+      G.evaluate(x, xi, g, gr);
+      return g;
+    };
+    for (double R : {3.0, 9.0, 20.0, 60.0}) {  // both branches
+      const double th = ua(rng), zeta = uz(rng);
+      const Vec3 xi(0, 0, zeta);
+      const double d = 1e-3;
+      // free surface: one-sided second-order FD of dG/dz at z = 0
+      const Vec3 xs(R * std::cos(th), R * std::sin(th), 0.0);
+      const Complex g0 = val(xs, xi);
+      const Complex gz_fd = (3.0 * g0 - 4.0 * val(xs - Vec3(0, 0, d), xi) + val(xs - Vec3(0, 0, 2 * d), xi)) / (2 * d);
+      const double scale = std::abs(g0) * nu + std::abs(g0) / R;
+      INFO("kh " << kh << " R " << R << " zeta " << zeta);
+      CHECK(std::abs(gz_fd - nu * g0) < 1e-5 * scale);
+      // bed: dG/dz = 0 at z = -h
+      const Vec3 xb(R * std::cos(th), R * std::sin(th), -h);
+      const Complex gbz = (-3.0 * val(xb, xi) + 4.0 * val(xb + Vec3(0, 0, d), xi) - val(xb + Vec3(0, 0, 2 * d), xi)) / (2 * d);
+      CHECK(std::abs(gbz) < 1e-5 * std::abs(val(xb, xi)) / R);
+      // interior: analytic gradient vs central differences, and Laplace (div of the FD gradient)
+      const Vec3 x(R * std::cos(th), R * std::sin(th), uz(rng));
+      Complex g;
+      Vec3c grad;
+      G.evaluate(x, xi, g, grad);
+      double lap_scale = 0;
+      Complex lap = 0;
+      for (int c = 0; c < 3; ++c) {
+        Vec3 e = Vec3::Zero();
+        e[c] = d;
+        const Complex fd = (val(x + e, xi) - val(x - e, xi)) / (2 * d);
+        CHECK(std::abs(fd - grad[c]) < 1e-6 * (grad.norm() + std::abs(g) / R));
+        lap += (val(x + e, xi) - 2.0 * g + val(x - e, xi)) / (d * d);
+        lap_scale += std::abs(g) / (R * R);
+      }
+      CHECK(std::abs(lap) < 1e-3 * lap_scale);
+      // reciprocity G(x, xi) = G(xi, x), including the gradient's consistency
+      CHECK(std::abs(val(x, xi) - val(xi, x)) < 1e-12 * std::abs(g));
+    }
+  }
+}
+
+TEST_CASE("far field: only the propagating mode remains (John 1950)", "[green][farfield]") {
+  const double h = 16.0;
+  for (double kh : {0.05, 0.6}) {
+    const double k = kh / h, nu = k * std::tanh(kh);
+    const FiniteDepthGreenFunction G(omega_for_nu(nu), h);
+    const double sech2 = 1.0 / (std::cosh(kh) * std::cosh(kh));
+    const double C0 = k * k * sech2 / (h * k * k * sech2 + nu);
+    for (double R : {20.0 * h, 80.0 * h}) {
+      const double z = -3.0, zeta = -9.0;
+      Complex g, gR, gz;
+      total(G, R, z, zeta, g, gR, gz);
+      // outgoing for e^{+i omega t}: -i 2 pi C0 cosh cosh H0^(2)(kR), H0^(2) = J0 - i Y0
+      const Complex H2(std::cyl_bessel_j(0.0, k * R), -std::cyl_neumann(0.0, k * R));
+      const Complex ref = Complex(0, -2 * kPi * C0 * std::cosh(k * (z + h)) * std::cosh(k * (zeta + h))) * H2;
+      CHECK(std::abs(g - ref) < 1e-9 * std::abs(ref));
+      // and |G| sqrt(kR) tends to 2 pi C0 cosh cosh sqrt(2/pi) (cylindrical spreading)
+      const double amp = 2 * kPi * C0 * std::cosh(k * (z + h)) * std::cosh(k * (zeta + h)) * std::sqrt(2 / kPi);
+      CHECK(std::abs(g) * std::sqrt(k * R) == Approx(amp).epsilon(0.2 / (k * R)));
+    }
+  }
+}
+
+TEST_CASE("regular_part is thread-safe (concurrent evaluations agree with serial)", "[green][threads]") {
+  const FiniteDepthGreenFunction G(2 * kPi / 14.0, 16.0);
+  const int n = 20000;
+  std::vector<Vec3> xs(n), xis(n);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-100, 100), uz(-11, 0);
+  for (int i = 0; i < n; ++i) {
+    xs[i] = Vec3(ux(rng), ux(rng) * 0.2, uz(rng));
+    xis[i] = Vec3(ux(rng), ux(rng) * 0.2, uz(rng));
+  }
+  std::vector<Complex> serial(n), parallel(n);
+  for (int i = 0; i < n; ++i) {
+    Vec3c gr;
+    G.regular_part(xs[i], xis[i], serial[i], gr);
+  }
+#pragma omp parallel for
+  for (int i = 0; i < n; ++i) {
+    Vec3c gr;
+    G.regular_part(xs[i], xis[i], parallel[i], gr);
+  }
+  int mismatches = 0;
+  for (int i = 0; i < n; ++i) mismatches += !(serial[i] == parallel[i]);
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("invalid arguments are rejected", "[green][errors]") {
+  CHECK_THROWS_AS(FiniteDepthGreenFunction(0.0, 16.0), ModelError);
+  CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, -1.0), ModelError);
+  FiniteDepthGreenOptions o;
+  o.table_points_per_length = 1;
+  std::string why;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, 16.0, o), ModelError);
 }

@@ -42,8 +42,9 @@ struct FiniteDepthGreenOptions {
   /// already smooth (e^{-pi R/h}), which keeps its gradients accurate to ~1e-6.
   double series_min_R_over_h = 1.0;
   /// Table nodes per length scale L = min(h, 1/k) (both directions). Bicubic Hermite error
-  /// scales like (1/points)^4: 16 gives ~1e-8 relative, 24 ~ 2e-9.
-  int table_points_per_length = 16;
+  /// scales like (1/points)^4 for values, ^3 for gradients (measured vs a plain series, kh <= 3:
+  /// 16 -> 1e-7 / 3e-6, 24 -> 5e-8 / 1.5e-6 relative; build 3-30 ms per frequency at h = 16 m).
+  int table_points_per_length = 24;
   /// Number of evanescent modes kept in John's series (terms decay like e^{-(n-1/2) pi R/h}).
   int evanescent_modes = 40;
 
