@@ -4,6 +4,7 @@
 // (notes/wamit-format.md §3). Reading a written file gives the values back to print precision.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "hydro_internal.hpp"
@@ -21,7 +22,9 @@ class Writer {
     if (digits_ < 2 || digits_ > 17)
       throw InputError(path, "", "significant_digits must be in 2..17, got " + std::to_string(digits_));
     if (!out_) throw InputError(path, "", "cannot write file");
-    if (o.header_line) out_ << " WAMIT Numeric Output -- Filename  " << path << "  (written by moorspec)\n";
+    if (o.header_line)
+      out_ << " WAMIT Numeric Output -- Filename  " << std::filesystem::path(path).filename().string()
+           << "  (written by moorspec)\n";
   }
   // E format, width digits + 7 (" -1.000000E+00" for 7 digits); -0 printed as 0.
   Writer& e(double v) {
@@ -148,7 +151,7 @@ void write_force_control(const std::string& path, const HydroDatabase& db) {
   std::ofstream out(path);
   if (!out) throw InputError(path, "", "cannot write file");
   char buf[128];
-  out << path << " -- written by moorspec (IALTFRC=2, dimensional SI matrices)\n";
+  out << std::filesystem::path(path).filename().string() << " -- written by moorspec (IALTFRC=2, dimensional SI matrices)\n";
   // IOPTN(1..9): .1 .2 .3 .4 .5 .6 .7 .8 .9 as present in the database.
   out << "1 " << (db.excitation_haskind.empty() ? 0 : 1) << ' ' << (db.excitation.empty() ? 0 : 1) << ' '
       << (db.reference_rao.empty() ? 0 : 1) << " 0 0 0 " << (db.mean_drift_momentum.empty() ? 0 : 1) << ' '

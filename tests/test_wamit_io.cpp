@@ -303,7 +303,13 @@ TEST_CASE("HAMS .4 is rejected, or converted by -i rho g and then matches our RA
 }
 
 TEST_CASE("write -> read round trip is exact to print precision and idempotent", "[wamit][roundtrip]") {
-  const HydroDatabase db = read_tanker();
+  HydroDatabase db = read_tanker();
+  // Exercise the .2 and .8 writers/readers too (synthetic contents on the tanker grid).
+  db.excitation_haskind = db.excitation;
+  for (Vec6c& v : db.excitation_haskind.values) v *= Complex(1.01, 0.02);
+  db.mean_drift_momentum = db.mean_drift_pressure;
+  db.mean_drift_momentum.mode_present = {true, true, false, false, false, true};
+  for (Vec6c& v : db.mean_drift_momentum.values) v[2] = v[3] = v[4] = 0.0;
   for (double ulen : {1.0, 2.5}) {
     const std::string dir = scratch("rt" + std::to_string(static_cast<int>(ulen * 10)));
     HydroDatabase src = db;
@@ -339,6 +345,8 @@ TEST_CASE("write -> read round trip is exact to print precision and idempotent",
     CHECK(close(back.reference_rao, db.reference_rao));
     CHECK(close(back.mean_drift_pressure, db.mean_drift_pressure));
     CHECK(close(back.mean_drift_pressure_body, db.mean_drift_pressure_body));
+    CHECK(close(back.excitation_haskind, db.excitation_haskind));
+    CHECK(close(back.mean_drift_momentum, db.mean_drift_momentum));
     CHECK(*back.mass_matrix == *db.mass_matrix);  // .frc written with 15 digits
     CHECK(*back.external_damping == *db.external_damping);
     CHECK(back.port_starboard_symmetric);
@@ -348,9 +356,9 @@ TEST_CASE("write -> read round trip is exact to print precision and idempotent",
     wamit::write_database(dir + "/u", back, wo);
     const HydroDatabase back2 = wamit::read_database(dir + "/u", ro);
     wamit::write_database(dir + "/v", back2, wo);
-    for (const char* ext : {".1", ".3", ".4", ".9", ".hst"}) {
-      std::string t = slurp(dir + "/" + (ulen == 1.0 ? "t" : "v") + ext), u = slurp(dir + "/u" + ext);
-      if (wo.header_line) {  // the header line names the file itself
+    for (const char* ext : {".1", ".2", ".3", ".4", ".8", ".9", ".hst", ".frc"}) {
+      std::string t = slurp(dir + "/v" + ext), u = slurp(dir + "/u" + ext);
+      if (wo.header_line || std::string(ext) == ".frc") {  // the title line names the file itself
         t = t.substr(t.find('\n'));
         u = u.substr(u.find('\n'));
       }
@@ -489,5 +497,42 @@ TEST_CASE("bad files: InputError naming file, line and the rule", "[wamit][bad-i
   bad.ulen_m = 0.0;
   m = input_error_of([&] { wamit::read_radiation(dir + "/side.1", bad); });
   CHECK(contains(m, "ulen_m"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE(".frc IALTFRC = 1: VCG and radii of gyration give the mass matrix when the mass is known", "[wamit]") {
+  const std::string dir = scratch("frc1");
+  write_text(dir + "/b.frc",
+             "b.frc -- test\n"
+             " 1 0 1 0 0 0 0 0 0   IOPTN\n"
+             " -0.5                VCG\n"
+             " 2.0  0.0  0.0\n"
+             " 0.0  3.0  0.0\n"
+             " 0.0  0.0  4.0       XPRDCT\n"
+             " 0                   NBETAH\n"
+             " 0                   NFIELD\n");
+  const auto none = wamit::read_force_control(dir + "/b.frc");
+  CHECK(none.ialtfrc == 1);
+  CHECK_FALSE(none.mass_matrix);
+  const double m = 1000.0;
+  const auto d = wamit::read_force_control(dir + "/b.frc", m);
+  REQUIRE(d.mass_matrix);
+  const Mat6& mm = *d.mass_matrix;
+  CHECK(mm(0, 0) == m);
+  CHECK(mm(3, 3) == Approx(m * 4.0));   // m r44^2
+  CHECK(mm(5, 5) == Approx(m * 16.0));
+  CHECK(mm(0, 4) == Approx(m * -0.5));  // surge-pitch coupling m zG
+  CHECK(mm(1, 3) == Approx(-m * -0.5));
+  CHECK((mm - mm.transpose()).norm() == 0.0);
+  // The cylinder's IALTFRC = 1 file (zero radii) parses too.
+  const auto cyl = wamit::read_force_control(cyl_stem() + ".frc", 247.8);
+  CHECK(cyl.ialtfrc == 1);
+  CHECK((*cyl.mass_matrix)(2, 2) == Approx(247.8));
+  // IEA: IALTFRC = 2 without mass, damping or stiffness.
+  const auto iea = wamit::read_force_control(test::shared_data("wamit/iea15-umainesemi/IEA-15-240-RWT.frc"));
+  CHECK(iea.ialtfrc == 2);
+  CHECK(*iea.rho_kg_m3 == 1025.0);
+  CHECK_FALSE(iea.mass_matrix);
+  CHECK_FALSE(iea.external_damping);
   fs::remove_all(dir);
 }

@@ -48,7 +48,9 @@ enum class ExcitationInterpolation {
   real_imag,
   /// Linear interpolation of |X| and of the phase along the shorter arc. Keeps the modulus
   /// between points; falls back to real/imag when one end is below 1e-9 of the other (phase
-  /// undefined). Default: smallest leave-one-out error on the tanker data (docs/hydro-format.md).
+  /// undefined). Default: on the tanker leave-one-out test (tests/test_hydro_database.cpp,
+  /// docs/hydro-format.md) it gives the smaller median complex error and the smaller modulus
+  /// error; it loses on the mean complex error where the phase turns > 180 deg between points.
   modulus_phase,
 };
 
