@@ -309,6 +309,29 @@ DirectionalSeaState read_sea_state_file(const std::string& path) {
   return read_sea_state(JsonView(document, path));
 }
 
+nlohmann::json sea_state_summary_json(const DirectionalSeaState& sea) {
+  nlohmann::json out;
+  out["name"] = sea.name;
+  out["hs_m"] = sea.significant_wave_height_m();
+  out["systems"] = nlohmann::json::array();
+  for (const auto& s : sea.systems) {
+    out["systems"].push_back({{"label", s.label},
+                              {"spectrum", s.spectrum->describe()},
+                              {"direction_deg", units::to_deg(s.direction_rad)},
+                              {"spreading", describe(s.spreading)},
+                              {"shoaling_factor", s.shoaling_factor},
+                              {"hs_m", s.shoaling_factor * significant_wave_height_m(*s.spectrum)},
+                              {"tp_s", 2 * units::pi / s.spectrum->peak_frequency_rad_s()}});
+  }
+  out["components"] = nlohmann::json::array();
+  for (const auto& c : sea.components)
+    out["components"].push_back({{"label", c.label},
+                                 {"heading_deg", units::to_deg(c.heading_rad)},
+                                 {"weight", c.weight},
+                                 {"hs_m", significant_wave_height_m(*c.spectrum)}});
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Energy checks and frequency grids
 

@@ -72,6 +72,16 @@ ResponseStatistics response_statistics(const SpectralMoments& m) {
   return r;
 }
 
+nlohmann::json to_json(const ResponseStatistics& r) {
+  return {{"sigma", r.sigma},
+          {"significant_amplitude", r.significant_amplitude},
+          {"significant_double_amplitude", r.significant_double_amplitude},
+          {"tz_s", r.tz_s},
+          {"tm01_s", r.tm01_s},
+          {"tc_s", r.tc_s},
+          {"bandwidth_epsilon", r.bandwidth_epsilon}};
+}
+
 double number_of_cycles(double duration_s, double tz_s) {
   require(duration_s > 0.0 && std::isfinite(duration_s),
           "number_of_cycles: duration_s must be > 0 [s]");

@@ -61,6 +61,8 @@ TEST_CASE("periods, sigma and bandwidth from the moments", "[statistics][moments
   CHECK(b.bandwidth_epsilon == Approx(2.0 / 3.0).epsilon(1e-6));
   CHECK(b.tz_s == Approx(2 * pi * std::sqrt(3.0)).epsilon(1e-6));
   // No response gives zeros, not NaN.
+  CHECK(to_json(b).at("tz_s").get<double>() == b.tz_s);
+  CHECK(to_json(b).at("significant_double_amplitude").get<double>() == Approx(4 * b.sigma));
   const ResponseStatistics z = response_statistics(spectral_moments(wb, Eigen::VectorXd::Zero(20001)));
   CHECK(z.sigma == 0.0);
   CHECK(z.tz_s == 0.0);

@@ -60,6 +60,12 @@ TEST_CASE("two-system sea state: components, weights and energy", "[sea_state]")
   REQUIRE(d.rows() == 50);
   REQUIRE(d.cols() == 11);
   CHECK(d.row(10).sum() == Approx(sea.density_m2s_rad(w[10])).epsilon(1e-14));
+  // JSON summary for --json outputs.
+  const nlohmann::json j = sea_state_summary_json(sea);
+  CHECK(j.at("components").size() == 11);
+  CHECK(j.at("systems").at(1).at("hs_m").get<double>() == Approx(0.9 * 0.24).epsilon(1e-8));
+  CHECK(j.at("components").at(9).at("heading_deg").get<double>() == Approx(187.0));
+  CHECK(j.at("components").at(9).at("hs_m").get<double>() == Approx(0.9 * 0.24 / std::sqrt(2.0)).epsilon(1e-8));
 }
 
 TEST_CASE("single-system files, tabulated spectra and period alternatives", "[sea_state]") {

@@ -70,6 +70,10 @@ DirectionalSeaState read_sea_state_file(const std::string& path);
 /// Same from an already parsed document (`view` carries the file name for messages).
 DirectionalSeaState read_sea_state(const JsonView& view);
 
+/// Summary for `--json` output and reports: name, Hs [m], and per system/component the label,
+/// spectrum description, direction/heading [deg], weight, Hs [m] and peak period [s].
+nlohmann::json sea_state_summary_json(const DirectionalSeaState& sea);
+
 /// Fraction [-] of the sea state's energy m0 that lies within [omega_min, omega_max].
 double energy_fraction_in_range(const DirectionalSeaState& sea, double omega_min_rad_s,
                                 double omega_max_rad_s);

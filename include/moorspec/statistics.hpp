@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,7 @@ struct MaximaSampleSummary {
   double expected_max_eq_6_5 = 0;            ///< Gumbel in a
 };
 /// At least 2 finite values; throws ModelError otherwise (the message names the bad index).
+/// For minima (eq. 6.1 stores them as negative deviations) pass their magnitudes -min.
 MaximaSampleSummary summarise_maxima(const std::vector<double>& maxima,
                                      double intervals_in_target = 18);
 
@@ -165,6 +167,10 @@ struct CombinedExtreme {
   double tz_total_s = 0;     ///< 2 pi sqrt((m0_wf + m0_lf)/(m2_wf + m2_lf))
   double extreme = 0;        ///< the dynamic extreme (add the mean yourself) [u]
 };
+/// The statistics as JSON (keys: sigma, significant_amplitude, significant_double_amplitude,
+/// tz_s, tm01_s, tc_s, bandwidth_epsilon), for `--json` outputs; units of sigma are the response's.
+nlohmann::json to_json(const ResponseStatistics& statistics);
+
 CombinedExtreme combine_lf_wf(const SpectralMoments& wave_frequency,
                               const SpectralMoments& low_frequency, double duration_s,
                               LfWfCombination method);
