@@ -139,8 +139,12 @@ struct FiniteDepthGreenFunction::Tables {
   HermiteTable2D far1, far2;            // E(R, s) = 2 sum C_n cos(m_n s) K0(m_n R), s in [0, 2h]
 
   // C0 cosh(ks), C0 sinh(ks) for 0 <= s <= 2h without overflow.
+  double e2kh = 0;       // e^{-2kh}
   void cosh_sinh(double s, double& c, double& sn) const {
-    const double e1 = std::exp(k * (s - 2 * h)), e2 = std::exp(-k * (s + 2 * h));
+    // one exponential: e^{k(s-2h)} = E e^{-2kh}, e^{-k(s+2h)} = e^{-2kh}/E with E = e^{ks}
+    // (ks <= 2kh <= 600: no overflow)
+    const double E = std::exp(k * s);
+    const double e1 = E * e2kh, e2 = e2kh / E;
     c = c0e * (e1 + e2);
     sn = c0e * (e1 - e2);
   }
@@ -232,6 +236,7 @@ FiniteDepthGreenFunction::FiniteDepthGreenFunction(double omega_rad_s, double de
   t->h = h;
   t->nu = nu;
   t->k = k;
+  t->e2kh = std::exp(-2.0 * k * h);
   // C0 = (k^2 - nu^2) / (h (k^2 - nu^2) + nu), with k^2 - nu^2 = k^2 / cosh^2(kh); times e^{2kh}/2:
   // c0e = 2 k^2 / ((1 + e^{-2kh})^2 (h k^2 sech^2 kh + nu)).
   {
