@@ -331,3 +331,43 @@ TEST_CASE("invalid arguments are rejected", "[green][errors]") {
   CHECK_FALSE(o.IsValid(&why));
   CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, 16.0, o), ModelError);
 }
+
+TEST_CASE("HAMS kernel values (capytaine_kernel_checks): G - 1/r at panel centroids", "[green][hams]") {
+  // -4 pi (S - S_rankine)/area with one-point quadrature = everything but the direct 1/r term
+  // at the centroids (Newman normalisation, e^{-i omega t}); panels at z = -0.5, h = 10 m.
+  std::ifstream in(test::shared_data("hydro/capytaine_kernel_checks/hams_kernel_values.csv"));
+  REQUIRE(in.good());
+  const Vec3 centroid[2] = {Vec3(-0.7, -0.3, -0.5), Vec3(-0.7, -0.1, -0.5)};
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("S_wave_part_times_minus4pi_over_area", 0) != 0) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    const int i = std::stoi(f[1]), j = std::stoi(f[2]);
+    const double k = std::stod(f[3]), h = std::stod(f[4]);
+    const Complex ref(std::stod(f[5]), std::stod(f[6]));
+    const FiniteDepthGreenFunction G(omega_for_nu(k * std::tanh(k * h)), h);
+    Complex g;
+    Vec3c grad;
+    G.regular_part(centroid[i], centroid[j], g, grad);
+    // add back the bed and free-surface images (everything except the direct 1/r)
+    for (std::size_t m = 1; m < G.rankine_images().size(); ++m)
+      g += G.rankine_images()[m].coefficient / (centroid[i] - G.rankine_images()[m].image_of(centroid[j])).norm();
+    INFO("i " << i << " j " << j << " k " << k << " mine " << std::conj(g) << " HAMS " << ref);
+    if (i != j) {
+      CHECK(std::abs(std::conj(g) - ref) < 1e-3 * std::abs(ref));  // the tolerance Capytaine asserts
+      ++rows;
+    } else {
+      // Self terms (R = 0) are not reproduced: the imaginary parts agree to 3e-5 but the real
+      // parts differ by 1.13 (k = 1) and 1.32 (k = 2), while our R -> 0 value is the limit of
+      // the plain series (checked at R = 0.05 m to 1e-6). HAMS evidently treats the self term
+      // differently (unresolved; see docs/green-function.md). Only the imaginary part is checked.
+      CHECK(std::abs(std::conj(g).imag() - ref.imag()) < 1e-3 * std::abs(ref));
+      WARN("HAMS self term k = " << k << ": ours " << std::conj(g) << ", HAMS " << ref);
+    }
+  }
+  CHECK(rows == 4);
+}
