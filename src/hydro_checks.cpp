@@ -34,27 +34,42 @@ long find_heading(const HydroDatabase& db, double beta) {
 }
 }  // namespace
 
+Vec6 mode_scales(const std::vector<Mat6>& tables) {
+  Vec6 s = Vec6::Zero();
+  for (const Mat6& m : tables)
+    for (int i = 0; i < 6; ++i) s[i] = std::max(s[i], std::abs(m(i, i)));
+  const double max_translation = s.head<3>().maxCoeff(), max_rotation = s.tail<3>().maxCoeff();
+  for (int i = 0; i < 6; ++i) s[i] = std::max(s[i], 1e-6 * (i < 3 ? max_translation : max_rotation));
+  return s;
+}
+
+std::array<double, 6> excitation_class_scales(const ModeTable& table) {
+  double forces = 0, moments = 0;
+  for (const Vec6c& v : table.values)
+    for (int i = 0; i < 6; ++i) (i < 3 ? forces : moments) = std::max(i < 3 ? forces : moments, std::abs(v[i]));
+  return {forces, forces, forces, moments, moments, moments};
+}
+
 SymmetryMeasures measure_symmetry(const HydroDatabase& db) {
   SymmetryMeasures m;
-  for (std::size_t f = 0; f < db.frequency_count(); ++f) {
-    for (const Mat6* mat : {&db.added_mass[f], &db.radiation_damping[f]}) {
+  for (int which = 0; which < 2; ++which) {
+    const auto& tables = which == 0 ? db.added_mass : db.radiation_damping;
+    const Vec6 scale = mode_scales(tables);
+    for (std::size_t f = 0; f < tables.size(); ++f)
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j < 6; ++j) {
           if (is_symmetric_mode(i) == is_symmetric_mode(j)) continue;
-          const double scale = std::sqrt(std::abs((*mat)(i, i) * (*mat)(j, j)));
-          if (scale <= 0) continue;
-          const double r = std::abs((*mat)(i, j)) / scale;
+          const double ref = std::sqrt(scale[i] * scale[j]);
+          if (ref <= 0) continue;
+          const double r = std::abs(tables[f](i, j)) / ref;
           if (r > m.radiation_coupling) {
             m.radiation_coupling = r;
             m.radiation_worst_omega_rad_s = db.omega_rad_s[f];
           }
         }
-    }
   }
   if (db.excitation.empty()) return m;
-  std::array<double, 6> max_mod{};
-  for (const Vec6c& v : db.excitation.values)
-    for (int i = 0; i < 6; ++i) max_mod[i] = std::max(max_mod[i], std::abs(v[i]));
+  const std::array<double, 6> max_mod = excitation_class_scales(db.excitation);
   for (double beta : {0.0, units::pi}) {
     const long k = find_heading(db, beta);
     if (k < 0) continue;
@@ -98,15 +113,10 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
   std::vector<std::string> warnings;
   db.validate();
 
-  // Per-mode scale over the whole table, S_i = max_w |M_ii(w)|: relative measures below are
-  // independent of units and ULEN, and a matrix that is ~0 at some frequency (B at very short
-  // periods) is not blown up by its own tiny diagonal.
-  auto mode_scale = [](const std::vector<Mat6>& tables) {
-    Vec6 s = Vec6::Zero();
-    for (const Mat6& m : tables)
-      for (int i = 0; i < 6; ++i) s[i] = std::max(s[i], std::abs(m(i, i)));
-    return s;
-  };
+  // Per-mode scale over the whole table, S_i = max_w |M_ii(w)| (floored, see mode_scales):
+  // relative measures below are independent of units and ULEN, and a matrix that is ~0 at some
+  // frequency (B at very short periods) is not blown up by its own tiny diagonal.
+  auto mode_scale = [](const std::vector<Mat6>& tables) { return hydro_internal::mode_scales(tables); };
   auto period_range = [&](const std::vector<std::size_t>& freqs) {
     double tmin = INFINITY, tmax = 0;
     for (std::size_t f : freqs) {
@@ -211,10 +221,11 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
 
   // 5. Haskind (.2) vs diffraction (.3), per mode relative to that mode's largest |X|.
   if (!db.excitation_haskind.empty() && !db.excitation.empty()) {
+    const std::array<double, 6> scale = hydro_internal::excitation_class_scales(db.excitation);
     for (int i = 0; i < 6; ++i) {
-      double max_mod = 0, worst = 0;
+      double worst = 0;
       std::size_t worst_n = 0;
-      for (const Vec6c& v : db.excitation.values) max_mod = std::max(max_mod, std::abs(v[i]));
+      const double max_mod = scale[i];  // forces vs forces, moments vs moments
       if (max_mod <= 0) continue;
       for (std::size_t n = 0; n < db.excitation.values.size(); ++n) {
         const double d = std::abs(db.excitation.values[n][i] - db.excitation_haskind.values[n][i]);
@@ -225,7 +236,7 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
       }
       if (worst / max_mod > opt.haskind_tolerance)
         warnings.push_back("Haskind and diffraction excitation disagree in mode " + std::to_string(i + 1) +
-                           ": " + fmt(100 * worst / max_mod, 3) + " % of max |X| at " +
+                           ": " + fmt(100 * worst / max_mod, 3) + " % of the largest |X| of its class at " +
                            fmt(db.omega_rad_s[worst_n / db.heading_count()], 5) + " rad/s, beta " +
                            fmt(units::to_deg(db.heading_rad[worst_n % db.heading_count()]), 4) + " deg");
     }

@@ -245,7 +245,7 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
   // key: (omega, heading slot, signed mode)
   std::map<std::tuple<double, std::size_t, int>, Entry> entries;
   std::size_t skipped_bidirectional = 0, merged_duplicates = 0;
-  double duplicate_mismatch = 0.0;
+  std::vector<std::pair<int, Complex>> duplicates;  // (signed mode, first - second)
   std::array<bool, 6> present{}, present_body{};
   for (const Row& r : rows) {
     double omega = 0;
@@ -286,10 +286,9 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
         fail_line(path, r.line, "duplicate row for period " + fmt(r.v[0]) + ", heading " + fmt(beta) +
                                 " deg, mode " + std::to_string(idx) + " (first on line " +
                                 std::to_string(it->second.line) + ")");
-      // The same direction written twice (e.g. -180 and +180 deg): keep the first.
+      // The same direction written twice (e.g. -180 and +180 deg): keep the first, compare later.
       ++merged_duplicates;
-      const double ref = std::max(std::abs(it->second.value), std::abs(value));
-      if (ref > 0) duplicate_mismatch = std::max(duplicate_mismatch, std::abs(it->second.value - value) / ref);
+      duplicates.push_back({signed_mode, it->second.value - value});
       continue;
     }
     entries.emplace(key, Entry{beta, value, r.line});
@@ -349,10 +348,21 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
   if (skipped_bidirectional > 0)
     out.notes.push_back(path + ": " + std::to_string(skipped_bidirectional) +
                         " rows with beta1 != beta2 (bidirectional drift) not stored");
+  double duplicate_mismatch = 0.0;
+  if (!duplicates.empty()) {
+    // Relative to the largest value of the same class (forces/moments) in the file, so
+    // noise-level components (X2 at 180 deg) do not dominate.
+    const auto scale = hydro_internal::excitation_class_scales(out.table);
+    const auto scale_body = any_body ? hydro_internal::excitation_class_scales(out.body_axes) : scale;
+    for (const auto& [signed_mode, diff] : duplicates) {
+      const double ref = signed_mode > 0 ? scale[signed_mode - 1] : scale_body[-signed_mode - 1];
+      if (ref > 0) duplicate_mismatch = std::max(duplicate_mismatch, std::abs(diff) / ref);
+    }
+  }
   if (merged_duplicates > 0)
     out.notes.push_back(path + ": " + std::to_string(merged_duplicates) +
                         " rows for a heading also given as its 360 deg equivalent merged (first kept; "
-                        "largest relative difference " + fmt(duplicate_mismatch, 3) + ")");
+                        "largest difference " + fmt(duplicate_mismatch, 3) + " of the largest value of its class)");
   return out;
 }
 
@@ -685,11 +695,15 @@ HydroDatabase read_database(const std::string& stem, const ReadOptions& options)
         db.port_starboard_symmetric = true;
         break;
       }
+      // 1 %: genuine WAMIT half-mesh (ISY = 1) runs are symmetric to ~1e-7; HAMS full meshes
+      // show ~0.5 % couplings; an asymmetric hull couples at O(10 %) or more.
+      constexpr double kDetectTolerance = 1e-2;
       const auto m = hydro_internal::measure_symmetry(db);
       const bool excitation_ok = db.excitation.empty() ||
                                  (std::max(m.excitation_antisymmetric, m.excitation_mirror) >= 0 &&
-                                  m.excitation_antisymmetric < 1e-3 && m.excitation_mirror < 1e-3);
-      db.port_starboard_symmetric = m.radiation_coupling < 1e-3 && excitation_ok;
+                                  m.excitation_antisymmetric < kDetectTolerance &&
+                                  m.excitation_mirror < kDetectTolerance);
+      db.port_starboard_symmetric = m.radiation_coupling < kDetectTolerance && excitation_ok;
       db.notes.push_back(std::string("port/starboard symmetry ") +
                          (db.port_starboard_symmetric ? "detected" : "not detected") +
                          " (A/B coupling " + fmt(m.radiation_coupling, 2) + ", X2/X4/X6 at 0/180 deg " +

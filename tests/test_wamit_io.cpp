@@ -195,6 +195,9 @@ TEST_CASE("NUMHDR = 1 header lines parse; finite depth from the .pot; negative C
   CHECK(db.hydrostatic_stiffness(3, 3) < 0);  // C44bar = -0.0645: VCG = 0, do not "fix"
   CHECK(db.hydrostatic_stiffness(3, 3) == Approx(-0.0645 * rho * g).epsilon(2e-3));
   CHECK_FALSE(db.mass_matrix);  // IALTFRC = 1 with zero radii and no mass known
+  // Axisymmetric: detected as port/starboard symmetric although yaw is numerical noise
+  // (A66 ~ 3e-11 rho), thanks to the class floor of the relative measures.
+  CHECK(db.port_starboard_symmetric);
 }
 
 TEST_CASE("IEA-15 semi: 37 headings -180..180 merge to 36 covering the circle", "[wamit][iea]") {

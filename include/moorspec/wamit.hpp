@@ -30,8 +30,9 @@ enum class Producer {
 
 /// Port/starboard symmetry of the hull.
 enum class Symmetry {
-  detect,        ///< symmetric if A, B couple no symmetric with antisymmetric mode and
-                 ///< X2, X4, X6 vanish at beta = 0 and pi (within 1e-3 of max |X|)
+  detect,        ///< symmetric if A, B couple no symmetric with an antisymmetric mode,
+                 ///< X2, X4, X6 vanish at beta = 0 and pi, and X(beta) = S X(-beta) where
+                 ///< both are stored (each within 1 % of its class scale), or the sidecar says so
   symmetric,     ///< declared symmetric
   not_symmetric  ///< declared asymmetric (no completion)
 };
