@@ -79,7 +79,8 @@ void add_issue(MeshCheckReport& report, MeshIssueSeverity severity, std::string 
 /// Whether the open edge a->b is covered over its whole length by collinear open edges running
 /// the opposite way (a T-junction: one long panel edge against several shorter ones).
 bool covered_by_collinear_edges(const Vec3& a, const Vec3& b, const std::vector<std::pair<Vec3, Vec3>>& others,
-                                std::size_t self, double absolute_tolerance, double relative_tolerance) {
+                                const std::vector<std::size_t>& candidates, std::size_t self,
+                                double absolute_tolerance, double relative_tolerance) {
   const Vec3 d = b - a;
   const double length = d.norm();
   // Vertices of non-conforming mesh blocks are often printed to a few decimals (the MSS tanker:
@@ -88,7 +89,7 @@ bool covered_by_collinear_edges(const Vec3& a, const Vec3& b, const std::vector<
   if (length <= base_tolerance) return true;
   const Vec3 u = d / length;
   std::vector<std::pair<double, double>> intervals;
-  for (std::size_t k = 0; k < others.size(); ++k) {
+  for (std::size_t k : candidates) {
     if (k == self) continue;
     const auto& [c, e] = others[k];
     const Vec3 f = e - c;
@@ -358,11 +359,40 @@ MeshCheckReport check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
   // e.g. vertices of neighbouring blocks that miss each other by millimetres) is a warning, any
   // other boundary is a hole.
   {
-    std::vector<std::size_t> uncovered;
+    // Spatial buckets of the open edges (cells of about a panel size) so that each edge is only
+    // compared with its neighbours: linear cost even for a mesh with no shared vertices at all.
+    const double cell = std::max(report.median_panel_size_m, 10.0 * tol);
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> buckets;
+    auto cell_key = [&](const Vec3& p) {
+      std::uint64_t h = 1469598103934665603ull;
+      for (int d = 0; d < 3; ++d)
+        h = (h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(p[d] / cell)))) * 1099511628211ull;
+      return h;
+    };
+    auto cells_of = [&](std::size_t k) {
+      const auto& [a, b] = open_candidates[k];
+      const int samples = 1 + static_cast<int>(std::min(1e4, 2.0 * (b - a).norm() / cell));
+      std::vector<std::uint64_t> keys;
+      for (int i = 0; i <= samples; ++i) keys.push_back(cell_key(a + (b - a) * (double(i) / samples)));
+      std::sort(keys.begin(), keys.end());
+      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      return keys;
+    };
     for (std::size_t k = 0; k < open_candidates.size(); ++k)
-      if (!covered_by_collinear_edges(open_candidates[k].first, open_candidates[k].second, open_candidates, k, tol,
-                                      options.t_junction_relative_tolerance))
+      for (std::uint64_t key : cells_of(k)) buckets[key].push_back(k);
+    std::vector<std::size_t> uncovered;
+    for (std::size_t k = 0; k < open_candidates.size(); ++k) {
+      std::vector<std::size_t> near;
+      for (std::uint64_t key : cells_of(k)) {
+        const auto& list = buckets[key];
+        near.insert(near.end(), list.begin(), list.end());
+      }
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      if (!covered_by_collinear_edges(open_candidates[k].first, open_candidates[k].second, open_candidates, near, k,
+                                      tol, options.t_junction_relative_tolerance))
         uncovered.push_back(k);
+    }
     // Connected components of the uncovered edges through (welded) shared end points.
     VertexWelder end_welder(std::max(tol, 1e-3 * report.median_panel_size_m));
     std::vector<std::size_t> parent;
@@ -420,8 +450,9 @@ MeshCheckReport check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
     if (hole_edges > 0)
       add_issue(report, MeshIssueSeverity::error, "hole", first_hole, hole_edges,
                 "hole in the wetted surface: " + std::to_string(hole_edges) +
-                    " open edge(s) are neither on the waterline z = 0" +
-                    std::string(m.symmetric_y ? " nor on the symmetry plane y = 0" : "") + ", first at " +
+                    std::string(m.symmetric_y ? " open edge(s) are neither on the waterline z = 0 nor on the symmetry plane y = 0"
+                                            : " open edge(s) are not on the waterline z = 0") +
+                    ", first at " +
                     panel_name(*first_hole) + " from " + format_point(open_candidates[first_hole_edge].first) +
                     " to " + format_point(open_candidates[first_hole_edge].second));
     if (sliver_edges > 0)

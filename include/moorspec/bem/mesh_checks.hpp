@@ -7,9 +7,8 @@
 // the waterline, degenerate panels (zero area, fewer than three distinct vertices), strongly
 // warped quads, a draft deeper than the water. Warnings: sliver gaps (open edges enclosing a
 // gap only millimetres wide, as between the blocks of the MSS tanker mesh), moderately warped
-// quads, triangles
-// written with collapsed vertices in an unusual slot, edges shared by more than two panels,
-// panels too coarse for the shortest wavelength.
+// quads, triangles written with collapsed vertices in an unusual slot, edges shared by more than
+// two panels, panels too coarse for the shortest wavelength.
 //
 // Panel numbers in messages are 1-based (as in the file); MeshIssue::panel_index is 0-based.
 #pragma once
