@@ -175,7 +175,8 @@ Mesh parse_gdf(const std::string& text, const std::string& file, MeshFileInfo* i
   // Free-format vertex data: 12 numbers per panel, line breaks anywhere.
   Mesh mesh;
   mesh.name = stem_of(file);
-  mesh.panels.resize(npan);
+  // Grow as the data arrive: a wrong, huge NPAN must not allocate before the data are seen.
+  mesh.panels.reserve(std::min<std::size_t>(npan, text.size() / 24 + 1));
   const std::size_t needed = 12 * npan;
   std::size_t count = 0;
   std::size_t extra_line = 0, extra_count = 0;
@@ -197,7 +198,8 @@ Mesh parse_gdf(const std::string& text, const std::string& file, MeshFileInfo* i
         throw InputError(file, line_ref(li + 1),
                          "'" + token + "' is not a number (" + panel_ref(count / 12) + ", vertex " +
                              std::to_string(count % 12 / 3 + 1) + ")");
-      mesh.panels[count / 12].vertices[count % 12 / 3][static_cast<int>(count % 3)] = *value;
+      if (count % 12 == 0) mesh.panels.emplace_back();
+      mesh.panels.back().vertices[count % 12 / 3][static_cast<int>(count % 3)] = *value;
       ++count;
     }
   }

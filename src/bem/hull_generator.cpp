@@ -466,6 +466,9 @@ Mesh mesh_hull(const ParametricHull& hull, const HullMeshOptions& o) {
                                  std::to_string(T) + ")");
   require_count(o.panels_length, 4, "panels along the length");
   require_count(o.panels_girth, 3, "panels around the girth");
+  if (static_cast<double>(o.panels_length) * o.panels_girth > 2e6)
+    throw InputError("", "", "panels_length x panels_girth must not exceed 2,000,000 (found " +
+                                 std::to_string(o.panels_length) + " x " + std::to_string(o.panels_girth) + ")");
   if (!(o.end_clustering >= 0.0 && o.end_clustering <= 1.0))
     throw InputError("", "", "end_clustering must be in [0, 1]");
   const double L = p.lpp_m;
