@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 
 #include "hydro_internal.hpp"
 #include "moorspec/wamit.hpp"
@@ -28,9 +29,9 @@ class Writer {
   }
   // E format, width digits + 7 (" -1.000000E+00" for 7 digits); -0 printed as 0.
   Writer& e(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %*.*E", digits_ + 6, digits_ - 1, v + 0.0);
-    out_ << buf;
+    // Same text as printf(" %*.*E", digits + 6, digits - 1, v): uppercase E, >= 2 exponent digits.
+    out_ << ' ' << std::setw(digits_ + 6) << std::scientific << std::uppercase << std::setprecision(digits_ - 1)
+         << v + 0.0;
     return *this;
   }
   Writer& i(int v) {

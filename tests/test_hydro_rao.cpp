@@ -77,3 +77,18 @@ TEST_CASE("tanker natural periods from the fixed point T = 2 pi sqrt((M+A)/C)", 
   const double m = (*db.mass_matrix)(2, 2) + db.added_mass_at(w)(2, 2);
   CHECK(2 * units::pi * std::sqrt(m / db.hydrostatic_stiffness(2, 2)) == Approx(t).epsilon(1e-6));
 }
+
+TEST_CASE("IEA-15 semi heave natural period in finite depth with m = rho V", "[hydro][iea]") {
+  // notes §7: heave T_n ~ 20.7 s with m = rho V (V = 20 148.4 m^3, README), mooring neglected.
+  wamit::ReadOptions o;
+  o.water_depth_m = 200.0;
+  HydroDatabase db = wamit::read_database(test::shared_data("wamit/iea15-umainesemi/IEA-15-240-RWT-UMaineSemi"), o);
+  const double mass = db.rho_kg_m3 * 20148.4;
+  db.mass_matrix = Mat6::Identity() * mass;  // only the heave diagonal matters here
+  const auto np = natural_periods(db);
+  std::cout << "IEA-15 heave natural period " << np[2].period_s << " s\n";
+  REQUIRE(np[2].converged);
+  CHECK(np[2].period_s == Approx(20.7).epsilon(0.01));
+  // The fixed point lies inside the table, so no extrapolation note.
+  CHECK(np[2].note.empty());
+}

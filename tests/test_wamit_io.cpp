@@ -425,6 +425,13 @@ TEST_CASE("unsorted periods and sparse pairs in a .1 are sorted and zero-filled"
   CHECK(r.added_mass[1](2, 2) == 0.0);  // (3,3) not listed at T = 2 s
   CHECK((*r.added_mass_zero_frequency)(2, 2) == Approx(9.0 * rho));
   CHECK((*r.added_mass_infinite_frequency)(2, 2) == Approx(7.0 * rho));
+  // HAMS Output_frequency_type 3: the first column is omega [rad/s] (pitfall 6).
+  wamit::ReadOptions w;
+  w.first_column = wamit::FirstColumn::omega_rad_s;
+  const auto rw = wamit::read_radiation(dir + "/s.1", w);
+  CHECK(rw.omega_rad_s[0] == Approx(2.0));
+  CHECK(rw.omega_rad_s[1] == Approx(4.0));
+  CHECK(rw.radiation_damping[1](0, 0) == Approx(0.25 * rho * 4.0));
   fs::remove_all(dir);
 }
 
