@@ -210,16 +210,20 @@ FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
   MatrixXc phi_full(n_full, n_rhs);
   const auto t_factor = Clock::now();
   if (symmetric_) {
-    const MatrixXc f_sym = 0.5 * (f.topRows(n) + f.bottomRows(n));
-    const MatrixXc f_anti = 0.5 * (f.topRows(n) - f.bottomRows(n));
-    Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu_sym(D[0]);
-    const MatrixXc sigma_sym = lu_sym.solve(f_sym);
-    Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu_anti(D[1]);
-    const MatrixXc sigma_anti = lu_anti.solve(f_anti);
-    const MatrixXc phi_sym = S[0] * sigma_sym;
-    const MatrixXc phi_anti = S[1] * sigma_anti;
-    phi_full.topRows(n) = phi_sym + phi_anti;
-    phi_full.bottomRows(n) = phi_sym - phi_anti;
+    // The two parities are independent: factor them concurrently, one thread each (Eigen runs
+    // its kernels serially inside an OpenMP region). Coarse-grained parallelism is robust on a
+    // shared, oversubscribed machine, where Eigen's fine-grained parallel GEMM degrades badly
+    // (measured 6x slower for N = 1152 at load 6 on 2 cores).
+    const MatrixXc f_parity[2] = {0.5 * (f.topRows(n) + f.bottomRows(n)), 0.5 * (f.topRows(n) - f.bottomRows(n))};
+    MatrixXc phi_parity[2];
+#pragma omp parallel for schedule(static, 1) num_threads(2)
+    for (int parity = 0; parity < 2; ++parity) {
+      Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[parity]);
+      const MatrixXc sigma = lu.solve(f_parity[parity]);
+      phi_parity[parity] = S[parity] * sigma;
+    }
+    phi_full.topRows(n) = phi_parity[0] + phi_parity[1];
+    phi_full.bottomRows(n) = phi_parity[0] - phi_parity[1];
   } else {
     Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[0]);
     const MatrixXc sigma = lu.solve(f);

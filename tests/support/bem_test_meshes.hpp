@@ -79,8 +79,7 @@ inline bem::Mesh sphere_mesh(double radius_m, int n_theta, int n_phi) {
 
 /// Truncated vertical cylinder of radius R and draft T (side z in [-T, 0] and flat bottom).
 /// n_phi panels around the stored azimuth range, n_z over the draft, n_r rings on the bottom
-/// (the inner ring is triangles). Side panels are graded towards the waterline (cosine spacing)
-/// where the potential varies fastest.
+/// (the inner ring is triangles). Cosine grading towards the waterline and the bottom corner.
 inline bem::Mesh truncated_cylinder_mesh(double radius_m, double draft_m, int n_phi, int n_z, int n_r,
                                          bool half_y) {
   bem::Mesh mesh;
@@ -88,9 +87,14 @@ inline bem::Mesh truncated_cylinder_mesh(double radius_m, double draft_m, int n_
   mesh.symmetric_y = half_y;
   const double phi0 = half_y ? units::pi : 0.0;
   const double phi1 = 2 * units::pi;
-  auto zeta = [&](int k) {  // k = 0 at the waterline, n_z at the bottom; finer near the waterline
+  // Cosine spacing: panels shrink towards the waterline and towards the bottom corner, where the
+  // source strength varies fastest (edge singularity of the flow round the corner).
+  auto zeta = [&](int k) {  // k = 0 at the waterline, n_z at the bottom
     const double s = static_cast<double>(k) / n_z;
-    return -draft_m * (1.0 - std::cos(0.5 * units::pi * s));
+    return -0.5 * draft_m * (1.0 - std::cos(units::pi * s));
+  };
+  auto radius = [&](int k) {  // k = 0 at the axis, n_r at the rim; finer towards the rim
+    return radius_m * std::sin(0.5 * units::pi * static_cast<double>(k) / n_r);
   };
   auto on_circle = [&](double r, double phi, double z) { return Vec3(r * std::cos(phi), r * std::sin(phi), z); };
   for (int j = 0; j < n_phi; ++j) {
@@ -103,7 +107,7 @@ inline bem::Mesh truncated_cylinder_mesh(double radius_m, double draft_m, int n_
                          on_circle(radius_m, p0, zb), radial);
     }
     for (int k = 0; k < n_r; ++k) {
-      const double r0 = radius_m * k / n_r, r1 = radius_m * (k + 1) / n_r;
+      const double r0 = radius(k), r1 = radius(k + 1);
       const Vec3 down(0, 0, -1);
       if (k == 0)
         add_oriented_panel(mesh, Vec3(0, 0, -draft_m), on_circle(r1, p0, -draft_m), on_circle(r1, p1, -draft_m),

@@ -1,0 +1,223 @@
+// Panel solver with the finite-depth wave Green function: WAMIT hemisphere in 50 m, HAMS
+// truncated cylinder in 10 m, Haskind-Newman energy identity, reciprocity, Haskind vs pressure X.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "bem_test_meshes.hpp"
+#include "moorspec/bem/gdf.hpp"
+#include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/bem/panel_solver.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::bem;
+
+namespace {
+
+const double kRho = units::rho_seawater_kg_m3;
+const double kG = units::gravity_m_s2;
+
+// One period block of a WAMIT .out file: A(I,J), B(I,J) (divided by rho, rho omega) and the
+// diffraction exciting forces |X|/(rho g), phase [deg].
+struct WamitOutBlock {
+  std::map<int, std::pair<double, double>> ab;  // key 10 I + J
+  std::map<int, std::pair<double, double>> x;   // key I -> (mod, phase deg)
+};
+
+WamitOutBlock read_wamit_out_period(const std::string& path, const std::string& period_text) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::string line;
+  WamitOutBlock block;
+  bool inside = false, in_x = false;
+  while (std::getline(in, line)) {
+    if (line.find("Wave period (sec) =") != std::string::npos) {
+      if (inside) break;
+      inside = line.find(period_text) != std::string::npos;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.find("DIFFRACTION EXCITING") != std::string::npos) in_x = true;
+    std::istringstream s(line);
+    if (!in_x) {
+      int i, j;
+      double a, b;
+      if (s >> i >> j >> a >> b) block.ab[10 * i + j] = {a, b};
+    } else {
+      int i;
+      double mod, phase;
+      if (s >> i >> mod >> phase) block.x[i] = {mod, phase};
+    }
+  }
+  REQUIRE(!block.ab.empty());
+  return block;
+}
+
+// HAMS/WAMIT numeric files .1 (PER I J A B) and .3 (PER BETA I MOD PHA RE IM), keyed by period text
+// rounded to 1e-4 s.
+long period_key(double per) { return std::lround(per * 1e4); }
+
+std::map<std::pair<long, int>, std::pair<double, double>> read_dot1(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::map<std::pair<long, int>, std::pair<double, double>> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    double per, a, b = 0.0;
+    int i, j;
+    if (!(s >> per >> i >> j >> a)) continue;
+    s >> b;
+    out[{period_key(per), 10 * i + j}] = {a, b};
+  }
+  return out;
+}
+
+std::map<std::tuple<long, long, int>, Complex> read_dot3(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::map<std::tuple<long, long, int>, Complex> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    double per, beta, mod, pha, re, im;
+    int i;
+    if (s >> per >> beta >> i >> mod >> pha >> re >> im) out[{period_key(per), std::lround(beta), i}] = {re, im};
+  }
+  return out;
+}
+
+double phase_deg(const Complex& c) { return std::arg(c) / units::deg; }
+
+}  // namespace
+
+TEST_CASE("WAMIT hemisphere R 5 m in 50 m: A, B, X converge to WAMIT", "[bem][wave]") {
+  // sphere.out (WAMIT 6.415, 3943 panels, IRR = 1): body reference point at z = -2 m.
+  // Periods away from the first irregular frequency of the hemisphere (~2.5 s). Constant source
+  // panels converge at first order (test_bem_solver_limits), so the two-mesh Richardson value is
+  // compared tightly and the finer mesh loosely.
+  const std::string file = test::shared_data("hydro/wamit_hemisphere_h50/sphere.out");
+  PanelSolverOptions options;
+  options.headings_rad = {0.0};
+  options.reference_point_m = Vec3(0, 0, -2);
+  const PanelSolver coarse(test::hemisphere_mesh(5.0, 10, 20, true), options);
+  const PanelSolver fine(test::hemisphere_mesh(5.0, 20, 40, true), options);
+  for (const auto& [period, text] : {std::pair{5.0, "5.000000E+00"}, std::pair{12.0, "1.200000E+01"}}) {
+    const WamitOutBlock ref = read_wamit_out_period(file, text);
+    const double omega = 2 * units::pi / period;
+    const FiniteDepthGreenFunction green(omega, 50.0);
+    const FrequencyResult rc = coarse.solve(green);
+    const FrequencyResult rf = fine.solve(green);
+    for (int ij : {11, 33, 15}) {
+      const int i = ij / 10 - 1, j = ij % 10 - 1;
+      const double a_f = rf.added_mass(i, j) / kRho, a_c = rc.added_mass(i, j) / kRho;
+      const double b_f = rf.damping(i, j) / (kRho * omega), b_c = rc.damping(i, j) / (kRho * omega);
+      const auto [a_ref, b_ref] = ref.ab.at(ij);
+      INFO("T " << period << " A" << ij << " " << a_c << " " << a_f << " -> " << 2 * a_f - a_c << " WAMIT " << a_ref
+                << "; B" << ij << " " << b_c << " " << b_f << " -> " << 2 * b_f - b_c << " WAMIT " << b_ref);
+      CHECK(2 * a_f - a_c == Approx(a_ref).epsilon(0.01));
+      CHECK(a_f == Approx(a_ref).epsilon(0.035));
+      if (b_ref > 1.0) {  // skip the tiny surge damping at 12 s (relative noise)
+        CHECK(2 * b_f - b_c == Approx(b_ref).epsilon(0.015));
+        CHECK(b_f == Approx(b_ref).epsilon(0.035));
+      }
+    }
+    for (int i : {1, 3, 5}) {
+      const Complex xf = rf.excitation_diffraction[0][i - 1] / (kRho * kG);
+      const Complex xc = rc.excitation_diffraction[0][i - 1] / (kRho * kG);
+      const auto [mod_ref, pha_ref] = ref.x.at(i);
+      const double mod_extrapolated = 2 * std::abs(xf) - std::abs(xc);
+      INFO("T " << period << " |X" << i << "| " << std::abs(xc) << " " << std::abs(xf) << " -> " << mod_extrapolated
+                << " WAMIT " << mod_ref << "; phase " << phase_deg(xf) << " WAMIT " << pha_ref);
+      CHECK(mod_extrapolated == Approx(mod_ref).epsilon(0.01));
+      CHECK(std::abs(xf) == Approx(mod_ref).epsilon(0.02));
+      CHECK(std::abs(phase_deg(xf) - pha_ref) < 1.5);  // WAMIT prints whole degrees
+    }
+  }
+}
+
+TEST_CASE("HAMS truncated cylinder R 1 T 0.5 in 10 m on the HAMS mesh", "[bem][wave]") {
+  // Same 276-panel mesh as the HAMS certification run; periods T >= 2.8 s, well above the first
+  // irregular frequency (~1.18 s), which HAMS removes with a lid and this solver does not.
+  const std::string dir = test::shared_data("hydro/hams_cylinder_h10/");
+  const Mesh mesh = read_hams_pnl(dir + "Input/HullMesh.pnl");
+  const auto ab = read_dot1(dir + "Output_Benchmark/Wamit_format/Buoy.1");
+  const auto x = read_dot3(dir + "Output_Benchmark/Wamit_format/Buoy.3");
+  PanelSolverOptions options;
+  options.headings_rad = {0.0, 30.0 * units::deg};
+  const PanelSolver solver(mesh, options);
+  for (double nu : {0.1, 0.3, 0.5}) {  // HAMS input: deep-water wavenumber omega^2/g
+    const double omega = std::sqrt(nu * kG);
+    const long key = period_key(2 * units::pi / omega);
+    const FrequencyResult r = solver.solve(FiniteDepthGreenFunction(omega, 10.0));
+    for (int ij : {11, 22, 33}) {
+      const int i = ij / 10 - 1;
+      const auto [a_ref, b_ref] = ab.at({key, ij});
+      INFO("nu " << nu << " A" << ij << " " << r.added_mass(i, i) / kRho << " HAMS " << a_ref << "; B "
+                 << r.damping(i, i) / (kRho * omega) << " HAMS " << b_ref);
+      CHECK(r.added_mass(i, i) / kRho == Approx(a_ref).epsilon(0.02));
+      CHECK(r.damping(i, i) / (kRho * omega) == Approx(b_ref).epsilon(0.02));
+    }
+    INFO("not asserted (see docs/panel-method.md): A55 " << r.added_mass(4, 4) / kRho << " HAMS "
+                                                         << ab.at({key, 55}).first);
+    for (int b = 0; b < 2; ++b)
+      for (int i : {1, 3}) {
+        const Complex ref = x.at({key, b == 0 ? 0L : 30L, i});
+        const Complex got = r.excitation_diffraction[b][i - 1] / (kRho * kG);
+        INFO("nu " << nu << " beta " << b * 30 << " X" << i << " " << got << " HAMS " << ref);
+        CHECK(std::abs(got) == Approx(std::abs(ref)).epsilon(0.02));
+        CHECK(std::abs(phase_deg(got) - phase_deg(ref)) < 1.5);
+      }
+  }
+}
+
+TEST_CASE("Haskind-Newman energy identity, reciprocity and Haskind vs pressure X", "[bem][wave]") {
+  // A body without axial symmetry and with couplings: the truncated cylinder with an offset
+  // reference point, half mesh. B_jj = k/(8 pi rho g c_g) int_0^2pi |X_j(theta)|^2 d theta.
+  PanelSolverOptions options;
+  options.reference_point_m = Vec3(0.3, 0.0, -0.2);
+  options.headings_rad = {0.0, 45.0 * units::deg, 90.0 * units::deg, 150.0 * units::deg};
+  const PanelSolver solver(test::truncated_cylinder_mesh(1.0, 0.5, 48, 12, 12, true), options);
+  for (double period : {2.5, 4.0}) {
+    const double omega = 2 * units::pi / period;
+    const FrequencyResult r = solver.solve(FiniteDepthGreenFunction(omega, 10.0));
+    const double k = r.wavenumber_rad_m;
+    const double cg = group_velocity_m_s(omega, k, 10.0);
+    const int n_theta = 72;
+    Eigen::Matrix<double, 6, 1> energy = Eigen::Matrix<double, 6, 1>::Zero();
+    for (int t = 0; t < n_theta; ++t) {
+      const Vec6c X = solver.haskind_excitation(r, 2 * units::pi * t / n_theta);
+      energy += X.cwiseAbs2() * (2 * units::pi / n_theta);  // periodic trapezoid: spectral accuracy
+    }
+    energy *= k / (8 * units::pi * kRho * kG * cg);
+    for (int j : {0, 1, 2, 3, 4}) {
+      INFO("T " << period << " mode " << j + 1 << " B " << r.damping(j, j) << " energy " << energy[j]);
+      CHECK(energy[j] == Approx(r.damping(j, j)).epsilon(0.02));
+    }
+    // Reciprocity A_kj = A_jk, B_kj = B_jk (not imposed anywhere in the solver).
+    const double a_scale = r.added_mass.diagonal().cwiseAbs().maxCoeff();
+    const double b_scale = r.damping.diagonal().cwiseAbs().maxCoeff();
+    CHECK((r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff() < 0.01 * a_scale);
+    CHECK((r.damping - r.damping.transpose()).cwiseAbs().maxCoeff() < 0.01 * b_scale);
+    CHECK(std::abs(r.added_mass(0, 4)) > 0.02 * a_scale);  // the coupling tested is not trivially 0
+    // Haskind vs pressure integration of the diffraction solution.
+    for (std::size_t b = 0; b < options.headings_rad.size(); ++b) {
+      const Vec6c& xd = r.excitation_diffraction[b];
+      const Vec6c& xh = r.excitation_haskind[b];
+      const double scale = xd.head<3>().cwiseAbs().maxCoeff();
+      for (int i = 0; i < 6; ++i) {
+        INFO("T " << period << " beta " << b << " mode " << i + 1 << " diffraction " << xd[i] << " Haskind " << xh[i]);
+        CHECK(std::abs(xd[i] - xh[i]) < 0.015 * std::max(std::abs(xd[i]), 0.1 * scale));
+      }
+    }
+    // Head/following seas: no sway, roll, yaw excitation; port-starboard sign symmetry.
+    CHECK(std::abs(r.excitation_diffraction[0][1]) < 1e-8 * std::abs(r.excitation_diffraction[0][0]));
+    const Vec6c plus = solver.haskind_excitation(r, 40 * units::deg), minus = solver.haskind_excitation(r, -40 * units::deg);
+    CHECK(std::abs(plus[0] - minus[0]) < 1e-9 * std::abs(plus[0]));
+    CHECK(std::abs(plus[1] + minus[1]) < 1e-9 * std::abs(plus[1]));
+  }
+}
