@@ -1,6 +1,7 @@
 #include "moorspec/statics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -319,13 +320,21 @@ void check_restraint(const Mat6& K, const MooringModel& model) {
   Eigen::JacobiSVD<Mat6> svd(Ks, Eigen::ComputeFullV);
   const auto sv = svd.singularValues();
   if (sv[5] <= 1e-9 * sv[0]) {
-    const int dof = dominant_dof(svd.matrixV().col(5));
+    // Name every degree of freedom that dominates a (near) null mode.
+    std::string names;
+    std::array<bool, 6> named{};
+    for (int k = 5; k >= 0 && sv[k] <= 1e-9 * sv[0]; --k) {
+      const int dof = dominant_dof(svd.matrixV().col(k));
+      if (named[dof]) continue;
+      named[dof] = true;
+      names += (names.empty() ? "" : ", ") + std::string(kModeNames[dof]);
+    }
     std::string slack;
     const auto states = model.line_states(Eigen::VectorXd::Zero(model.dof_count()));
     for (const auto& s : states)
       if (s.slack) slack += (slack.empty() ? "" : ", ") + std::to_string(s.id);
-    throw ModelError(std::string(kModeNames[dof]) +
-                     " is unrestrained: no line, fender or hydrostatic stiffness acts in this degree of freedom" +
+    throw ModelError("unrestrained degree(s) of freedom: " + names +
+                     ": no line, fender or hydrostatic stiffness acts there" +
                      (slack.empty() ? std::string("") : " (slack lines at the start: " + slack + ")"));
   }
 }

@@ -40,21 +40,43 @@ int main(int argc, char** argv) {
   nlohmann::json j = parse_json_file(argv[1]);
   Design design = design_from_json(j, argv[1]);
   std::vector<Parameter> params;
-  // Mooring-dolphin hook plan positions (breasting dolphins are fixed by the fender line).
+  // Bounds keep the reconstruction physical (docs/withnell-bay.md): head lines lead forward from the
+  // forecastle, stern lines aft from the poop, breast lines from the shoulders, springs from the
+  // ends of the parallel body to the outer breasting dolphins; hooks on the dolphin decks.
+  auto group_of_dolphin = [&](const Dolphin& d) {
+    for (const auto& l : design.lines)
+      if (design.jetty.dolphins[l.dolphin_index].id == d.id) return l.group;
+    return std::string();
+  };
   for (auto& d : design.jetty.dolphins) {
+    const double x = d.hook_position_m.x();
     if (d.breasting) {
-      params.push_back({"dolphin " + d.id + " hook X2", &d.hook_position_m.y(), -12.0, -1.0});
+      params.push_back({"dolphin " + d.id + " hook X1", &d.hook_position_m.x(), x - 8, x + 8});
+      params.push_back({"dolphin " + d.id + " hook X2", &d.hook_position_m.y(), -14.0, -2.0});
       continue;
     }
-    const double x = d.hook_position_m.x();
-    params.push_back({"dolphin " + d.id + " X1", &d.hook_position_m.x(), x - 25, x + 25});
-    params.push_back({"dolphin " + d.id + " X2", &d.hook_position_m.y(), -70.0, -10.0});
+    const std::string g = group_of_dolphin(d);
+    double lo = x - 30, hi = x + 30;
+    if (g == "head") { lo = 160; hi = 200; }
+    if (g == "stern") { lo = -200; hi = -160; }
+    if (g.find("breast fwd") != std::string::npos) { lo = 95; hi = 130; }
+    if (g.find("breast aft") != std::string::npos) { lo = -130; hi = -95; }
+    params.push_back({"dolphin " + d.id + " X1", &d.hook_position_m.x(), lo, hi});
+    params.push_back({"dolphin " + d.id + " X2", &d.hook_position_m.y(), -70.0, -15.0});
+    // Horizontal stiffness of the mooring dolphin (pile group, in series with its lines) [N/m].
+    params.push_back({"dolphin " + d.id + " stiffness", &d.horizontal_stiffness_N_m, 300 * 9806.65, 5000 * 9806.65});
   }
-  // Fairlead positions along the ship and heights above keel.
   for (auto& l : design.lines) {
     Vec3& f = l.fairlead_from_keel_midship_m;
-    params.push_back({"fairlead " + l.fairlead_name + " x", &f.x(), f.x() - 12, std::min(f.x() + 12, 133.0)});
-    params.push_back({"fairlead " + l.fairlead_name + " z", &f.z(), 24.0, 32.0});
+    double lo = f.x() - 12, hi = f.x() + 12;
+    if (l.group == "head") { lo = 118; hi = 133; }
+    if (l.group == "stern") { lo = -133; hi = -118; }
+    if (l.group == "breast fwd") { lo = 100; hi = 118; }
+    if (l.group == "breast aft") { lo = -118; hi = -100; }
+    if (l.group == "spring fwd") { lo = 85; hi = 112; }
+    if (l.group == "spring aft") { lo = -112; hi = -85; }
+    params.push_back({"fairlead " + l.fairlead_name + " x", &f.x(), lo, hi});
+    params.push_back({"fairlead " + l.fairlead_name + " z", &f.z(), 24.0, 31.5});
   }
   const auto b1 = load_tide_reference("designs/withnell-bay/report-table-b1.json");
   int evaluations = 0;
@@ -99,13 +121,18 @@ int main(int argc, char** argv) {
   opt.set_maxeval(max_eval);
   opt.set_xtol_abs(1e-3);
   std::vector<double> initial_step;
-  for (auto& p : params) initial_step.push_back(std::min(2.0, 0.2 * (p.hi - p.lo)));
+  for (auto& p : params) initial_step.push_back(p.hi > 1e5 ? 0.1 * (p.hi - p.lo) : std::min(2.0, 0.2 * (p.hi - p.lo)));
   opt.set_initial_step(initial_step);
   double fmin = 0;
-  try {
-    opt.optimize(x0, fmin);
-  } catch (const std::exception& e) {
-    std::cerr << "nlopt stopped: " << e.what() << "\n";
+  // BOBYQA restarts: the piecewise-smooth objective (slack lines, contact) stalls a single run.
+  for (int restart = 0; restart < 4 && evaluations < max_eval; ++restart) {
+    opt.set_maxeval(max_eval - evaluations);
+    try {
+      opt.optimize(x0, fmin);
+    } catch (const std::exception& e) {
+      std::cerr << "nlopt stopped: " << e.what() << "\n";
+    }
+    std::cerr << "restart " << restart << ": objective " << fmin << " after " << evaluations << " evaluations\n";
   }
   objective(x0, initial_step, nullptr);
   std::cerr << "evaluations " << evaluations << ", objective " << fmin << "\n";
@@ -114,6 +141,7 @@ int main(int argc, char** argv) {
     auto& jd = j["jetty"]["dolphins"][i];
     jd["position_m"] = {std::round(design.jetty.dolphins[i].hook_position_m.x() * 100) / 100,
                         std::round(design.jetty.dolphins[i].hook_position_m.y() * 100) / 100};
+    jd["stiffness_kN_per_m"] = std::round(design.jetty.dolphins[i].horizontal_stiffness_N_m / 1000.0);
   }
   for (const auto& l : design.lines) {
     auto& f = j["fairleads"][l.fairlead_name];
