@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "bem_test_meshes.hpp"
 #include "moorspec/bem/panel_solver.hpp"
@@ -89,4 +90,66 @@ TEST_CASE("WAMIT hemisphere R 5 m in 50 m: infinite-frequency added mass", "[bem
   // The bed barely matters at h/R = 10 (< 1 %), and it increases the heave added mass.
   CHECK(a33[1] > deep33);
   CHECK(a33[1] / deep33 - 1.0 < 0.01);
+}
+
+namespace {
+// The unbounded-fluid kernel 1/r alone: a body far from any boundary.
+class UnboundedRankine final : public GreenFunction {
+ public:
+  const std::vector<RankineImage>& rankine_images() const override { return images_; }
+  bool has_regular_part() const override { return false; }
+  void regular_part(const Vec3&, const Vec3&, Complex& value, Vec3c& gradient_x) const override {
+    value = 0.0;
+    gradient_x.setZero();
+  }
+  double wavenumber_rad_m() const override { return 0.0; }
+  double depth_m() const override { return std::numeric_limits<double>::infinity(); }
+  double omega_rad_s() const override { return 0.0; }
+
+ private:
+  std::vector<RankineImage> images_{{1.0, 1.0, 0.0}};
+};
+}  // namespace
+
+TEST_CASE("prolate spheroid in unbounded fluid: Lamb's translational and rotational added mass", "[bem]") {
+  // Lamb (1932) Hydrodynamics sec. 373, semi-axes a > b = c, eccentricity e:
+  //   alpha0 = 2(1-e^2)/e^3 (ln((1+e)/(1-e))/2 - e),  beta0 = 1/e^2 - (1-e^2)/(2e^3) ln((1+e)/(1-e)),
+  //   k1 = alpha0/(2 - alpha0) (axial), k2 = beta0/(2 - beta0) (transverse),
+  //   k' = e^4 (beta0 - alpha0) / ((2 - e^2)(2e^2 - (2 - e^2)(beta0 - alpha0))) (rotation about a
+  //   transverse axis, relative to the displaced fluid's moment of inertia rho V (a^2 + b^2)/5).
+  // An independent check of the rotational modes n_4..n_6 = x x n.
+  const double a = 2.0, b = 1.0, e = std::sqrt(1.0 - b * b / (a * a));
+  const double L = std::log((1 + e) / (1 - e));
+  const double alpha0 = 2 * (1 - e * e) / (e * e * e) * (0.5 * L - e);
+  const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * L;
+  const double k1 = alpha0 / (2 - alpha0), k2 = beta0 / (2 - beta0);
+  const double kr = std::pow(e, 4) * (beta0 - alpha0) / ((2 - e * e) * (2 * e * e - (2 - e * e) * (beta0 - alpha0)));
+  const double rho = units::rho_seawater_kg_m3, V = 4.0 / 3.0 * units::pi * a * b * b;
+  const UnboundedRankine green;
+  double c[2][3];
+  for (int l = 0; l < 2; ++l) {
+    const int level = l == 0 ? 16 : 32;
+    Mesh mesh;
+    mesh.symmetric_y = true;
+    test::add_sphere_patch(mesh, 1.0, units::pi, level, units::pi, 2 * units::pi, level);
+    for (auto& p : mesh.panels) {
+      for (auto& v : p.vertices) v.x() *= a;  // stretch the sphere into the spheroid
+      const FlatPanel f = make_flat_panel(p.vertices);
+      p.centroid = f.centroid;
+      p.normal = f.normal;
+      p.area_m2 = f.area_m2;
+    }
+    const FrequencyResult r = PanelSolver(mesh, {}).solve(green);
+    c[l][0] = r.added_mass(0, 0) / (rho * V);
+    c[l][1] = r.added_mass(1, 1) / (rho * V);
+    c[l][2] = r.added_mass(4, 4) / (rho * V * (a * a + b * b) / 5);
+    CHECK(r.added_mass(5, 5) == Approx(r.added_mass(4, 4)).epsilon(1e-2));  // axisymmetric
+  }
+  const double exact[3] = {k1, k2, kr};
+  for (int m = 0; m < 3; ++m) {
+    const double extrapolated = 2 * c[1][m] - c[0][m];
+    INFO("coefficient " << m << ": " << c[0][m] << " " << c[1][m] << " -> " << extrapolated << " Lamb " << exact[m]);
+    CHECK(extrapolated == Approx(exact[m]).epsilon(0.02));
+    CHECK(c[1][m] == Approx(exact[m]).epsilon(0.04));
+  }
 }
