@@ -221,3 +221,26 @@ TEST_CASE("Haskind-Newman energy identity, reciprocity and Haskind vs pressure X
     CHECK(std::abs(plus[1] + minus[1]) < 1e-9 * std::abs(plus[1]));
   }
 }
+
+TEST_CASE("low frequency in shallow water: heave added mass grows like ln(1/kh)", "[bem][wave]") {
+  // Hemisphere R 1 m in h = 2 m (notes/finite-depth-bem.md sec. 5): Capytaine a33/(rho V) = 1.490,
+  // 1.758, 2.109 at kh = 0.10, 0.05, 0.02; the slope per unit ln(1/kh) is rho A_wp^2/(2 pi h) / (rho V)
+  // = (pi^2/(4 pi)) / (2 pi/3) = 0.375 (a net vertical flux spreading as a 2-D source).
+  const double h = 2.0, rhoV = kRho * 2.0 / 3.0 * units::pi;
+  const PanelSolver solver(test::hemisphere_mesh(1.0, 12, 24, true), {});
+  const double khs[3] = {0.1, 0.05, 0.02}, capytaine[3] = {1.490, 1.758, 2.109};
+  double a33[3];
+  for (int i = 0; i < 3; ++i) {
+    const double k = khs[i] / h, omega = std::sqrt(kG * k * std::tanh(khs[i]));
+    const FrequencyResult r = solver.solve(FiniteDepthGreenFunction(omega, h));
+    CHECK(r.wavenumber_rad_m == Approx(k).epsilon(1e-9));
+    a33[i] = r.added_mass(2, 2) / rhoV;
+    INFO("kh " << khs[i] << " a33/rhoV " << a33[i] << " Capytaine " << capytaine[i]);
+    CHECK(a33[i] == Approx(capytaine[i]).epsilon(0.02));
+  }
+  const double slope = (a33[2] - a33[0]) / std::log(khs[0] / khs[2]);
+  const double capytaine_slope = (capytaine[2] - capytaine[0]) / std::log(khs[0] / khs[2]);
+  INFO("slope " << slope << " Capytaine " << capytaine_slope);
+  CHECK(slope == Approx(capytaine_slope).epsilon(0.02));
+  CHECK(slope == Approx(0.375).epsilon(0.03));  // leading-order asymptote: ln(1/kh) + const
+}
