@@ -153,3 +153,25 @@ TEST_CASE("prolate spheroid in unbounded fluid: Lamb's translational and rotatio
     CHECK(c[1][m] == Approx(exact[m]).epsilon(0.04));
   }
 }
+
+TEST_CASE("panel solver rejects invalid options and degenerate meshes with precise errors", "[bem]") {
+  PanelSolverOptions options;
+  std::string why;
+  CHECK(options.IsValid(&why));
+  options.rho_kg_m3 = -1.0;
+  CHECK_FALSE(options.IsValid(&why));
+  CHECK(why.find("rho_kg_m3") != std::string::npos);
+  options = {};
+  options.integrals.quadrature_within_diameters = 1.0;  // below exact_within_diameters
+  CHECK_FALSE(options.IsValid(&why));
+  CHECK(why.find("quadrature_within_diameters") != std::string::npos);
+  CHECK_THROWS_AS(PanelSolver(test::hemisphere_mesh(1.0, 4, 8, true), options), ModelError);
+
+  Mesh empty;
+  empty.name = "empty";
+  CHECK_THROWS_WITH(PanelSolver(empty, {}), Catch::Contains("no panels"));
+  Mesh bad = test::hemisphere_mesh(1.0, 4, 8, true);
+  bad.name = "bad";
+  bad.panels[3].vertices = {Vec3(0, 0, -1), Vec3(0, 0, -1), Vec3(0, 0, -1), Vec3(0, 0, -1)};
+  CHECK_THROWS_WITH(PanelSolver(bad, {}), Catch::Contains("panel 4"));
+}
