@@ -205,11 +205,18 @@ TEST_CASE("tanker: WAMIT .4 RAOs through the solver, transport to the origin", "
     moved.mass_matrix = tp.transpose() * *db.mass_matrix * tp;
     moved.external_damping = tp.transpose() * *db.external_damping * tp;
     moved.centre_of_gravity_m = *db.centre_of_gravity_m - p;
+    // Off the centreline the coefficients lose the port/starboard pattern: no mirror completion.
+    moved.port_starboard_symmetric = false;
     const MotionSystem s2 = database_motion_system(moved);
     const TransferTable t2 = compute_transfer(moved, s2, w, Eigen::MatrixXd::Zero(0, 6));
+    REQUIRE(t2.heading_count() == db.heading_count());
     double worst = 0;
-    for (std::size_t i = 0; i < t.motion.size(); ++i)
-      worst = std::max(worst, (t2.motion[i] - t.motion[i]).norm() / std::max(1e-12, t.motion[i].norm()));
+    for (std::size_t f = 0; f < db.frequency_count(); ++f)
+      for (std::size_t h = 0; h < db.heading_count(); ++h) {
+        const Vec6c& a = t.motion[f * t.heading_count() + index[h]];
+        const Vec6c& b = t2.motion[f * t2.heading_count() + h];
+        worst = std::max(worst, (b - a).norm() / std::max(1e-12, a.norm()));
+      }
     CHECK(worst < 1e-8);
   }
 }
