@@ -415,6 +415,49 @@ statistics::SpectralMoments row_moments(const Eigen::VectorXd& w, const Eigen::M
   return m;
 }
 
+namespace {
+
+// Moments of the eq. 6.3 maxima distribution scale with sigma and depend only on N:
+// E[a] = sigma g1(ln N), E[a^2] = sigma^2 g2(ln N). Tabulated once from the exact integrals of
+// statistics::RayleighMaximaDistribution (unit sigma) on ln N in [ln 2, ln 1e9] and interpolated
+// linearly (step 0.02 in ln N: relative error < 1e-5, tests/test_response_drift.cpp), so a batch of
+// sea states does not repeat adaptive quadratures.
+struct MaximaTable {
+  static constexpr double x0 = 0.69314718055994531, x1 = 20.723265836946411;  // ln 2, ln 1e9
+  static constexpr int n = 1002;
+  std::vector<double> g1, g2;
+  MaximaTable() : g1(n), g2(n) {
+    for (int i = 0; i < n; ++i) {
+      const double x = x0 + (x1 - x0) * i / (n - 1);
+      const statistics::RayleighMaximaDistribution d(1.0, std::exp(x));
+      g1[i] = d.mean_exact();
+      g2[i] = d.rms_exact() * d.rms_exact();
+    }
+  }
+  void at(double n_cycles, double& m1, double& m2) const {
+    const double x = std::clamp(std::log(n_cycles), x0, x1);
+    const double u = (x - x0) / (x1 - x0) * (n - 1);
+    const int i = std::min(n - 2, static_cast<int>(u));
+    const double t = u - i;
+    m1 = (1 - t) * g1[i] + t * g1[i + 1];
+    m2 = (1 - t) * g2[i] + t * g2[i + 1];
+  }
+};
+
+const MaximaTable& maxima_table() {
+  static const MaximaTable table;
+  return table;
+}
+
+}  // namespace
+
+void maxima_moments(double sigma, double n_cycles, double& mean, double& std) {
+  double g1 = 0, g2 = 0;
+  maxima_table().at(std::max(2.0, n_cycles), g1, g2);
+  mean = sigma * g1;
+  std = sigma * std::sqrt(std::max(0.0, g2 - g1 * g1));
+}
+
 QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, double mean,
                                        const StatisticsOptions& o) {
   QuantityStatistics q;
@@ -429,10 +472,9 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
   q.cycles_per_interval = std::isfinite(q.tz_s) ? o.interval_s / q.tz_s : 0.0;
   const double n = std::max(2.0, q.cycles_per_interval);
   const double intervals = o.duration_s / o.interval_s;
-  const statistics::RayleighMaximaDistribution dist(q.std, n);  // eq. 6.3
-  q.most_probable_max = dist.mode();
-  q.mean_max_interval = dist.mean_exact();
-  q.std_max_interval = dist.std_exact();
+  // eq. 6.3: F(a) = exp(-N exp(-a^2 / (2 sigma^2))); mode sigma sqrt(2 ln N) (eq. 8.11).
+  q.most_probable_max = q.std * std::sqrt(2.0 * std::log(n));
+  maxima_moments(q.std, n, q.mean_max_interval, q.std_max_interval);
   if (q.bandwidth_epsilon <= o.narrow_band_epsilon) {
     // eq. 6.4 (consistent form): a^2/(2 sigma^2) is Gumbel(ln N, 1) (eq. 8.11), so the interval
     // maxima squared have mean 2 sigma^2 (ln N + gamma_E) and std 2 sigma^2 pi/sqrt(6).
@@ -444,7 +486,8 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
     q.max_duration = statistics::expected_max_eq_6_5(q.mean_max_interval, q.std_max_interval, intervals);  // eq. 6.5
     q.form = MaximumForm::eq_6_5_gumbel;
   }
-  q.max_duration_exact = dist.expected_max_of_intervals_exact(intervals);
+  double std_total = 0;  // the max over m intervals of N cycles follows eq. 6.3 with m N cycles
+  maxima_moments(q.std, n * intervals, q.max_duration_exact, std_total);
   const double n_total = std::max(1.0, o.duration_s / q.tz_s);
   q.mpm_duration = statistics::most_probable_maximum(q.std, n_total);
   return q;

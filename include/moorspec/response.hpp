@@ -215,6 +215,10 @@ struct QuantityStatistics {
   statistics::SpectralMoments moments;
 };
 
+/// Mean and std of the largest of N Rayleigh amplitudes (eq. 6.3) [unit of sigma], from a table of
+/// the exact moments (relative error < 1e-5); N below 2 is held at 2.
+void maxima_moments(double sigma, double n_cycles, double& mean, double& std);
+
 /// Statistics from the moments of the dynamic part (eq. 6.3-6.5, 8.7). m0 = 0 gives zeros.
 QuantityStatistics quantity_statistics(const statistics::SpectralMoments& moments, double mean,
                                        const StatisticsOptions& options = {});
