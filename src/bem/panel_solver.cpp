@@ -215,19 +215,22 @@ FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
     // shared, oversubscribed machine, where Eigen's fine-grained parallel GEMM degrades badly
     // (measured 6x slower for N = 1152 at load 6 on 2 cores).
     const MatrixXc f_parity[2] = {0.5 * (f.topRows(n) + f.bottomRows(n)), 0.5 * (f.topRows(n) - f.bottomRows(n))};
-    MatrixXc phi_parity[2];
+    MatrixXc phi_parity[2], sigma_parity[2];
 #pragma omp parallel for schedule(static, 1) num_threads(2)
     for (int parity = 0; parity < 2; ++parity) {
       Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[parity]);
-      const MatrixXc sigma = lu.solve(f_parity[parity]);
-      phi_parity[parity] = S[parity] * sigma;
+      sigma_parity[parity] = lu.solve(f_parity[parity]);
+      phi_parity[parity] = S[parity] * sigma_parity[parity];
     }
     phi_full.topRows(n) = phi_parity[0] + phi_parity[1];
     phi_full.bottomRows(n) = phi_parity[0] - phi_parity[1];
+    out.source_strength.resize(n_full, n_rhs);
+    out.source_strength.topRows(n) = sigma_parity[0] + sigma_parity[1];
+    out.source_strength.bottomRows(n) = sigma_parity[0] - sigma_parity[1];
   } else {
     Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[0]);
-    const MatrixXc sigma = lu.solve(f);
-    phi_full = S[0] * sigma;
+    out.source_strength = lu.solve(f);
+    phi_full = S[0] * out.source_strength;
   }
   out.factorization_s = seconds_since(t_factor);
 
@@ -271,6 +274,66 @@ Vec6c PanelSolver::haskind_excitation(const FrequencyResult& r, double beta) con
       X[km] += (phi0 * full_generalised_normal_[p][km] - r.radiation_potential_m(p, km) * dphi0_dn) * full_area_[p];
   }
   return Complex(0.0, r.omega_rad_s * options_.rho_kg_m3) * X;
+}
+
+Complex PanelSolver::far_field_elevation(const FrequencyResult& r, int column, double theta) const {
+  if (r.source_strength.rows() != full_panel_count() || column < 0 || column >= r.source_strength.cols())
+    throw ModelError("bem far_field_elevation: no such problem in this result");
+  if (!(r.omega_rad_s > 0.0) || !std::isfinite(r.omega_rad_s)) throw ModelError("bem far_field_elevation: needs a wave frequency");
+  const double k = r.wavenumber_rad_m, h = r.depth_m, g = options_.gravity_m_s2;
+  const double nu = r.omega_rad_s * r.omega_rad_s / g;
+  // C0 cosh^2(kh) = k^2 / (h k^2 sech^2(kh) + nu), -> k in deep water (overflow-free form).
+  double c0_cosh2;
+  if (std::isinf(h)) {
+    c0_cosh2 = k;
+  } else {
+    const double sech = 1.0 / std::cosh(std::min(k * h, 350.0));
+    c0_cosh2 = k * k / (h * k * k * sech * sech + nu);
+  }
+  const double ct = std::cos(theta), st = std::sin(theta);
+  Complex sum = 0.0;
+  for (int p = 0; p < full_panel_count(); ++p) {
+    const Vec3& x = full_centroid_[p];
+    // cosh k(zeta + h)/cosh kh, overflow-free (as in incident_potential).
+    double vertical;
+    if (std::isinf(h)) {
+      vertical = std::exp(k * x.z());
+    } else {
+      vertical = (std::exp(k * x.z()) + std::exp(-k * (x.z() + 2.0 * h))) / (1.0 + std::exp(-2.0 * k * h));
+    }
+    const double phase = k * (x.x() * ct + x.y() * st);
+    sum += r.source_strength(p, column) * (full_area_[p] * vertical) * Complex(std::cos(phase), std::sin(phase));
+  }
+  // phi_s ~ Z(z) A(theta) e^{-ikr}/sqrt(kr), A = -i 2 pi C0 cosh^2(kh) sqrt(2/pi) e^{i pi/4} sum;
+  // eta = -(i omega/g) phi at z = 0.
+  const Complex e_pi4(std::cos(0.25 * units::pi), std::sin(0.25 * units::pi));
+  const Complex A = Complex(0.0, -2.0 * units::pi * c0_cosh2 * std::sqrt(2.0 / units::pi)) * e_pi4 * sum;
+  return Complex(0.0, -r.omega_rad_s / g) * A;
+}
+
+Eigen::Vector2d PanelSolver::mean_drift_far_field(const FrequencyResult& r, std::size_t b, const Vec6c* motion,
+                                                  int n_theta) const {
+  if (b >= r.headings_rad.size()) throw ModelError("bem mean_drift_far_field: heading index out of range");
+  if (n_theta < 8) throw ModelError("bem mean_drift_far_field: n_theta must be >= 8");
+  const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, g = options_.gravity_m_s2;
+  auto total = [&](double theta) {
+    Complex a = far_field_elevation(r, 6 + static_cast<int>(b), theta);
+    if (motion)
+      for (int j = 0; j < 6; ++j) a += Complex(0.0, omega) * (*motion)[j] * far_field_elevation(r, j, theta);
+    return a;
+  };
+  Eigen::Vector2d scattered = Eigen::Vector2d::Zero();
+  const double dtheta = 2.0 * units::pi / n_theta;
+  for (int t = 0; t < n_theta; ++t) {
+    const double theta = t * dtheta;
+    scattered += std::norm(total(theta)) * dtheta * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+  }
+  const double beta = r.headings_rad[b];
+  const Complex e_pi4(std::cos(0.25 * units::pi), std::sin(0.25 * units::pi));
+  const double cross = 2.0 * std::sqrt(2.0 * units::pi) * (std::conj(total(beta)) * e_pi4).real();
+  const double c = omega / k, cg = group_velocity_m_s(omega, k, r.depth_m);
+  return -(options_.rho_kg_m3 * g * cg / (2.0 * k * c)) *
+         (scattered + cross * Eigen::Vector2d(std::cos(beta), std::sin(beta)));
 }
 
 }  // namespace moorspec::bem

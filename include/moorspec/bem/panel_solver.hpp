@@ -67,6 +67,10 @@ struct FrequencyResult {
   /// Radiation potentials per unit velocity phi_j [m^2/s / (m/s)] = [m] at the centroid of every
   /// panel of the full body (the stored half first, then its mirror images), 6 columns.
   Eigen::Matrix<Complex, Eigen::Dynamic, 6> radiation_potential_m;
+  /// Source strengths sigma (phi = int sigma G dS) on the full body, same panel order: 6 radiation
+  /// columns (per unit velocity, [-]) then one per diffraction heading (per unit amplitude [1/s]).
+  /// Used by the far-field (Kochin) post-processing.
+  Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic> source_strength;
   double assembly_s = 0.0, factorization_s = 0.0, total_s = 0.0;  // wall time [s]
 };
 
@@ -82,6 +86,24 @@ class PanelSolver {
 
   /// Haskind exciting force for any heading beta [rad] from a solved frequency [N/m, N m/m].
   Vec6c haskind_excitation(const FrequencyResult& result, double heading_rad) const;
+
+  /// Far-field wave elevation amplitude a(theta) of problem `column` (0..5: radiation mode per unit
+  /// velocity [m / (m/s)], 6 + b: diffraction at heading b per unit amplitude [-]):
+  ///   eta(r, theta) ~ a(theta) e^{-i k r} / sqrt(k r)   (r -> inf, e^{+i omega t}),
+  /// from the far field of the source distribution, G ~ 2 pi C0 cosh k(z+h) cosh k(zeta+h)
+  /// (-i) H0^(2)(k R) (John 1950; notes/finite-depth-bem.md sec. 3, conjugated).
+  Complex far_field_elevation(const FrequencyResult& result, int column, double theta_rad) const;
+
+  /// Mean horizontal drift force (Maruo 1960 far-field momentum balance, finite depth) for
+  /// heading index b, per unit wave amplitude squared [N/m^2]:
+  ///   F = -(rho g c_g / (2 k c)) [ int |a|^2 e_r d theta + 2 sqrt(2 pi) Re(a*(beta) e^{i pi/4}) e_beta ]
+  /// with a = a_7 + sum_j i omega xi_j a_j the total disturbance (xi = motion per unit amplitude,
+  /// nullptr: fixed body). The momentum flux of a finite-depth wave is taken as E c_g/c along its
+  /// direction (radiation stress with the mean set-down balancing the isotropic part), which gives
+  /// the 2-D result 2 E R^2 c_g/c (Longuet-Higgins 1977) for a reflecting body. Trapezoidal rule
+  /// with n_theta points (periodic, spectrally accurate).
+  Eigen::Vector2d mean_drift_far_field(const FrequencyResult& result, std::size_t heading_index,
+                                       const Vec6c* motion_per_amplitude = nullptr, int n_theta = 360) const;
 
   /// Number of panels of the full body (twice the stored ones for a y-symmetric mesh).
   int full_panel_count() const { return static_cast<int>(full_centroid_.size()); }
