@@ -1,0 +1,273 @@
+// Database builder: list parsing, box irregular frequencies, the whole chain (mesh -> solver ->
+// HydroDatabase -> WAMIT files -> reader) on the HAMS truncated cylinder in 10 m against HAMS,
+// bad input, and a subset check of the committed default database in hydro/.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "moorspec/bem/database_builder.hpp"
+#include "moorspec/bem/gdf.hpp"
+#include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/hydro.hpp"
+#include "moorspec/wamit.hpp"
+#include "run_cli.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::bem;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("moorspec_test_db_" + name);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+// Energy identity recomputed here from a database as read back: B_jj vs
+// k/(8 pi rho g c_g) int_0^2pi |X_j|^2 dtheta (periodic trapezoid on the symmetry-completed set).
+double energy_integral(const HydroDatabase& full, std::size_t w, int j) {
+  const double omega = full.omega_rad_s[w];
+  const double k = propagating_wavenumber_rad_m(omega * omega / full.g_m_s2, full.water_depth_m);
+  const double cg = group_velocity_m_s(omega, k, full.water_depth_m);
+  const std::size_t nb = full.heading_count();
+  double sum = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t c = (b + 1) % nb;
+    double dt = full.heading_rad[c] - full.heading_rad[b];
+    if (c == 0) dt += 2 * units::pi;
+    sum += 0.5 * dt * (std::norm(full.excitation.values[full.flat_index(w, b)][j]) +
+                       std::norm(full.excitation.values[full.flat_index(w, c)][j]));
+  }
+  return k / (8 * units::pi * full.rho_kg_m3 * full.g_m_s2 * cg) * sum;
+}
+
+}  // namespace
+
+TEST_CASE("period and heading lists: values, ranges, errors", "[builder]") {
+  CHECK(parse_value_list("5,6.5,8", "--periods") == std::vector<double>{5, 6.5, 8});
+  const auto r = parse_value_list("0:180:45", "--headings");
+  REQUIRE(r.size() == 5);
+  CHECK(r.back() == Approx(180));
+  const auto mixed = parse_value_list("5:7:1, 12:13:0.5,40", "--periods");
+  CHECK(mixed == std::vector<double>{5, 6, 7, 12, 12.5, 13, 40});
+  CHECK_THROWS_AS(parse_value_list("5:x:1", "--periods"), InputError);
+  CHECK_THROWS_AS(parse_value_list("5:7:0", "--periods"), InputError);
+  CHECK_THROWS_AS(parse_value_list("7:5:1", "--periods"), InputError);
+  CHECK_THROWS_AS(parse_value_list("5:7", "--periods"), InputError);
+  CHECK_THROWS_AS(parse_value_list("", "--periods"), InputError);
+}
+
+TEST_CASE("box estimate of the irregular frequencies matches notes sec. 1", "[builder]") {
+  // notes/finite-depth-bem.md sec. 1: first irregular period ~5.7 s at T 9 m, ~6.2 s at T 11.3 m
+  // (L 259 m, B 47.2 m).
+  const auto t9 = box_irregular_periods_s(259.0, 47.2, 9.0, 3.0);
+  const auto t11 = box_irregular_periods_s(259.0, 47.2, 11.3, 3.0);
+  REQUIRE(!t9.empty());
+  CHECK(t9.front() == Approx(5.7).epsilon(0.02));
+  CHECK(t11.front() == Approx(6.2).epsilon(0.02));
+  // Descending in period, all above the floor.
+  for (std::size_t i = 1; i < t9.size(); ++i) CHECK(t9[i] <= t9[i - 1]);
+  CHECK(t9.back() >= 3.0);
+}
+
+TEST_CASE("builder on the HAMS cylinder mesh in 10 m: files round-trip and match HAMS within 2 %", "[builder][bem]") {
+  const std::string dir = test::shared_data("hydro/hams_cylinder_h10/");
+  wamit::ReadOptions ro;
+  ro.producer = wamit::Producer::hams;
+  ro.water_depth_m = 10.0;
+  const HydroDatabase hams = wamit::read_database(dir + "Output_Benchmark/Wamit_format/Buoy", ro);
+  // Three HAMS periods well above the first irregular frequency (~1.2 s): ~6.3, 3.7, 2.8 s.
+  std::vector<std::size_t> picks;
+  for (double target : {6.3448, 3.6632, 2.8375}) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < hams.frequency_count(); ++i)
+      if (std::abs(2 * units::pi / hams.omega_rad_s[i] - target) < std::abs(2 * units::pi / hams.omega_rad_s[best] - target))
+        best = i;
+    REQUIRE(std::abs(2 * units::pi / hams.omega_rad_s[best] - target) < 1e-3);
+    picks.push_back(best);
+  }
+  DatabaseBuildOptions o;
+  o.water_depth_m = 10.0;
+  for (std::size_t i : picks) o.periods_s.push_back(2 * units::pi / hams.omega_rad_s[i]);
+  for (int b = 0; b < 360; b += 30) o.headings_rad.push_back(b * units::deg);
+  o.mass.kg_m = 0.5;  // CoG on the waterline of the 0.5 m draft cylinder (irrelevant to A, B, X)
+  o.mass.kxx_m = o.mass.kyy_m = o.mass.kzz_m = 0.5;
+  o.hull_name = "HAMS cylinder R 1 T 0.5";
+  const Mesh mesh = read_hams_pnl(dir + "Input/HullMesh.pnl");
+  const DatabaseBuildResult r = build_database(mesh, o);
+  CHECK(r.draft_m == Approx(0.5).epsilon(1e-6));
+  CHECK(r.full_panels == (mesh.symmetric_y ? 2 : 1) * r.stored_panels);
+  REQUIRE(r.database.frequency_count() == 3);
+  // Invariants of the build itself. The HAMS mesh is coarse (276 panels): the energy identity
+  // holds to 1 % in heave, 2.1 % in surge and 5.5 % in pitch at 2.8 s (12 headings integrate
+  // these cos^2 patterns exactly, so the residual is discretisation); yaw is ~0 (axisymmetric).
+  CHECK(r.invariants.energy_identity_checked);
+  CHECK(r.invariants.energy_identity_max_relative_error[0] < 0.025);
+  CHECK(r.invariants.energy_identity_max_relative_error[2] < 0.015);
+  CHECK(r.invariants.energy_identity_max_relative_error[4] < 0.06);
+  CHECK(r.invariants.max_asymmetry_added_mass < 0.02);
+  CHECK(r.invariants.haskind_max_relative_difference[0] < 0.02);
+  CHECK(r.invariants.haskind_max_relative_difference[2] < 0.02);
+
+  const std::string stem = temp_dir("cylinder") + "/cyl";
+  write_built_database(stem, r);
+  for (const char* ext : {".1", ".2", ".3", ".hst", ".frc", ".json", ".build.json"})
+    CHECK(std::filesystem::exists(stem + ext));
+  const HydroDatabase back = wamit::read_database(stem);
+  REQUIRE(back.frequency_count() == 3);
+  CHECK(back.water_depth_m == Approx(10.0));
+  CHECK(back.port_starboard_symmetric);
+  REQUIRE(back.mass_matrix.has_value());
+  CHECK((*back.mass_matrix)(0, 0) == Approx(units::rho_seawater_kg_m3 * *r.database.displaced_volume_m3).epsilon(1e-6));
+  CHECK(back.has_hydrostatics);
+  // Heave restoring of the cylinder: rho g A_wp, A_wp of the inscribed polygon ~ pi R^2 (1 %).
+  CHECK(back.hydrostatic_stiffness(2, 2) == Approx(units::rho_seawater_kg_m3 * units::gravity_m_s2 * units::pi).epsilon(0.01));
+  CHECK(back.excitation_haskind.values.size() == back.excitation.values.size());
+
+  const double rho = units::rho_seawater_kg_m3;
+  for (std::size_t n = 0; n < picks.size(); ++n) {
+    const std::size_t h = picks[n];
+    const double omega = hams.omega_rad_s[h];
+    // Our table is ascending in omega; find the matching row.
+    std::size_t w = 0;
+    while (w < 3 && std::abs(back.omega_rad_s[w] - omega) > 1e-5 * omega) ++w;
+    REQUIRE(w < 3);
+    for (int i : {0, 1, 2}) {
+      INFO("T " << 2 * units::pi / omega << " mode " << i + 1 << " A " << back.added_mass[w](i, i) / rho << " HAMS "
+                << hams.added_mass[h](i, i) / rho << "; B " << back.radiation_damping[w](i, i) << " HAMS "
+                << hams.radiation_damping[h](i, i));
+      CHECK(back.added_mass[w](i, i) == Approx(hams.added_mass[h](i, i)).epsilon(0.02));
+      CHECK(back.radiation_damping[w](i, i) == Approx(hams.radiation_damping[h](i, i)).epsilon(0.02));
+    }
+    for (double beta_deg : {0.0, 30.0}) {
+      const Vec6c x = back.excitation_at(omega, beta_deg * units::deg);
+      const Vec6c xh = hams.excitation_at(omega, beta_deg * units::deg);
+      for (int i : {0, 2}) {
+        INFO("T " << 2 * units::pi / omega << " beta " << beta_deg << " |X" << i + 1 << "| " << std::abs(x[i]) << " HAMS "
+                  << std::abs(xh[i]));
+        CHECK(std::abs(x[i]) == Approx(std::abs(xh[i])).epsilon(0.02));
+      }
+    }
+  }
+  // Sidecar and record.
+  const wamit::Sidecar sc = wamit::read_sidecar(stem + ".json");
+  CHECK(sc.solver == "moorspec-bem");
+  CHECK(sc.draft_m.value() == Approx(0.5));
+  std::ifstream rec(stem + ".build.json");
+  const nlohmann::json j = nlohmann::json::parse(rec);
+  CHECK(j["mesh"]["stored_panels"].get<int>() == r.stored_panels);
+  CHECK(j["periods_s"].size() == 3);
+  CHECK(j["timing"]["wall_time_s"].get<double>() > 0.0);
+}
+
+TEST_CASE("builder rejects bad input", "[builder]") {
+  const Mesh box = make_box_mesh(20.0, 8.0, 4.0, 6, 3, 2, true);
+  DatabaseBuildOptions o;
+  o.water_depth_m = 10.0;
+  o.periods_s = {8.0};
+  o.headings_rad = {0.0};
+  SECTION("draft deeper than the water") {
+    o.water_depth_m = 3.5;
+    CHECK_THROWS_AS(build_database(box, o), InputError);
+  }
+  SECTION("no periods") {
+    o.periods_s.clear();
+    CHECK_THROWS_AS(build_database(box, o), InputError);
+  }
+  SECTION("duplicate periods") {
+    o.periods_s = {8.0, 8.0};
+    CHECK_THROWS_AS(build_database(box, o), InputError);
+  }
+  SECTION("non-positive period") {
+    o.periods_s = {-1.0};
+    CHECK_THROWS_AS(build_database(box, o), InputError);
+  }
+  SECTION("duplicate heading modulo 360") {
+    o.headings_rad = {0.0, 2 * units::pi};
+    CHECK_THROWS_AS(build_database(box, o), InputError);
+  }
+  SECTION("draft above the hull depth") {
+    CHECK_THROWS_AS(hull_mesh_from_file(test::source_path("designs/withnell-bay/hull-northwest.json"), 30.0, 20, 8),
+                    InputError);
+  }
+}
+
+TEST_CASE("hydro solve CLI: bad input exits 2 with one line", "[builder][cli]") {
+  std::string out, err;
+  const std::string hull = test::source_path("designs/withnell-bay/hull-northwest.json");
+  CHECK(test::run_cli("hydro solve --hull " + hull + " --draft 9 --depth 8 --periods 10 --headings 0 --out /tmp/x_db",
+                      &out, &err) == 2);
+  CHECK(err.find("sea bed") != std::string::npos);
+  CHECK(test::run_cli("hydro solve --hull " + hull + " --draft 9 --depth 16 --periods 10:5:1 --headings 0 --out /tmp/x_db",
+                      &out, &err) == 2);
+  CHECK(test::run_cli("hydro solve --depth 16 --periods 10 --headings 0 --out /tmp/x_db", &out, &err) == 2);
+}
+
+TEST_CASE("default database hydro/: spec, sidecar, symmetry, energy identity, yaw added inertia", "[builder][hydro]") {
+  const DefaultDatabaseSpec spec = default_database_spec();
+  // Every database of the spec is committed.
+  for (const auto& c : spec.conditions)
+    for (double h : spec.water_depths_m) {
+      const std::string stem = test::source_path("hydro/" + spec.stem(c, h));
+      INFO(stem);
+      CHECK(std::filesystem::exists(stem + ".1"));
+      CHECK(std::filesystem::exists(stem + ".3"));
+      CHECK(std::filesystem::exists(stem + ".json"));
+    }
+  // Subset: ballast draft at 16.5 m.
+  const DefaultCondition& ballast = spec.conditions.front();
+  const std::string stem = test::source_path("hydro/" + spec.stem(ballast, 16.5));
+  const HydroDatabase db = wamit::read_database(stem);
+  const wamit::Sidecar sc = wamit::read_sidecar(stem + ".json");
+  CHECK(sc.water_depth_m == Approx(16.5));
+  CHECK(sc.draft_m.value() == Approx(ballast.draft_m).margin(1e-6));
+  CHECK(sc.solver == "moorspec-bem");
+  CHECK(sc.port_starboard_symmetric);
+  REQUIRE(db.frequency_count() == spec.periods_s.size());
+  CHECK(db.heading_count() == spec.headings_deg.size());
+  CHECK(!db.added_mass_zero_frequency.has_value());  // finite depth: no omega -> 0 row
+  CHECK(2 * units::pi / db.omega_rad_s.front() >= 150.0 - 1e-6);
+  REQUIRE(db.mass_matrix.has_value());
+  // Mass matrix: yaw inertia about the CoG = m kzz^2 (CoG on the centreline above x_B).
+  const double m = (*db.mass_matrix)(0, 0);
+  const Vec3 cg = *db.centre_of_gravity_m;
+  CHECK((*db.mass_matrix)(5, 5) - m * cg.x() * cg.x() == Approx(m * ballast.kzz_m * ballast.kzz_m).epsilon(1e-6));
+  CHECK(cg.z() == Approx(ballast.kg_m - ballast.draft_m).margin(1e-9));
+
+  const HydroDatabase full = complete_headings_by_symmetry(db);
+  REQUIRE(full.headings_cover_circle());
+  int checked = 0;
+  for (std::size_t w = 0; w < db.frequency_count(); ++w) {
+    const double period = 2 * units::pi / db.omega_rad_s[w];
+    if (period < 7.5) continue;  // irregular-frequency band of this hull (no lid): not asserted
+    const Mat6& A = db.added_mass[w];
+    const Mat6& B = db.radiation_damping[w];
+    // Reciprocity of the sway-roll-yaw and surge-heave-pitch couplings, relative to the diagonals.
+    for (auto [i, j] : {std::pair{1, 3}, {1, 5}, {3, 5}, {0, 2}, {0, 4}, {2, 4}}) {
+      INFO("T " << period << " A" << i + 1 << j + 1);
+      CHECK(std::abs(A(i, j) - A(j, i)) < 0.02 * std::sqrt(std::abs(A(i, i) * A(j, j))));
+      CHECK(std::abs(B(i, j) - B(j, i)) < 0.03 * std::sqrt(std::abs(B(i, i) * B(j, j))) + 1e-6 * B.cwiseAbs().maxCoeff());
+    }
+    // Energy identity on sway, heave, yaw (the moored-ship modes; surge/pitch too above 8 s).
+    for (int j : {0, 1, 2, 4, 5}) {
+      const double e = energy_integral(full, w, j);
+      INFO("T " << period << " mode " << j + 1 << " B " << B(j, j) << " energy " << e);
+      CHECK(e == Approx(B(j, j)).epsilon(0.02));
+    }
+    ++checked;
+  }
+  CHECK(checked >= 25);
+  // Yaw added inertia near the 16.4 s natural period: of order the report's 3.2e11 kg m^2 (8.2.2).
+  const double a66 = db.added_mass_at(2 * units::pi / 16.0)(5, 5);
+  INFO("A66(16 s) " << a66);
+  CHECK(a66 > 2.0e11);
+  CHECK(a66 < 4.5e11);
+  // Shallow water: yaw damping at 16 s much larger than deep-water values (~2.5e9 for the 246 m
+  // tanker, notes sec. 9) -- of order 1e10-1e11.
+  const double b66 = db.radiation_damping_at(2 * units::pi / 16.0)(5, 5);
+  CHECK(b66 > 1e10);
+}
