@@ -11,8 +11,11 @@
 
 #include "moorspec/bem/bem_to_hydro.hpp"
 #include "moorspec/bem/gdf.hpp"
+#include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/panel_solver.hpp"
+#include "moorspec/hydro.hpp"
+#include "moorspec/wamit.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -99,4 +102,39 @@ TEST_CASE("MSS tanker in 16 m at 12.64 s: A, B, X within 5 % of HAMS and Capytai
   CHECK_FALSE(db.zero_frequency_is_true_limit);
   CHECK(db.added_mass[0](5, 5) == r.added_mass(5, 5));
   CHECK(db.excitation.values[db.flat_index(0, 1)][1] == r.excitation_diffraction[1][1]);
+}
+
+TEST_CASE("MSS tanker, deep water, 12.64 s beam seas: free-floating far-field sway drift vs WAMIT .9", "[bem][tanker]") {
+  // WAMIT .9 is near-field pressure integration (a different method); for this hull the two agree
+  // in beam seas at 12.64 s (notes/finite-depth-bem.md sec. 7: Capytaine's far field 19.0 vs
+  // WAMIT 19.4 rho g A^2), while they differ in short waves and head seas. Motions from the
+  // WAMIT mass/hydrostatics/external roll damping (tanker.frc, .hst) with this solver's A, B, X.
+  const std::string stem = test::shared_data("hydro/mss_tanker_wamit_deep/tanker");
+  HydroDatabase db = wamit::read_database(stem);
+  const Mesh mesh = read_gdf(stem + ".gdf");
+  PanelSolverOptions options;
+  options.headings_rad = {90 * units::deg};
+  const PanelSolver solver(mesh, options);
+  const double omega = 2 * units::pi / 12.64, rho = units::rho_seawater_kg_m3, g = units::gravity_m_s2;
+  std::size_t io = 0;
+  for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i)
+    if (std::abs(db.omega_rad_s[i] - omega) < std::abs(db.omega_rad_s[io] - omega)) io = i;
+  REQUIRE(std::abs(db.omega_rad_s[io] - omega) < 1e-6);
+  const FrequencyResult r = solver.solve(DeepWaterGreenFunction(omega));
+  db.added_mass[io] = r.added_mass;
+  db.radiation_damping[io] = r.damping;
+  const Vec6c xi = free_floating_rao(db, io, r.excitation_diffraction[0]);
+  const Eigen::Vector2d free = solver.mean_drift_far_field(r, 0, &xi);
+  const Eigen::Vector2d fixed = solver.mean_drift_far_field(r, 0);
+  INFO("sway drift free " << free.y() / (rho * g) << " fixed " << fixed.y() / (rho * g) << " rho g A^2; WAMIT .9 19.426");
+  CHECK(free.y() / (rho * g) == Approx(19.426).epsilon(0.05));
+  CHECK(fixed.y() > free.y());  // a fixed hull reflects more than one moving with the wave
+  // Energy conservation of the fixed-body scattering (optical theorem) on the real hull.
+  double integral = 0.0;
+  const int n = 360;
+  for (int t = 0; t < n; ++t) integral += std::norm(solver.far_field_elevation(r, 6, 2 * units::pi * t / n));
+  integral *= 2 * units::pi / n;
+  const Complex forward = solver.far_field_elevation(r, 6, options.headings_rad[0]);
+  CHECK(integral ==
+        Approx(-2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real()).epsilon(2e-3));
 }
