@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "moorspec/response.hpp"
 #include "moorspec/statics.hpp"
 #include "registry.hpp"
 
@@ -13,10 +14,12 @@ struct StaticArgs {
   double water_level_m = 0.0;
   double loading_pct = 50.0;
   std::string force;
+  std::string hydro;
   bool json = false;
 };
 
-nlohmann::json equilibrium_json(const Design& design, const Equilibrium& eq, const Vec6& periods) {
+nlohmann::json equilibrium_json(const Design& design, const Equilibrium& eq, const Vec6& periods,
+                                const std::string& added_mass_source) {
   nlohmann::json out;
   out["design"] = design.file;
   out["water_level_m"] = eq.condition.water_level_m;
@@ -52,7 +55,7 @@ nlohmann::json equilibrium_json(const Design& design, const Equilibrium& eq, con
   nlohmann::json per = nlohmann::json::array();
   for (int k = 0; k < 6; ++k) per.push_back(std::isfinite(periods[k]) ? nlohmann::json(periods[k]) : nlohmann::json(nullptr));
   out["natural_periods_s"] = per;
-  out["natural_periods_added_mass"] = "design estimate (added_mass_factors)";
+  out["natural_periods_added_mass"] = added_mass_source;
   out["warnings"] = eq.warnings;
   return out;
 }
@@ -89,6 +92,9 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--water-level", args->water_level_m, "water level relative to chart datum [m]");
   sub->add_option("--loading", args->loading_pct, "loading condition [%]: 0 ballast .. 100 laden");
   sub->add_option("--external-force", args->force, "constant external load Fx,Fy,Fz,Mx,My,Mz [N, N m] (earth axes, about the CoG)");
+  sub->add_option("--hydro", args->hydro,
+                  "hydro database stem or directory for the natural periods' added mass (default: hydro/ in the "
+                  "repository when it holds databases, else the design's added-mass estimate)");
   sub->add_flag("--json", args->json, "print one JSON object (SI units)");
   sub->callback([args] {
     Design design = load_design(args->design);
@@ -105,9 +111,28 @@ CommandRegistration reg([](CLI::App& app) {
     Equilibrium eq = solve_equilibrium(model);
     for (const auto& w : pre.warnings) eq.warnings.push_back(w);
     std::vector<std::string> notes;
-    const Vec6 periods = natural_periods_s(eq.mass + eq.added_mass_estimate, eq.mooring_stiffness + eq.hydrostatic_stiffness, &notes);
+    Vec6 periods = natural_periods_s(eq.mass + eq.added_mass_estimate, eq.mooring_stiffness + eq.hydrostatic_stiffness, &notes);
+    std::string added_mass_source = "design estimate (added_mass_factors)";
+    // Natural periods with a hydrodynamic database's A(w) at the CoG when one is given or the
+    // repository's default database exists; a missing default is not an error (estimate kept).
+    const std::string default_hydro = std::string(MOORSPEC_SOURCE_DIR) + "/hydro";
+    const std::string hydro = args->hydro.empty() ? default_hydro : args->hydro;
+    try {
+      const double depth = c.water_level_m - design.jetty.bottom_level_m;
+      const response::DatabaseChoice choice = response::choose_database(hydro, eq.loading.draft_m, depth);
+      const response::MotionSystem system = response::make_motion_system(design, eq, choice.database);
+      const response::NaturalModes modes = response::natural_modes(choice.database, system);
+      periods = modes.period_s;
+      notes = modes.notes;
+      added_mass_source = "hydro database: " + choice.description;
+      for (const auto& w : choice.warnings) eq.warnings.push_back(w);
+    } catch (const InputError& e) {
+      if (!args->hydro.empty()) throw;
+      eq.warnings.push_back("no default hydro database usable (" + std::string(e.what()) +
+                            "): natural periods use the design's added-mass estimate");
+    }
     for (const auto& n : notes) eq.warnings.push_back(n);
-    if (args->json) print_json(equilibrium_json(design, eq, periods));
+    if (args->json) print_json(equilibrium_json(design, eq, periods, added_mass_source));
     else print_table(eq, periods);
   });
 });
