@@ -230,6 +230,11 @@ TEST_CASE("default database hydro/: spec, sidecar, symmetry, energy identity, ya
   REQUIRE(db.frequency_count() == spec.periods_s.size());
   CHECK(db.heading_count() == spec.headings_deg.size());
   CHECK(!db.added_mass_zero_frequency.has_value());  // finite depth: no omega -> 0 row
+  REQUIRE(db.added_mass_infinite_frequency.has_value());  // omega -> inf row from the Rankine limit
+  // Yaw and sway added mass decrease from the swell band to omega -> inf (deep tanker: a66(inf) /
+  // a66(16.9 s) = 0.38, notes sec. 9); here well below the 16 s value.
+  CHECK((*db.added_mass_infinite_frequency)(5, 5) < 0.6 * db.added_mass_at(2 * units::pi / 16.0)(5, 5));
+  CHECK((*db.added_mass_infinite_frequency)(5, 5) > 0.0);
   CHECK(2 * units::pi / db.omega_rad_s.front() >= 150.0 - 1e-6);
   REQUIRE(db.mass_matrix.has_value());
   // Mass matrix: yaw inertia about the CoG = m kzz^2 (CoG on the centreline above x_B).

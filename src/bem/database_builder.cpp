@@ -602,15 +602,17 @@ std::string DefaultDatabaseSpec::stem(const DefaultCondition& c, double depth_m)
 DefaultDatabaseSpec default_database_spec() {
   DefaultDatabaseSpec s;
   // Mass models: KG and radii of gyration from designs/withnell-bay/design.json (ballast and
-  // laden) and Table 6.1 (S125); kzz 60 m for all (design.json; eq. 8.8 of the report implies
+  // laden GM) and Table 6.1 (S125); kzz 60 m for all (design.json; eq. 8.8 of the report implies
   // 58.6 m with the S125 mass). Mass = rho V of the mesh (free floating at even keel).
   s.conditions = {
       {"nw-ballast-t9.00", "designs/withnell-bay/hull-northwest.json",
        "Northwest hull, Appendix E ballast draft 9.00 m; KG 16.00 m, kxx 17.80, kyy 62.00 (Table 6.1 NWSandp)",
        9.00, 16.00, 17.80, 62.00, 60.0},
       {"nw-laden-t10.95", "designs/withnell-bay/hull-northwest.json",
-       "Northwest hull, Appendix E laden draft 10.95 m; KG 18.94 m, kxx 17.56, kyy 62.16 (design.json laden, S125 values)",
-       10.95, 18.94, 17.56, 62.16, 60.0},
+       "Northwest hull, Appendix E laden draft 10.95 m; KG 16.16 m = KM_T 19.25 m of this hull - GM 3.09 m (design.json "
+       "laden GM; its KG 18.94 m is the S125 value and would leave GM 0.3 m on the narrower Northwest hull), kxx 17.56, "
+       "kyy 62.16",
+       10.95, 16.16, 17.56, 62.16, 60.0},
       {"s125-t11.30", "designs/withnell-bay/hull-s125.json",
        "S125 hull (MARIN standard loaded carrier, B 48.1 m, 103,858 m3) at its design draft 11.30 m; KG 18.94, kxx 17.56, "
        "kyy 62.16 (Table 6.1)",
@@ -629,7 +631,7 @@ DefaultDatabaseSpec default_database_spec() {
   for (int b = 0; b <= 180; b += 10) s.headings_deg.push_back(b);
   s.panels_length = 60;
   s.panels_girth = 20;
-  s.infinite_frequency_limit = false;
+  s.infinite_frequency_limit = true;  // omega -> inf row (PER = 0) from the finite-depth Rankine limit
   return s;
 }
 
