@@ -453,6 +453,20 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
                                   g4(inv.energy_identity_worst_period_s[j]) + " s (tolerance " +
                                   g4(100 * options.energy_identity_tolerance) + " %)");
   }
+  if (inv.energy_identity_checked) {
+    // Data-driven hint: the box estimate is only approximate for a ship hull, so periods where
+    // the identity fails badly (surge, sway, heave, pitch, yaw) are named as well.
+    std::string suspects;
+    for (std::size_t w = 0; w < inv.energy_identity_relative_error.size(); ++w) {
+      double worst = 0.0;
+      for (int j : {0, 1, 2, 4, 5}) worst = std::max(worst, inv.energy_identity_relative_error[w][j]);
+      if (worst > 0.05) suspects += (suspects.empty() ? "" : ", ") + g4(2 * units::pi / db.omega_rad_s[w]) + " s (" +
+                                    g4(100 * worst) + " %)";
+    }
+    if (!suspects.empty())
+      result.warnings.push_back("energy identity off by more than 5 % at " + suspects +
+                                ": probably irregular frequencies of the hull; do not use these periods");
+  }
   for (int j = 0; j < 6; ++j)
     if (inv.haskind_max_relative_difference[j] > options.haskind_tolerance)
       result.warnings.push_back(std::string("Haskind vs diffraction X, ") + kModeNames[j] + ": max difference " +
@@ -610,8 +624,7 @@ DefaultDatabaseSpec default_database_spec() {
        9.00, 16.00, 17.80, 62.00, 60.0},
       {"nw-laden-t10.95", "designs/withnell-bay/hull-northwest.json",
        "Northwest hull, Appendix E laden draft 10.95 m; KG 16.16 m = KM_T 19.25 m of this hull - GM 3.09 m (design.json "
-       "laden GM; its KG 18.94 m is the S125 value and would leave GM 0.3 m on the narrower Northwest hull), kxx 17.56, "
-       "kyy 62.16",
+       "laden GM and KG; the S125 KG 18.94 m would leave GM 0.3 m on the narrower Northwest hull), kxx 17.56, kyy 62.16",
        10.95, 16.16, 17.56, 62.16, 60.0},
       {"s125-t11.30", "designs/withnell-bay/hull-s125.json",
        "S125 hull (MARIN standard loaded carrier, B 48.1 m, 103,858 m3) at its design draft 11.30 m; KG 18.94, kxx 17.56, "
