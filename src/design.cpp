@@ -31,7 +31,8 @@ std::optional<double> optional_force_kN_or_t(const JsonView& v, const std::strin
 
 LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho) {
   v.allow_only({"displacement_t", "draft_m", "kg_m", "lcg_m", "gm_m", "gml_m", "kxx_m", "kyy_m", "kzz_m",
-                "waterplane_area_m2", "lcf_m", "frontal_windage_m2", "lateral_windage_m2"});
+                "waterplane_area_m2", "waterplane_il_m4", "kb_m", "lcf_m", "frontal_windage_m2",
+                "lateral_windage_m2"});
   LoadingCondition c;
   c.displacement_kg = 1000.0 * v.number("displacement_t", "t", 1.0, 1e7);
   c.draft_m = v.number("draft_m", "m", 0.1, 40.0);
@@ -57,19 +58,25 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
   c.lcf_m = v.number_or("lcf_m", c.lcg_m, "m", -ship.lpp_m / 2, ship.lpp_m / 2);
   if (!v.has("lcf_m")) c.estimates.push_back("LCF taken at the LCG");
   c.gm_m = v.number("gm_m", "m", -5.0, 50.0);
+  // Longitudinal metacentric height: given; or from the waterplane's longitudinal inertia about
+  // the LCF (GML = KB + I_L / V - KG); or estimated from the waterplane coefficient.
+  const double cwp = c.waterplane_area_m2 / (ship.lpp_m * ship.beam_m);
+  const double cb = ship.block_coefficient > 0 ? ship.block_coefficient : volume / (ship.lpp_m * ship.beam_m * c.draft_m);
+  const double kb_morrish = c.draft_m * (5.0 / 6.0 - cb / (3.0 * cwp));  // Morrish
+  if (v.has("gml_m") && v.has("waterplane_il_m4"))
+    v.fail_at("waterplane_il_m4", "give either gml_m or waterplane_il_m4 (with kb_m), not both");
   if (v.has("gml_m")) {
     c.gml_m = v.number("gml_m", "m", 1.0, 5000.0);
+  } else if (v.has("waterplane_il_m4")) {
+    const double il = v.number("waterplane_il_m4", "m^4", 1.0, 1e12);
+    const double kb = v.number_or("kb_m", kb_morrish, "m", 0.0, c.draft_m);
+    if (!v.has("kb_m")) c.estimates.push_back("KB from Morrish's formula");
+    c.gml_m = kb + il / volume - c.kg_m;
   } else {
-    // Longitudinal waterplane inertia from the waterplane coefficient (approximation
-    // I_L ~ (0.350 Cwp^2 - 0.405 Cwp + 0.146) B L^3, exact 1/12 B L^3 for a rectangle within 9 %),
-    // KB ~ T (5/6 - Cb/(3 Cwp)) (Morrish), GML = KB + I_L/V - KG.
-    const double cwp = c.waterplane_area_m2 / (ship.lpp_m * ship.beam_m);
+    // I_L ~ (0.350 Cwp^2 - 0.405 Cwp + 0.146) B L^3 (exact 1/12 B L^3 for a rectangle within 9 %).
     const double c_il = 0.350 * cwp * cwp - 0.405 * cwp + 0.146;
     const double il = c_il * ship.beam_m * std::pow(ship.lpp_m, 3);
-    const double cb = ship.block_coefficient > 0 ? ship.block_coefficient
-                                                 : volume / (ship.lpp_m * ship.beam_m * c.draft_m);
-    const double kb = c.draft_m * (5.0 / 6.0 - cb / (3.0 * cwp));
-    c.gml_m = kb + il / volume - c.kg_m;
+    c.gml_m = kb_morrish + il / volume - c.kg_m;
     c.estimates.push_back("GML from waterplane-coefficient estimate of I_L and Morrish KB");
   }
   c.frontal_windage_m2 = v.number_or("frontal_windage_m2", 0.0, "m^2", 0.0, 1e5);

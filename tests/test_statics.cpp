@@ -198,3 +198,22 @@ TEST_CASE("Withnell Bay reconstruction reproduces the report's stiffness figures
   CHECK(units::N_to_tonnef(mean_k) == Approx(40.0).epsilon(0.3));
   for (const auto& f : eq.fenders) CHECK(units::N_to_tonnef(f.stiffness_N_m) == Approx(270.0).epsilon(0.25));
 }
+
+TEST_CASE("GML from the waterplane's longitudinal inertia, or estimated", "[statics][design]") {
+  auto j = test::small_design_json();
+  // Box ship: I_L = B L^3 / 12 about the LCF, KB = T/2.
+  j["ship"]["laden"]["waterplane_area_m2"] = 200.0 * 32.0;
+  j["ship"]["laden"]["waterplane_il_m4"] = 32.0 * 200.0 * 200.0 * 200.0 / 12.0;
+  j["ship"]["laden"]["kb_m"] = 10.5 / 2;
+  const Design d = design_from_json(j, "box.json");
+  const double volume = 60000e3 / 1025.0;
+  CHECK(d.ship.laden.gml_m == Approx(10.5 / 2 + 32.0 * 8e6 / 12.0 / volume - 11.0));
+  // Without I_L, the Cwp estimate is within ~10 % of the box value for Cwp = 1.
+  auto k = test::small_design_json();
+  k["ship"]["laden"]["waterplane_area_m2"] = 200.0 * 32.0;
+  k["ship"]["block_coefficient"] = 1.0;
+  const Design e = design_from_json(k, "box2.json");
+  CHECK(e.ship.laden.gml_m == Approx(d.ship.laden.gml_m).epsilon(0.12));
+  j["ship"]["laden"]["gml_m"] = 300.0;
+  CHECK_THROWS_AS(design_from_json(j, "both.json"), InputError);
+}
