@@ -52,13 +52,30 @@ PanelSolver::PanelSolver(const Mesh& mesh, PanelSolverOptions options) : options
   if (!options_.IsValid(&why)) throw ModelError("bem panel solver options: " + why);
   if (mesh.panels.empty()) throw ModelError("bem panel solver: mesh '" + mesh.name + "' has no panels");
   symmetric_ = mesh.symmetric_y;
-  panels_.reserve(mesh.panels.size());
+  const Mesh& lid = options_.lid;
+  if (!lid.panels.empty() && lid.symmetric_y != mesh.symmetric_y)
+    throw ModelError("bem panel solver: lid '" + lid.name + "' and mesh '" + mesh.name + "' differ in symmetric_y");
+  panels_.reserve(mesh.panels.size() + lid.panels.size());
   for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
     try {
       panels_.push_back(make_flat_panel(mesh.panels[i].vertices));
     } catch (const ModelError& e) {
       throw ModelError("bem panel solver: mesh '" + mesh.name + "' panel " + std::to_string(i + 1) + ": " + e.what());
     }
+  }
+  n_body_ = static_cast<int>(panels_.size());
+  for (std::size_t i = 0; i < lid.panels.size(); ++i) {
+    FlatPanel p;
+    try {
+      p = make_flat_panel(lid.panels[i].vertices);
+    } catch (const ModelError& e) {
+      throw ModelError("bem panel solver: lid '" + lid.name + "' panel " + std::to_string(i + 1) + ": " + e.what());
+    }
+    for (int v = 0; v < p.n_vertices; ++v)
+      if (std::abs(p.vertices[v].z()) > 1e-6 * std::max(1.0, p.diameter_m))
+        throw ModelError("bem panel solver: lid '" + lid.name + "' panel " + std::to_string(i + 1) +
+                         " is not on the free surface z = 0");
+    panels_.push_back(p);
   }
   if (symmetric_)
     for (const auto& p : panels_) mirrors_.push_back(mirror_panel_y(p));
@@ -68,8 +85,14 @@ PanelSolver::PanelSolver(const Mesh& mesh, PanelSolverOptions options) : options
     full_area_.push_back(p.area_m2);
     full_generalised_normal_.push_back(generalised_normal(p.centroid, p.normal, options_.reference_point_m));
   };
-  for (const auto& p : panels_) add_full(p);
-  for (const auto& p : mirrors_) add_full(p);
+  auto add_lid = [&](const FlatPanel& p) {
+    full_lid_centroid_.push_back(p.centroid);
+    full_lid_area_.push_back(p.area_m2);
+  };
+  for (int i = 0; i < n_body_; ++i) add_full(panels_[i]);
+  for (int i = 0; i < static_cast<int>(mirrors_.size()) && i < n_body_; ++i) add_full(mirrors_[i]);
+  for (int i = n_body_; i < static_cast<int>(panels_.size()); ++i) add_lid(panels_[i]);
+  for (int i = n_body_; i < static_cast<int>(mirrors_.size()); ++i) add_lid(mirrors_[i]);
 }
 
 void incident_potential(const Vec3& x, double omega, double k, double h, double beta, double g, Complex& phi0,
@@ -148,7 +171,10 @@ FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
         Vec3 gv = Vec3::Zero();
         for (int m = 0; m < n_images; ++m) {
           const FlatPanel& ip = is_identity(images[m]) ? src : image_panels[side][m][j];
-          const bool self = side == 0 && i == j && is_identity(images[m]);
+          // On the lid (z = 0) the free-surface image of a lid panel is the panel itself.
+          const bool self = side == 0 && i == j &&
+                            (is_identity(images[m]) ||
+                             (i >= n_body_ && images[m].z_factor < 0.0 && images[m].z_offset_m == 0.0));
           const RankineIntegral r = rankine_integral(ip, x, iopt, self);
           sv += images[m].coefficient * r.value_m;
           gv += images[m].coefficient * r.gradient;
@@ -209,7 +235,48 @@ FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
   // Solve per parity and recombine potentials on the full body.
   MatrixXc phi_full(n_full, n_rhs);
   const auto t_factor = Clock::now();
-  if (symmetric_) {
+  const int nb = n_body_;     // hull unknowns per system
+  const int n_lid = n - nb;   // lid unknowns per system (0: no irregular-frequency removal)
+  if (n_lid > 0) {
+    // Extended boundary condition (docs/panel-method.md): the interior flow has no vertical
+    // velocity under the lid, d phi/dz(z = 0-) = 0. On z = 0 every G satisfies dG/dz = K G away
+    // from the source and a lid source sheet (G ~ 2/r there) adds its one-sided jump 4 pi sigma:
+    //     d phi/dz(0-) = 4 pi sigma(x) + K int sigma G dS = 0,   K = k tanh kh,
+    // scaled by 1/(4 pi); zero right-hand side. K = 0 for the Rankine limits (sigma_lid = 0:
+    // no irregular frequencies at omega = 0, and G = 0 on z = 0 at omega = inf).
+    const double K = !wave_problem ? 0.0 : (std::isinf(h) || k * h > 350.0 ? k : k * std::tanh(k * h));
+    for (int side = 0; side < n_sides; ++side) {
+      D[side].bottomRows(n_lid) = (K / (4.0 * units::pi)) * S[side].bottomRows(n_lid);
+      for (int i = nb; i < n; ++i) D[side](i, i) += 1.0;
+    }
+    const int n_parity = symmetric_ ? 2 : 1;
+    MatrixXc f_parity[2], sigma_parity[2], phi_parity[2];
+    for (int parity = 0; parity < n_parity; ++parity) {
+      f_parity[parity] = MatrixXc::Zero(n, n_rhs);
+      if (symmetric_)
+        f_parity[parity].topRows(nb) = 0.5 * (f.topRows(nb) + (parity == 0 ? 1.0 : -1.0) * f.bottomRows(nb));
+      else
+        f_parity[parity].topRows(nb) = f;
+    }
+#pragma omp parallel for schedule(static, 1) num_threads(2)
+    for (int parity = 0; parity < n_parity; ++parity) {
+      Eigen::PartialPivLU<Eigen::Ref<MatrixXc>> lu(D[parity]);
+      sigma_parity[parity] = lu.solve(f_parity[parity]);
+      phi_parity[parity] = S[parity].topRows(nb) * sigma_parity[parity];
+    }
+    out.source_strength.resize(n_full + full_lid_panel_count(), n_rhs);
+    if (symmetric_) {
+      phi_full.topRows(nb) = phi_parity[0] + phi_parity[1];
+      phi_full.bottomRows(nb) = phi_parity[0] - phi_parity[1];
+      out.source_strength.topRows(nb) = sigma_parity[0].topRows(nb) + sigma_parity[1].topRows(nb);
+      out.source_strength.middleRows(nb, nb) = sigma_parity[0].topRows(nb) - sigma_parity[1].topRows(nb);
+      out.source_strength.middleRows(2 * nb, n_lid) = sigma_parity[0].bottomRows(n_lid) + sigma_parity[1].bottomRows(n_lid);
+      out.source_strength.bottomRows(n_lid) = sigma_parity[0].bottomRows(n_lid) - sigma_parity[1].bottomRows(n_lid);
+    } else {
+      phi_full = phi_parity[0];
+      out.source_strength = sigma_parity[0];
+    }
+  } else if (symmetric_) {
     // The two parities are independent: factor them concurrently, one thread each (Eigen runs
     // its kernels serially inside an OpenMP region). Coarse-grained parallelism is robust on a
     // shared, oversubscribed machine, where Eigen's fine-grained parallel GEMM degrades badly
@@ -277,7 +344,8 @@ Vec6c PanelSolver::haskind_excitation(const FrequencyResult& r, double beta) con
 }
 
 Complex PanelSolver::far_field_elevation(const FrequencyResult& r, int column, double theta) const {
-  if (r.source_strength.rows() != full_panel_count() || column < 0 || column >= r.source_strength.cols())
+  if (r.source_strength.rows() != full_panel_count() + full_lid_panel_count() || column < 0 ||
+      column >= r.source_strength.cols())
     throw ModelError("bem far_field_elevation: no such problem in this result");
   if (!(r.omega_rad_s > 0.0) || !std::isfinite(r.omega_rad_s)) throw ModelError("bem far_field_elevation: needs a wave frequency");
   const double k = r.wavenumber_rad_m, h = r.depth_m, g = options_.gravity_m_s2;
@@ -303,6 +371,11 @@ Complex PanelSolver::far_field_elevation(const FrequencyResult& r, int column, d
     }
     const double phase = k * (x.x() * ct + x.y() * st);
     sum += r.source_strength(p, column) * (full_area_[p] * vertical) * Complex(std::cos(phase), std::sin(phase));
+  }
+  for (int q = 0; q < full_lid_panel_count(); ++q) {  // lid sources at z = 0: vertical factor 1
+    const Vec3& x = full_lid_centroid_[q];
+    const double phase = k * (x.x() * ct + x.y() * st);
+    sum += r.source_strength(full_panel_count() + q, column) * full_lid_area_[q] * Complex(std::cos(phase), std::sin(phase));
   }
   // phi_s ~ Z(z) A(theta) e^{-ikr}/sqrt(kr), A = -i 2 pi C0 cosh^2(kh) sqrt(2/pi) e^{i pi/4} sum;
   // eta = -(i omega/g) phi at z = 0.

@@ -49,6 +49,13 @@ struct PanelSolverOptions {
   /// field point lies within this many source-panel diameters of the source centroid or of its
   /// free-surface image (logarithmic behaviour of G near the free surface).
   double regular_quadrature_within_diameters = 2.0;
+  /// Irregular-frequency removal (docs/panel-method.md, "Irregular-frequency removal"): an
+  /// interior free-surface lid, flat panels on z = 0 inside the waterline (lid_mesh.hpp), with the
+  /// same symmetric_y as the hull mesh. Sources are also placed on the lid, whose rows require
+  /// the interior flow to have no vertical velocity under the lid, d phi/dz(0-) = 0, i.e.
+  /// 4 pi sigma + K int sigma G dS = 0 at the lid centroids (extended boundary condition).
+  /// Empty (the default): no lid, the plain source method, results bit-identical to before.
+  Mesh lid;
 
   /// True when every option is usable; otherwise false with a reason in *error (if non-null).
   bool IsValid(std::string* error) const;
@@ -69,7 +76,8 @@ struct FrequencyResult {
   Eigen::Matrix<Complex, Eigen::Dynamic, 6> radiation_potential_m;
   /// Source strengths sigma (phi = int sigma G dS) on the full body, same panel order: 6 radiation
   /// columns (per unit velocity, [-]) then one per diffraction heading (per unit amplitude [1/s]).
-  /// Used by the far-field (Kochin) post-processing.
+  /// With a lid (PanelSolverOptions::lid) the full lid's strengths follow the body rows (stored
+  /// half, then mirror). Used by the far-field (Kochin) post-processing.
   Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic> source_strength;
   double assembly_s = 0.0, factorization_s = 0.0, total_s = 0.0;  // wall time [s]
 };
@@ -107,19 +115,24 @@ class PanelSolver {
 
   /// Number of panels of the full body (twice the stored ones for a y-symmetric mesh).
   int full_panel_count() const { return static_cast<int>(full_centroid_.size()); }
-  /// Unknowns per linear system.
+  /// Number of lid panels of the full lid (0 without irregular-frequency removal).
+  int full_lid_panel_count() const { return static_cast<int>(full_lid_centroid_.size()); }
+  /// Unknowns per linear system (hull plus lid panels stored).
   int system_size() const { return static_cast<int>(panels_.size()); }
   const PanelSolverOptions& options() const { return options_; }
 
  private:
   PanelSolverOptions options_;
   bool symmetric_ = false;
-  std::vector<FlatPanel> panels_;   // stored panels (the half for a symmetric mesh)
+  int n_body_ = 0;                  // stored hull panels; panels_[n_body_..] are lid panels
+  std::vector<FlatPanel> panels_;   // stored panels (the half for a symmetric mesh), hull then lid
   std::vector<FlatPanel> mirrors_;  // their y-mirror images (symmetric mesh only)
   // Full-body collocation data: centroid, unit normal, area, generalised normals n_1..n_6.
   std::vector<Vec3> full_centroid_, full_normal_;
   std::vector<double> full_area_;
   std::vector<Vec6> full_generalised_normal_;
+  std::vector<Vec3> full_lid_centroid_;  // full lid (stored half, then mirror)
+  std::vector<double> full_lid_area_;
 };
 
 /// Incident potential per unit amplitude and its gradient at x [m] (WAMIT convention, see above).
