@@ -37,6 +37,21 @@ std::string fmt(double v, int precision = 3) {
   return o.str();
 }
 
+// Gradient of a fender's deflection delta = B/2 - sigma e_y . R^T (p_f - G) with respect to the
+// ship DOFs (1 x 6) and to the head displacement of its dolphin (1 x 2); pf_from_cog = p_f - G.
+struct DeflectionGradient {
+  Eigen::Matrix<double, 1, 6> ship;
+  Eigen::Matrix<double, 1, 2> dolphin;
+};
+DeflectionGradient fender_deflection_gradient(const Mat3& R, const Mat3 (&dR)[3], double sigma, const Vec3& pf_from_cog) {
+  const Vec3 ey = Vec3::UnitY();
+  DeflectionGradient g;
+  g.ship.head<3>() = sigma * (R * ey).transpose();
+  for (int k = 0; k < 3; ++k) g.ship(3 + k) = -sigma * (dR[k] * ey).dot(pf_from_cog);
+  g.dolphin = -sigma * (R * ey).transpose() * horizontal_embedding();
+  return g;
+}
+
 double scaled_residual(const Eigen::VectorXd& F) {
   // Moments are compared as forces at a 100 m lever arm, so that the tolerance is uniform.
   double m = 0;
@@ -195,10 +210,9 @@ Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatr
     F.segment<3>(3) += a.cross(f);
     F.segment<2>(dj) -= f.head<2>();
     if (tangent) {
-      Eigen::Matrix<double, 1, 6> ddelta_dus;
-      ddelta_dus.head<3>() = sigma * (R * ey).transpose();
-      for (int k = 0; k < 3; ++k) ddelta_dus(3 + k) = -sigma * (dR[k] * ey).dot(pf - G);
-      const Eigen::Matrix<double, 1, 2> ddelta_dd = -sigma * (R * ey).transpose() * P;
+      const DeflectionGradient ddelta = fender_deflection_gradient(R, dR, sigma, pf - G);
+      const Eigen::Matrix<double, 1, 6>& ddelta_dus = ddelta.ship;
+      const Eigen::Matrix<double, 1, 2>& ddelta_dd = ddelta.dolphin;
       Mat36 dn_dus = Mat36::Zero();
       for (int k = 0; k < 3; ++k) dn_dus.col(3 + k) = -sigma * dR[k] * ey;
       const Mat36 df_dus = kf * nf * ddelta_dus + reaction * dn_dus;
@@ -460,11 +474,8 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
     const Fender& fender = model.design().jetty.fenders[k];
     const Vec3 G = model.reference_cog_m() + u.head<3>();
     const Vec3 pf = fender.face_position_m + P * u.segment<2>(6 + 2 * fender.dolphin_index);
-    Eigen::Matrix<double, 1, 6> dd_us;
-    dd_us.head<3>() = sigma * (R * Vec3::UnitY()).transpose();
-    for (int j = 0; j < 3; ++j) dd_us(3 + j) = -sigma * (dR[j] * Vec3::UnitY()).dot(pf - G);
-    const Eigen::Matrix<double, 1, 2> dd_dd = -sigma * (R * Vec3::UnitY()).transpose() * P;
-    const Eigen::Matrix<double, 1, 6> total = dd_us + dd_dd * Td.middleRows(2 * fender.dolphin_index, 2);
+    const DeflectionGradient dd = fender_deflection_gradient(R, dR, sigma, pf - G);
+    const Eigen::Matrix<double, 1, 6> total = dd.ship + dd.dolphin * Td.middleRows(2 * fender.dolphin_index, 2);
     s.force_jacobian = s.stiffness_N_m * total.transpose();
     if (s.in_contact) {
       Vec6 g;
@@ -559,11 +570,9 @@ PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions
     for (int a = 0; a < m; ++a) lines[targeted[a]].free_segment()->unstretched_length_m += dl[a];
   }
   if (result.max_error_N >= 1.0) {
-    Vec6 net = Vec6::Zero();
     result.warnings.push_back("pretension targets not reached to 1 N (largest miss " + fmt(result.max_error_N / 1000, 3) +
                               " kN): the targets may not be in equilibrium (the surge components of the line "
                               "pretensions must balance: fender friction is not in the static model)");
-    (void)net;
   }
   for (int i : targeted) {
     result.free_length_m[i] = lines[i].free_segment()->unstretched_length_m;
