@@ -13,6 +13,7 @@
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/bem/mean_drift.hpp"
 #include "moorspec/bem/panel_solver.hpp"
 #include "moorspec/hydro.hpp"
 #include "moorspec/wamit.hpp"
@@ -124,11 +125,11 @@ TEST_CASE("MSS tanker, deep water, 12.64 s beam seas: free-floating far-field sw
   db.added_mass[io] = r.added_mass;
   db.radiation_damping[io] = r.damping;
   const Vec6c xi = free_floating_rao(db, io, r.excitation_diffraction[0]);
-  const Eigen::Vector2d free = solver.mean_drift_far_field(r, 0, &xi);
-  const Eigen::Vector2d fixed = solver.mean_drift_far_field(r, 0);
-  INFO("sway drift free " << free.y() / (rho * g) << " fixed " << fixed.y() / (rho * g) << " rho g A^2; WAMIT .9 19.426");
-  CHECK(free.y() / (rho * g) == Approx(19.426).epsilon(0.05));
-  CHECK(fixed.y() > free.y());  // a fixed hull reflects more than one moving with the wave
+  const MeanDrift free = mean_drift_far_field(solver, r, 0, &xi);
+  const MeanDrift fixed = mean_drift_far_field(solver, r, 0);
+  INFO("sway drift free " << free.sway_N_m2 / (rho * g) << " fixed " << fixed.sway_N_m2 / (rho * g) << " rho g A^2; WAMIT .9 19.426");
+  CHECK(free.sway_N_m2 / (rho * g) == Approx(19.426).epsilon(0.05));
+  CHECK(fixed.sway_N_m2 > free.sway_N_m2);  // a fixed hull reflects more than one moving with the wave
   // Energy conservation of the fixed-body scattering (optical theorem) on the real hull.
   double integral = 0.0;
   const int n = 360;

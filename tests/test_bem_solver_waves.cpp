@@ -245,13 +245,12 @@ TEST_CASE("low frequency in shallow water: heave added mass grows like ln(1/kh)"
   CHECK(slope == Approx(0.375).epsilon(0.03));  // leading-order asymptote: ln(1/kh) + const
 }
 
-TEST_CASE("far field: radiated energy equals B, optical theorem, drift of an axisymmetric body", "[bem][wave]") {
+TEST_CASE("far field: radiated energy equals B, optical theorem", "[bem][wave]") {
   // The far-field elevation a(theta) of the source distribution: radiated power
   // B_jj / 2 = (1/2) rho g c_g / k int |a_j|^2 d theta (checks the normalisation and the
   // vertical eigenfunction of the Kochin function against pressure-integrated B); for the fixed
   // body, energy conservation int |a_7|^2 = -2 sqrt(2 pi) Re(a_7*(beta) e^{i pi/4}) (checks the
-  // phase convention of the forward-scattering term); the drift of a body of revolution has the
-  // same magnitude for every heading and points along it.
+  // phase convention of the forward-scattering term). Mean drift: tests/test_bem_mean_drift.cpp.
   PanelSolverOptions options;
   options.reference_point_m = Vec3(0.3, 0.0, -0.2);
   options.headings_rad = {0.0, 1.0};
@@ -276,10 +275,5 @@ TEST_CASE("far field: radiated energy equals B, optical theorem, drift of an axi
       const double optical = -2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real();
       CHECK(integral_a2(6 + b) == Approx(optical).epsilon(1e-3));
     }
-    const Eigen::Vector2d f0 = solver.mean_drift_far_field(r, 0), f1 = solver.mean_drift_far_field(r, 1);
-    CHECK(f0.x() > 0.0);  // pushed along the wave direction
-    CHECK(std::abs(f0.y()) < 1e-9 * f0.x());
-    CHECK(f1.norm() == Approx(f0.norm()).epsilon(1e-3));
-    CHECK(std::atan2(f1.y(), f1.x()) == Approx(1.0).epsilon(1e-3));
   }
 }

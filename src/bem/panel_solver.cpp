@@ -347,7 +347,20 @@ Complex PanelSolver::far_field_elevation(const FrequencyResult& r, int column, d
   if (r.source_strength.rows() != full_panel_count() + full_lid_panel_count() || column < 0 ||
       column >= r.source_strength.cols())
     throw ModelError("bem far_field_elevation: no such problem in this result");
-  if (!(r.omega_rad_s > 0.0) || !std::isfinite(r.omega_rad_s)) throw ModelError("bem far_field_elevation: needs a wave frequency");
+  Eigen::VectorXcd weights = Eigen::VectorXcd::Zero(r.source_strength.cols());
+  weights[column] = 1.0;
+  std::vector<Complex> a, da;
+  far_field_pattern(r, weights, {theta}, a, da);
+  return a[0];
+}
+
+void PanelSolver::far_field_pattern(const FrequencyResult& r, const Eigen::VectorXcd& weights,
+                                    const std::vector<double>& thetas, std::vector<Complex>& elevation,
+                                    std::vector<Complex>& derivative) const {
+  const int n_full = full_panel_count(), n_lid = full_lid_panel_count();
+  if (r.source_strength.rows() != n_full + n_lid || weights.size() != r.source_strength.cols())
+    throw ModelError("bem far_field_pattern: result does not belong to this solver or weights mis-sized");
+  if (!(r.omega_rad_s > 0.0) || !std::isfinite(r.omega_rad_s)) throw ModelError("bem far_field_pattern: needs a wave frequency");
   const double k = r.wavenumber_rad_m, h = r.depth_m, g = options_.gravity_m_s2;
   const double nu = r.omega_rad_s * r.omega_rad_s / g;
   // C0 cosh^2(kh) = k^2 / (h k^2 sech^2(kh) + nu), -> k in deep water (overflow-free form).
@@ -358,55 +371,121 @@ Complex PanelSolver::far_field_elevation(const FrequencyResult& r, int column, d
     const double sech = 1.0 / std::cosh(std::min(k * h, 350.0));
     c0_cosh2 = k * k / (h * k * k * sech * sech + nu);
   }
-  const double ct = std::cos(theta), st = std::sin(theta);
-  Complex sum = 0.0;
-  for (int p = 0; p < full_panel_count(); ++p) {
-    const Vec3& x = full_centroid_[p];
-    // cosh k(zeta + h)/cosh kh, overflow-free (as in incident_potential).
-    double vertical;
-    if (std::isinf(h)) {
-      vertical = std::exp(k * x.z());
-    } else {
-      vertical = (std::exp(k * x.z()) + std::exp(-k * (x.z() + 2.0 * h))) / (1.0 + std::exp(-2.0 * k * h));
-    }
-    const double phase = k * (x.x() * ct + x.y() * st);
-    sum += r.source_strength(p, column) * (full_area_[p] * vertical) * Complex(std::cos(phase), std::sin(phase));
+  // Combined strength times area times the depth factor cosh k(zeta + h)/cosh kh of each source
+  // (overflow-free as in incident_potential; lid sources sit at z = 0: factor 1).
+  const Eigen::VectorXcd sigma = r.source_strength * weights;
+  std::vector<Complex> w(n_full + n_lid);
+  std::vector<Vec3> x(n_full + n_lid);
+  for (int p = 0; p < n_full; ++p) {
+    const Vec3& c = full_centroid_[p];
+    const double vertical = std::isinf(h) ? std::exp(k * c.z())
+                                          : (std::exp(k * c.z()) + std::exp(-k * (c.z() + 2.0 * h))) / (1.0 + std::exp(-2.0 * k * h));
+    w[p] = sigma[p] * (full_area_[p] * vertical);
+    x[p] = c;
   }
-  for (int q = 0; q < full_lid_panel_count(); ++q) {  // lid sources at z = 0: vertical factor 1
-    const Vec3& x = full_lid_centroid_[q];
-    const double phase = k * (x.x() * ct + x.y() * st);
-    sum += r.source_strength(full_panel_count() + q, column) * full_lid_area_[q] * Complex(std::cos(phase), std::sin(phase));
+  for (int q = 0; q < n_lid; ++q) {
+    w[n_full + q] = sigma[n_full + q] * full_lid_area_[q];
+    x[n_full + q] = full_lid_centroid_[q];
   }
   // phi_s ~ Z(z) A(theta) e^{-ikr}/sqrt(kr), A = -i 2 pi C0 cosh^2(kh) sqrt(2/pi) e^{i pi/4} sum;
-  // eta = -(i omega/g) phi at z = 0.
+  // eta = -(i omega/g) phi at z = 0, so a = -(omega/g) 2 pi C0 cosh^2 sqrt(2/pi) e^{i pi/4} sum.
   const Complex e_pi4(std::cos(0.25 * units::pi), std::sin(0.25 * units::pi));
-  const Complex A = Complex(0.0, -2.0 * units::pi * c0_cosh2 * std::sqrt(2.0 / units::pi)) * e_pi4 * sum;
-  return Complex(0.0, -r.omega_rad_s / g) * A;
+  const Complex factor = -(r.omega_rad_s / g) * 2.0 * units::pi * c0_cosh2 * std::sqrt(2.0 / units::pi) * e_pi4;
+  elevation.assign(thetas.size(), Complex(0.0));
+  derivative.assign(thetas.size(), Complex(0.0));
+  for (std::size_t t = 0; t < thetas.size(); ++t) {
+    const double ct = std::cos(thetas[t]), st = std::sin(thetas[t]);
+    Complex sum = 0.0, dsum = 0.0;
+    for (std::size_t p = 0; p < w.size(); ++p) {
+      const double phase = k * (x[p].x() * ct + x[p].y() * st);
+      const Complex term = w[p] * Complex(std::cos(phase), std::sin(phase));
+      sum += term;
+      // d/dtheta e^{i k (x cos + y sin)} = i k (-x sin + y cos) e^{...}
+      dsum += term * Complex(0.0, k * (-x[p].x() * st + x[p].y() * ct));
+    }
+    elevation[t] = factor * sum;
+    derivative[t] = factor * dsum;
+  }
 }
 
-Eigen::Vector2d PanelSolver::mean_drift_far_field(const FrequencyResult& r, std::size_t b, const Vec6c* motion,
-                                                  int n_theta) const {
-  if (b >= r.headings_rad.size()) throw ModelError("bem mean_drift_far_field: heading index out of range");
-  if (n_theta < 8) throw ModelError("bem mean_drift_far_field: n_theta must be >= 8");
-  const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, g = options_.gravity_m_s2;
-  auto total = [&](double theta) {
-    Complex a = far_field_elevation(r, 6 + static_cast<int>(b), theta);
-    if (motion)
-      for (int j = 0; j < 6; ++j) a += Complex(0.0, omega) * (*motion)[j] * far_field_elevation(r, j, theta);
-    return a;
-  };
-  Eigen::Vector2d scattered = Eigen::Vector2d::Zero();
-  const double dtheta = 2.0 * units::pi / n_theta;
-  for (int t = 0; t < n_theta; ++t) {
-    const double theta = t * dtheta;
-    scattered += std::norm(total(theta)) * dtheta * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+std::vector<FlatPanel> PanelSolver::full_body_panels() const {
+  std::vector<FlatPanel> out(panels_.begin(), panels_.begin() + n_body_);
+  if (symmetric_) out.insert(out.end(), mirrors_.begin(), mirrors_.begin() + n_body_);
+  return out;
+}
+
+PanelSolver::BodyFlow PanelSolver::body_flow(const GreenFunction& green, const FrequencyResult& r,
+                                             const Eigen::VectorXcd& weights) const {
+  const int n_full = full_panel_count(), n_lid_full = full_lid_panel_count();
+  if (r.source_strength.rows() != n_full + n_lid_full || weights.size() != r.source_strength.cols())
+    throw ModelError("bem body_flow: result does not belong to this solver or weights mis-sized");
+  if (green.omega_rad_s() != r.omega_rad_s || green.depth_m() != r.depth_m)
+    throw ModelError("bem body_flow: the Green function is not the one the result was solved with");
+  const Eigen::VectorXcd sigma = r.source_strength * weights;
+  // All source panels of the full body with their row in source_strength: hull (stored, mirror),
+  // then lid (stored, mirror).
+  const int nb = n_body_, n_lid = static_cast<int>(panels_.size()) - nb;
+  std::vector<const FlatPanel*> sources;
+  std::vector<int> rows;
+  for (int j = 0; j < nb; ++j) sources.push_back(&panels_[j]), rows.push_back(j);
+  if (symmetric_)
+    for (int j = 0; j < nb; ++j) sources.push_back(&mirrors_[j]), rows.push_back(nb + j);
+  const int lid_row0 = symmetric_ ? 2 * nb : nb;
+  for (int j = 0; j < n_lid; ++j) sources.push_back(&panels_[nb + j]), rows.push_back(lid_row0 + j);
+  if (symmetric_)
+    for (int j = 0; j < n_lid; ++j) sources.push_back(&mirrors_[nb + j]), rows.push_back(lid_row0 + n_lid + j);
+  const std::vector<FlatPanel> field = full_body_panels();
+  const auto& images = green.rankine_images();
+  const bool regular = green.has_regular_part();
+  const PanelIntegralOptions& iopt = options_.integrals;
+  const double q_reg = options_.regular_quadrature_within_diameters;
+  BodyFlow flow;
+  flow.potential.resize(n_full);
+  flow.velocity.resize(n_full, 3);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int i = 0; i < n_full; ++i) {
+    const Vec3& x = field[i].centroid;
+    Vec3c sum = Vec3c::Zero();
+    Complex potential = 0.0;
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      const FlatPanel& src = *sources[s];
+      const bool self = static_cast<int>(s) == i;  // hull sources come first, in field order
+      Vec3 gv = Vec3::Zero();
+      double sv = 0.0;
+      for (const RankineImage& im : images) {
+        const bool identity = im.z_factor > 0.0 && im.z_offset_m == 0.0;
+        const FlatPanel ip = identity ? src : image_panel_z(src, im.z_factor, im.z_offset_m);
+        const RankineIntegral ri = rankine_integral(ip, x, iopt, self && identity);
+        gv += im.coefficient * ri.gradient;
+        sv += im.coefficient * ri.value_m;
+      }
+      Vec3c grad = gv.cast<Complex>();
+      Complex value = sv;
+      if (regular) {
+        const Vec3& c = src.centroid;
+        const Vec3 c_fs(c.x(), c.y(), -c.z());
+        const double lim2 = q_reg * q_reg * src.diameter_m * src.diameter_m;
+        Complex val;
+        Vec3c gr;
+        if ((x - c).squaredNorm() < lim2 || (x - c_fs).squaredNorm() < lim2) {
+          for (int q = 0; q < src.n_gauss; ++q) {
+            green.regular_part(x, src.gauss_points[q], val, gr);
+            grad += src.gauss_weights_m2[q] * gr;
+            value += src.gauss_weights_m2[q] * val;
+          }
+        } else {
+          green.regular_part(x, c, val, gr);
+          grad += src.area_m2 * gr;
+          value += src.area_m2 * val;
+        }
+      }
+      sum += sigma[rows[s]] * grad;
+      potential += sigma[rows[s]] * value;
+    }
+    flow.velocity.row(i) = sum.transpose();
+    flow.potential[i] = potential;
   }
-  const double beta = r.headings_rad[b];
-  const Complex e_pi4(std::cos(0.25 * units::pi), std::sin(0.25 * units::pi));
-  const double cross = 2.0 * std::sqrt(2.0 * units::pi) * (std::conj(total(beta)) * e_pi4).real();
-  const double c = omega / k, cg = group_velocity_m_s(omega, k, r.depth_m);
-  return -(options_.rho_kg_m3 * g * cg / (2.0 * k * c)) *
-         (scattered + cross * Eigen::Vector2d(std::cos(beta), std::sin(beta)));
+  return flow;
 }
 
 }  // namespace moorspec::bem

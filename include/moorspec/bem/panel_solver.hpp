@@ -102,16 +102,33 @@ class PanelSolver {
   /// (-i) H0^(2)(k R) (John 1950; notes/finite-depth-bem.md sec. 3, conjugated).
   Complex far_field_elevation(const FrequencyResult& result, int column, double theta_rad) const;
 
-  /// Mean horizontal drift force (Maruo 1960 far-field momentum balance, finite depth) for
-  /// heading index b, per unit wave amplitude squared [N/m^2]:
-  ///   F = -(rho g c_g / (2 k c)) [ int |a|^2 e_r d theta + 2 sqrt(2 pi) Re(a*(beta) e^{i pi/4}) e_beta ]
-  /// with a = a_7 + sum_j i omega xi_j a_j the total disturbance (xi = motion per unit amplitude,
-  /// nullptr: fixed body). The momentum flux of a finite-depth wave is taken as E c_g/c along its
-  /// direction (radiation stress with the mean set-down balancing the isotropic part), which gives
-  /// the 2-D result 2 E R^2 c_g/c (Longuet-Higgins 1977) for a reflecting body. Trapezoidal rule
-  /// with n_theta points (periodic, spectrally accurate).
-  Eigen::Vector2d mean_drift_far_field(const FrequencyResult& result, std::size_t heading_index,
-                                       const Vec6c* motion_per_amplitude = nullptr, int n_theta = 360) const;
+  /// Far-field elevation a(theta) and its derivative da/dtheta [-, 1/rad] at every angle of
+  /// `theta_rad` for the combination sum_c column_weights[c] * (problem c) of the solved problems
+  /// (columns as in far_field_elevation; weights sized source_strength.cols()). One pass over the
+  /// panels per angle; used by the mean-drift post-processing (mean_drift.hpp).
+  void far_field_pattern(const FrequencyResult& result, const Eigen::VectorXcd& column_weights,
+                         const std::vector<double>& theta_rad, std::vector<Complex>& elevation,
+                         std::vector<Complex>& elevation_derivative) const;
+
+  /// Potential phi [m^2/s per unit of the weights] and fluid velocity grad(phi) [m/s per unit]
+  /// at the centroid of every panel of the full body (fluid side; stored half, then mirror) of
+  /// the combination phi = sum_c column_weights[c] phi_c of the solved disturbance potentials
+  /// (radiation per unit velocity, scattering per unit amplitude; the incident wave is NOT
+  /// included). `green` must be the Green function `result` was solved with. Costs one more pass
+  /// of N_full^2 kernel evaluations (a post-processing step for near-field drift, not part of
+  /// solve()).
+  struct BodyFlow {
+    Eigen::VectorXcd potential;                          ///< [m^2/s]
+    Eigen::Matrix<Complex, Eigen::Dynamic, 3> velocity;  ///< [m/s]
+  };
+  BodyFlow body_flow(const GreenFunction& green, const FrequencyResult& result,
+                     const Eigen::VectorXcd& column_weights) const;
+
+  /// Panels of the full hull (stored half, then mirror images; no lid), in the order of the
+  /// FrequencyResult rows.
+  std::vector<FlatPanel> full_body_panels() const;
+  /// Generalised normals (n, (x - x_ref) x n) at the full-body centroids (same order).
+  const std::vector<Vec6>& full_generalised_normals() const { return full_generalised_normal_; }
 
   /// Number of panels of the full body (twice the stored ones for a y-symmetric mesh).
   int full_panel_count() const { return static_cast<int>(full_centroid_.size()); }

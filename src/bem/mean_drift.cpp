@@ -1,0 +1,128 @@
+// Mean drift force and yaw moment: far field (momentum / angular momentum) and near field
+// (pressure integration, fixed body). Formulas and their derivation: mean_drift.hpp and
+// docs/mean-drift.md.
+#include "moorspec/bem/mean_drift.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace moorspec::bem {
+namespace {
+
+void require_diffraction(const FrequencyResult& r, std::size_t b, const char* who) {
+  if (b >= r.headings_rad.size() || static_cast<Eigen::Index>(6 + b) >= r.source_strength.cols())
+    throw ModelError(std::string("bem ") + who + ": heading index " + std::to_string(b) +
+                     " out of range (the result holds " + std::to_string(r.headings_rad.size()) +
+                     " diffraction headings)");
+  if (!(r.omega_rad_s > 0.0) || !std::isfinite(r.omega_rad_s))
+    throw ModelError(std::string("bem ") + who + ": needs a wave frequency (0 < omega < inf)");
+}
+
+// Weights selecting "scattered wave of heading b plus the waves radiated by the motions":
+// phi_d = phi_7 + sum_j (i omega xi_j) phi_j (radiation potentials are per unit velocity).
+Eigen::VectorXcd disturbance_weights(const FrequencyResult& r, std::size_t b, const Vec6c* motion) {
+  Eigen::VectorXcd w = Eigen::VectorXcd::Zero(r.source_strength.cols());
+  w[6 + static_cast<Eigen::Index>(b)] = 1.0;
+  if (motion)
+    for (int j = 0; j < 6; ++j) w[j] = Complex(0.0, r.omega_rad_s) * (*motion)[j];
+  return w;
+}
+
+}  // namespace
+
+MeanDrift mean_drift_far_field(const PanelSolver& solver, const FrequencyResult& r, std::size_t b,
+                               const Vec6c* motion, const FarFieldDriftOptions& options) {
+  require_diffraction(r, b, "mean_drift_far_field");
+  if (options.n_theta < 8) throw ModelError("bem mean_drift_far_field: n_theta must be >= 8");
+  const double beta = r.headings_rad[b];
+  // The quadrature angles, then theta = beta for the incident x disturbance cross terms.
+  std::vector<double> theta(options.n_theta + 1);
+  const double dtheta = 2.0 * units::pi / options.n_theta;
+  for (int t = 0; t < options.n_theta; ++t) theta[t] = t * dtheta;
+  theta[options.n_theta] = beta;
+  std::vector<Complex> a, da;
+  solver.far_field_pattern(r, disturbance_weights(r, b, motion), theta, a, da);
+
+  double fx = 0.0, fy = 0.0, mz = 0.0;
+  for (int t = 0; t < options.n_theta; ++t) {
+    const double e = std::norm(a[t]);
+    fx += e * std::cos(theta[t]);
+    fy += e * std::sin(theta[t]);
+    mz += (a[t] * std::conj(da[t])).imag();
+  }
+  fx *= dtheta;
+  fy *= dtheta;
+  mz *= 0.5 * dtheta;
+  const Complex a_beta = a.back(), da_beta = da.back();
+  const double root = std::sqrt(2.0 * units::pi);
+  const double cross_force = 2.0 * root * (std::polar(1.0, 0.25 * units::pi) * std::conj(a_beta)).real();
+  const double cross_moment = root * (std::polar(1.0, -0.25 * units::pi) * std::conj(da_beta)).real();
+
+  const double k = r.wavenumber_rad_m, g = solver.options().gravity_m_s2, rho = solver.options().rho_kg_m3;
+  const double n = group_velocity_m_s(r.omega_rad_s, k, r.depth_m) * k / r.omega_rad_s;  // c_g / c
+  MeanDrift out;
+  out.surge_N_m2 = -(rho * g * n / (2.0 * k)) * (fx + cross_force * std::cos(beta));
+  out.sway_N_m2 = -(rho * g * n / (2.0 * k)) * (fy + cross_force * std::sin(beta));
+  out.yaw_Nm_m2 = -(rho * g * n / (k * k)) * (mz + cross_moment);
+  return out;
+}
+
+MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
+                                      std::size_t b, bool allow_no_waterline) {
+  require_diffraction(r, b, "mean_drift_near_field_fixed");
+  const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, h = r.depth_m;
+  const double g = solver.options().gravity_m_s2, rho = solver.options().rho_kg_m3;
+  const double beta = r.headings_rad[b];
+  const PanelSolver::BodyFlow flow = solver.body_flow(green, r, disturbance_weights(r, b, nullptr));
+  const std::vector<FlatPanel> panels = solver.full_body_panels();
+
+  MeanDrift out;
+  int waterline_edges = 0;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const FlatPanel& panel = panels[p];
+    Complex phi0;
+    Vec3c grad0;
+    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
+    const Vec3c velocity = grad0 + flow.velocity.row(static_cast<Eigen::Index>(p)).transpose();
+    const Complex phi = phi0 + flow.potential[static_cast<Eigen::Index>(p)];
+    const Vec3& nn = panel.normal;  // into the fluid
+    const Vec3& c = panel.centroid;
+    // Mean Bernoulli pressure -rho/4 |grad phi|^2 acting on the body: F = -int p n dS.
+    const double q = 0.25 * rho * velocity.squaredNorm() * panel.area_m2;
+    out.surge_N_m2 += q * nn.x();
+    out.sway_N_m2 += q * nn.y();
+    out.yaw_Nm_m2 += q * (c.x() * nn.y() - c.y() * nn.x());
+
+    // Waterline edges of this panel (both ends on z = 0): relative elevation extrapolated from
+    // the centroid to the edge midpoint with the panel's own velocity (first-order Taylor).
+    const double tol = 1e-6 * std::max(1.0, panel.diameter_m);
+    for (int e = 0; e < panel.n_vertices; ++e) {
+      const Vec3& va = panel.vertices[e];
+      const Vec3& vb = panel.vertices[(e + 1) % panel.n_vertices];
+      if (std::abs(va.z()) > tol || std::abs(vb.z()) > tol) continue;
+      const double length = (vb - va).norm();
+      if (length <= tol) continue;
+      Eigen::Vector2d horizontal(nn.x(), nn.y());
+      if (horizontal.norm() < 1e-9)
+        throw ModelError("bem mean_drift_near_field_fixed: panel " + std::to_string(p + 1) +
+                         " has a waterline edge but a horizontal plane (no waterline normal)");
+      horizontal.normalize();
+      const Vec3 mid = 0.5 * (va + vb);
+      const Vec3 d = mid - c;
+      const Complex phi_wl = phi + velocity.x() * d.x() + velocity.y() * d.y() + velocity.z() * d.z();
+      const Complex zeta = Complex(0.0, -omega / g) * phi_wl;
+      const double w = 0.25 * rho * g * std::norm(zeta) * length;
+      out.surge_N_m2 -= w * horizontal.x();
+      out.sway_N_m2 -= w * horizontal.y();
+      out.yaw_Nm_m2 -= w * (mid.x() * horizontal.y() - mid.y() * horizontal.x());
+      ++waterline_edges;
+    }
+  }
+  if (waterline_edges == 0 && !allow_no_waterline)
+    throw ModelError("bem mean_drift_near_field_fixed: the mesh has no waterline edges (z = 0); "
+                     "pass allow_no_waterline for a submerged body");
+  return out;
+}
+
+}  // namespace moorspec::bem
