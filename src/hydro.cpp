@@ -183,6 +183,9 @@ void HydroDatabase::validate() const {
   check_table_size(*this, mean_drift_pressure, "mean_drift_pressure");
   check_table_size(*this, mean_drift_pressure_body, "mean_drift_pressure_body");
   check_table_size(*this, reference_rao, "reference_rao");
+  check_table_size(*this, mean_drift_control_surface, "mean_drift_control_surface");
+  if (!qtf_difference.empty()) qtf_difference.validate();
+  if (!qtf_sum.empty()) qtf_sum.validate();
   if ((!excitation.empty() || !excitation_haskind.empty()) && heading_rad.empty())
     throw ModelError(who + ": excitation given without headings");
 }
@@ -301,10 +304,143 @@ HydroDatabase complete_headings_by_symmetry(const HydroDatabase& db) {
   remap(db.mean_drift_pressure, out.mean_drift_pressure);
   remap(db.mean_drift_pressure_body, out.mean_drift_pressure_body);
   remap(db.reference_rao, out.reference_rao);
+  remap(db.mean_drift_control_surface, out.mean_drift_control_surface);
   if (n_new != n_old)
     out.notes.push_back("headings completed by port/starboard symmetry: " + std::to_string(n_old) +
                         " -> " + std::to_string(n_new));
   return out;
+}
+
+// --- second-order QTF -------------------------------------------------------------------------
+
+int QuadraticTransferFunction::equal_heading_pair(std::size_t k) const {
+  for (std::size_t p = 0; p < heading_pairs.size(); ++p)
+    if (heading_pairs[p][0] == k && heading_pairs[p][1] == k) return static_cast<int>(p);
+  return -1;
+}
+
+void QuadraticTransferFunction::validate() const {
+  const std::string who = (source.empty() ? std::string("QTF") : source);
+  const std::size_t n = omega_rad_s.size();
+  if (n == 0) throw ModelError(who + ": QTF without frequencies");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(std::isfinite(omega_rad_s[i]) && omega_rad_s[i] > 0) || (i > 0 && !(omega_rad_s[i] > omega_rad_s[i - 1])))
+      throw ModelError(who + ": QTF frequencies must be finite, > 0 and strictly ascending (entry " +
+                       std::to_string(i) + " = " + fmt(omega_rad_s[i]) + " rad/s)");
+  for (std::size_t k = 0; k < heading_rad.size(); ++k)
+    if (!(heading_rad[k] >= 0 && heading_rad[k] < kTwoPi) || (k > 0 && !(heading_rad[k] > heading_rad[k - 1])))
+      throw ModelError(who + ": QTF headings must be ascending in [0, 2 pi)");
+  for (const auto& pr : heading_pairs)
+    if (pr[0] >= heading_rad.size() || pr[1] >= heading_rad.size())
+      throw ModelError(who + ": QTF heading pair refers to a heading index beyond " +
+                       std::to_string(heading_rad.size()));
+  const std::size_t expected = heading_pairs.size() * n * n;
+  if (values.size() != expected || (!stored.empty() && stored.size() != expected))
+    throw ModelError(who + ": QTF holds " + std::to_string(values.size()) + " entries, expected " +
+                     std::to_string(expected) + " (pairs x omega^2)");
+  for (const Vec6c& v : values)
+    if (!all_finite(v)) throw ModelError(who + ": non-finite QTF value");
+}
+
+bool QuadraticTransferFunction::covers_heading(double beta, bool symmetric) const {
+  const std::vector<double>& h = heading_rad;
+  auto covered = [&](double b) {
+    // Equal-heading pairs available, in ascending heading order.
+    std::vector<double> eq;
+    for (std::size_t k = 0; k < h.size(); ++k)
+      if (equal_heading_pair(k) >= 0) eq.push_back(h[k]);
+    if (eq.empty()) return false;
+    for (double e : eq) {
+      double d = std::abs(e - b);
+      if (std::min(d, kTwoPi - d) < kHeadingTolerance_rad) return true;
+    }
+    if (eq.size() < 2) return false;
+    if (b > eq.front() && b < eq.back()) return true;
+    const double wrap_gap = eq.front() + kTwoPi - eq.back();
+    double max_gap = 0;
+    for (std::size_t k = 1; k < eq.size(); ++k) max_gap = std::max(max_gap, eq[k] - eq[k - 1]);
+    return wrap_gap <= max_gap + kHeadingTolerance_rad;
+  };
+  const double b = wrap_rad(beta);
+  return covered(b) || (symmetric && covered(wrap_rad(kTwoPi - b)));
+}
+
+Vec6c QuadraticTransferFunction::at(double w1, double w2, double beta, bool symmetric, bool extrapolate) const {
+  const std::string who = (source.empty() ? std::string("QTF") : source);
+  const std::size_t n = omega_rad_s.size();
+  if (n == 0 || heading_pairs.empty()) throw ModelError(who + ": empty QTF");
+  // Frequency coordinate -> (lower index, weight), with the extrapolation factor.
+  double factor = 1.0;
+  auto locate = [&](double w, std::size_t& l, double& t) {
+    const double lo = omega_rad_s.front(), hi = omega_rad_s.back(), slack = 1e-12 * hi;
+    if (!std::isfinite(w) || ((w < lo - slack || w > hi + slack) && !extrapolate))
+      throw ModelError(who + ": frequency " + fmt(w) + " rad/s outside the QTF range " + fmt(lo) + " .. " +
+                       fmt(hi) + " rad/s");
+    if (n == 1 || w <= lo) {
+      l = 0;
+      t = 0;
+      if (w < lo) factor *= std::max(0.0, w / lo);
+      return;
+    }
+    if (w >= hi) {
+      l = n - 2;
+      t = 1;
+      return;
+    }
+    const auto it = std::upper_bound(omega_rad_s.begin(), omega_rad_s.end(), w);
+    l = static_cast<std::size_t>(it - omega_rad_s.begin()) - 1;
+    t = (w - omega_rad_s[l]) / (omega_rad_s[l + 1] - omega_rad_s[l]);
+  };
+  std::size_t i = 0, j = 0;
+  double ti = 0, tj = 0;
+  locate(w1, i, ti);
+  locate(w2, j, tj);
+  factor = std::sqrt(factor);
+  const std::size_t i1 = std::min(i + 1, n - 1), j1 = std::min(j + 1, n - 1);
+  auto bilinear = [&](std::size_t p) -> Vec6c {
+    return ((1 - ti) * (1 - tj)) * values[flat_index(p, i, j)] + ((1 - ti) * tj) * values[flat_index(p, i, j1)] +
+           (ti * (1 - tj)) * values[flat_index(p, i1, j)] + (ti * tj) * values[flat_index(p, i1, j1)];
+  };
+  // Heading: equal-heading pairs, linear (periodic when they close the circle).
+  auto at_heading = [&](double b, Vec6c& out) {
+    std::vector<std::pair<double, std::size_t>> eq;  // (heading, pair)
+    for (std::size_t k = 0; k < heading_rad.size(); ++k) {
+      const int p = equal_heading_pair(k);
+      if (p >= 0) eq.push_back({heading_rad[k], static_cast<std::size_t>(p)});
+    }
+    for (const auto& [h, p] : eq) {
+      const double d = std::abs(h - b);
+      if (std::min(d, kTwoPi - d) < kHeadingTolerance_rad) {
+        out = bilinear(p);
+        return true;
+      }
+    }
+    if (eq.size() < 2) return false;
+    for (std::size_t k = 1; k < eq.size(); ++k)
+      if (b > eq[k - 1].first && b < eq[k].first) {
+        const double t = (b - eq[k - 1].first) / (eq[k].first - eq[k - 1].first);
+        out = (1 - t) * bilinear(eq[k - 1].second) + t * bilinear(eq[k].second);
+        return true;
+      }
+    const double wrap_gap = eq.front().first + kTwoPi - eq.back().first;
+    double max_gap = 0;
+    for (std::size_t k = 1; k < eq.size(); ++k) max_gap = std::max(max_gap, eq[k].first - eq[k - 1].first);
+    if (wrap_gap > max_gap + kHeadingTolerance_rad) return false;
+    const double x = b >= eq.back().first ? b - eq.back().first : b + kTwoPi - eq.back().first;
+    const double t = x / wrap_gap;
+    out = (1 - t) * bilinear(eq.back().second) + t * bilinear(eq.front().second);
+    return true;
+  };
+  const double b = wrap_rad(beta);
+  Vec6c out;
+  if (at_heading(b, out)) return factor * out;
+  if (symmetric && at_heading(wrap_rad(kTwoPi - b), out)) {
+    // Both waves mirrored y -> -y: each force/moment component takes its mode's sign.
+    for (int m = 0; m < 6; ++m) out[m] *= kMirrorSigns[m];
+    return factor * out;
+  }
+  throw ModelError(who + ": no equal-heading QTF pair provides heading " + fmt(units::to_deg(b), 5) +
+                   " deg (stored pairs: " + std::to_string(heading_pairs.size()) + ")");
 }
 
 }  // namespace moorspec

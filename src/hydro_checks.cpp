@@ -242,7 +242,19 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
     }
   }
 
-  // 6. Completeness.
+  // 6. Second order: difference-QTF diagonal = mean drift, and real.
+  for (const QtfDiagonalCheck& c : check_qtf_diagonal(db))
+    for (int i = 0; i < 6; ++i) {
+      if (c.max_relative_difference[i] > opt.qtf_diagonal_tolerance)
+        warnings.push_back("difference QTF diagonal differs from the mean drift " + c.table + " in mode " +
+                           std::to_string(i + 1) + " by " + fmt(100 * c.max_relative_difference[i], 3) +
+                           " % of the largest |D| (" + std::to_string(c.compared) + " values compared)");
+      if (c.table.empty() && c.max_relative_imaginary[i] > opt.qtf_diagonal_tolerance)
+        warnings.push_back("difference QTF diagonal of mode " + std::to_string(i + 1) + " has |Im| up to " +
+                           fmt(100 * c.max_relative_imaginary[i], 3) + " % of its largest modulus (expected real)");
+    }
+
+  // 7. Completeness.
   if (std::isnan(db.water_depth_m)) warnings.push_back("water depth unknown (no sidecar, .pot or option)");
   if (!db.mass_matrix) warnings.push_back("no mass matrix (.frc without IMASS): RAOs need one");
   if (!db.has_hydrostatics) warnings.push_back("no hydrostatic restoring (.hst missing)");
@@ -253,6 +265,69 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
                          fmt(db.hydrostatic_stiffness(i, i)) +
                          " < 0: hydrostatics without (or with zero-VCG) gravity terms, kept as read");
   return warnings;
+}
+
+std::vector<QtfDiagonalCheck> check_qtf_diagonal(const HydroDatabase& db) {
+  std::vector<QtfDiagonalCheck> out;
+  const QuadraticTransferFunction& q = db.qtf_difference;
+  if (q.empty()) return out;
+  const std::size_t n = q.frequency_count();
+  // |Im T(w,w)| relative to the largest |T(w,w)| per mode, over every equal-heading pair.
+  std::array<double, 6> max_diag{}, max_imag{};
+  for (std::size_t k = 0; k < q.heading_rad.size(); ++k) {
+    const int p = q.equal_heading_pair(k);
+    if (p < 0) continue;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int m = 0; m < 6; ++m) {
+        const Complex v = q.values[q.flat_index(static_cast<std::size_t>(p), i, i)][m];
+        max_diag[m] = std::max(max_diag[m], std::abs(v));
+        max_imag[m] = std::max(max_imag[m], std::abs(v.imag()));
+      }
+  }
+  std::array<double, 6> rel_imag{};
+  for (int m = 0; m < 6; ++m) rel_imag[m] = max_diag[m] > 0 ? max_imag[m] / max_diag[m] : 0.0;
+
+  auto compare = [&](const ModeTable& t, const char* name) {
+    QtfDiagonalCheck c;
+    c.table = name;
+    c.max_relative_imaginary = rel_imag;
+    std::array<double, 6> max_d{}, max_diff{};
+    for (std::size_t f = 0; f < db.frequency_count(); ++f) {
+      // Matching QTF frequency (the second-order run often has its own, coarser grid).
+      std::size_t iq = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (std::abs(q.omega_rad_s[i] - db.omega_rad_s[f]) <= 1e-6 * db.omega_rad_s[f]) iq = i;
+      for (std::size_t h = 0; h < db.heading_count(); ++h) {
+        const Vec6c& d = t.values[db.flat_index(f, h)];
+        for (int m = 0; m < 6; ++m)
+          if (t.mode_present[m]) max_d[m] = std::max(max_d[m], std::abs(d[m].real()));
+        if (iq == n) continue;
+        int pair = -1;
+        for (std::size_t k = 0; k < q.heading_rad.size(); ++k) {
+          const double dd = std::abs(q.heading_rad[k] - db.heading_rad[h]);
+          if (std::min(dd, 2 * units::pi - dd) < 1e-7) pair = q.equal_heading_pair(k);
+        }
+        if (pair < 0) continue;
+        const Vec6c& v = q.values[q.flat_index(static_cast<std::size_t>(pair), iq, iq)];
+        for (int m = 0; m < 6; ++m)
+          if (t.mode_present[m] && q.mode_present[m]) {
+            max_diff[m] = std::max(max_diff[m], std::abs(v[m] - Complex(d[m].real(), 0.0)));
+            ++c.compared;
+          }
+      }
+    }
+    for (int m = 0; m < 6; ++m) c.max_relative_difference[m] = max_d[m] > 0 ? max_diff[m] / max_d[m] : 0.0;
+    out.push_back(c);
+  };
+  if (!db.mean_drift_control_surface.empty()) compare(db.mean_drift_control_surface, ".7");
+  if (!db.mean_drift_pressure.empty()) compare(db.mean_drift_pressure, ".9");
+  if (!db.mean_drift_momentum.empty()) compare(db.mean_drift_momentum, ".8");
+  if (out.empty()) {
+    QtfDiagonalCheck c;
+    c.max_relative_imaginary = rel_imag;
+    out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace moorspec

@@ -214,7 +214,8 @@ RadiationData read_radiation(const std::string& path, const ReadOptions& o) {
 
 ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOptions& o) {
   check_options(o, path);
-  const bool drift = kind == ModeFile::drift_momentum_8 || kind == ModeFile::drift_pressure_9;
+  const bool drift = kind == ModeFile::drift_momentum_8 || kind == ModeFile::drift_pressure_9 ||
+                     kind == ModeFile::drift_control_surface_7;
   const std::size_t ncol = drift ? 8 : 7;
   const char* layout = drift ? "PER BETA1 BETA2 I |F| phase Re Im" : "PER BETA I |X| phase Re Im";
   if (kind == ModeFile::rao_4 && o.producer == Producer::hams) {
@@ -259,8 +260,8 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
     const std::size_t c = drift ? 3 : 2;
     const int idx = integer_column(path, r, c, "I");
     if (idx == 0) fail_line(path, r.line, "mode index I must not be 0");
-    if (idx < 0 && kind != ModeFile::drift_pressure_9)
-      fail_line(path, r.line, "negative mode index " + std::to_string(idx) + " only exists in .9 files");
+    if (idx < 0 && kind != ModeFile::drift_pressure_9 && kind != ModeFile::drift_control_surface_7)
+      fail_line(path, r.line, "negative mode index " + std::to_string(idx) + " only exists in .7/.9 files");
     const int mode = local_mode(std::abs(idx), o.body);
     if (mode < 0) continue;
     if (kind == ModeFile::drift_momentum_8 && !(mode == 0 || mode == 1 || mode == 5))
@@ -364,6 +365,319 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
                         " rows for a heading also given as its 360 deg equivalent merged (first kept; "
                         "largest difference " + fmt(duplicate_mismatch, 3) + " of the largest value of its class)");
   return out;
+}
+
+// --- .10d/.11d/.12d, .10s/.11s/.12s -----------------------------------------------------------
+
+QuadraticTransferFunction read_qtf(const std::string& path, QtfKind kind, const ReadOptions& o) {
+  check_options(o, path);
+  const auto rows = read_rows(path, 9, 9, "PER1 PER2 BETA1 BETA2 I |F| phase Re Im");
+  QuadraticTransferFunction q;
+  q.kind = kind;
+  q.source = path;
+  // Pass 1: frequencies and headings (wrapped to [0, 360), merged when equal).
+  std::vector<double> omegas;
+  std::vector<double> headings_deg;
+  auto heading_slot = [&](double wrapped) {
+    for (std::size_t k = 0; k < headings_deg.size(); ++k) {
+      const double d = std::abs(headings_deg[k] - wrapped);
+      if (d < 1e-6 || std::abs(d - 360) < 1e-6) return k;
+    }
+    headings_deg.push_back(wrapped);
+    return headings_deg.size() - 1;
+  };
+  struct Parsed {
+    double w1, w2;
+    std::size_t b1, b2;
+    int mode;
+    Complex value;
+    int line;
+  };
+  std::vector<Parsed> parsed;
+  parsed.reserve(rows.size());
+  std::size_t skipped_negative = 0, skipped_other_body = 0;
+  for (const Row& r : rows) {
+    double w1 = 0, w2 = 0;
+    Row second = r;
+    second.v[0] = r.v[1];
+    if (column_to_omega(path, r, o.first_column, w1) != Limit::finite ||
+        column_to_omega(path, second, o.first_column, w2) != Limit::finite)
+      fail_line(path, r.line, "PER1 and PER2 must be finite periods > 0 (limit rows only exist in .1 files)");
+    const int idx = integer_column(path, r, 4, "I");
+    if (idx == 0) fail_line(path, r.line, "mode index I must not be 0");
+    if (idx < 0) {
+      ++skipped_negative;
+      continue;
+    }
+    const int mode = local_mode(idx, o.body);
+    if (mode < 0) {
+      ++skipped_other_body;
+      continue;
+    }
+    // F = rho g L^(1 + [rot]) Fbar per unit amplitude product (notes/wamit-format.md §3).
+    const Complex value = drift_scale(idx, o.rho_kg_m3, o.g_m_s2, o.ulen_m) * Complex(r.v[7], r.v[8]);
+    parsed.push_back({w1, w2, heading_slot(wrap_deg(r.v[2])), heading_slot(wrap_deg(r.v[3])), mode, value, r.line});
+    omegas.push_back(w1);
+    omegas.push_back(w2);
+  }
+  if (parsed.empty()) throw InputError(path, "", "no QTF rows for body " + std::to_string(o.body));
+  std::sort(omegas.begin(), omegas.end());
+  for (double w : omegas)
+    if (q.omega_rad_s.empty() || w > q.omega_rad_s.back() * (1 + 1e-9)) q.omega_rad_s.push_back(w);
+  const std::size_t n = q.omega_rad_s.size();
+  auto omega_index = [&](double w) {
+    auto it = std::lower_bound(q.omega_rad_s.begin(), q.omega_rad_s.end(), w * (1 - 1e-9));
+    return static_cast<std::size_t>(it - q.omega_rad_s.begin());
+  };
+  // Headings ascending; pairs in order of first appearance.
+  std::vector<std::size_t> order(headings_deg.size()), position(headings_deg.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return headings_deg[a] < headings_deg[b]; });
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    position[order[k]] = k;
+    q.heading_rad.push_back(units::to_rad(headings_deg[order[k]]));
+  }
+  auto pair_index = [&](std::size_t b1, std::size_t b2) {
+    for (std::size_t p = 0; p < q.heading_pairs.size(); ++p)
+      if (q.heading_pairs[p][0] == b1 && q.heading_pairs[p][1] == b2) return p;
+    q.heading_pairs.push_back({b1, b2});
+    return q.heading_pairs.size() - 1;
+  };
+  for (const Parsed& e : parsed) pair_index(position[e.b1], position[e.b2]);
+  // Every pair must have its partner (b2, b1) to complete the square.
+  const std::size_t np_stored = q.heading_pairs.size();
+  for (std::size_t p = 0; p < np_stored; ++p) pair_index(q.heading_pairs[p][1], q.heading_pairs[p][0]);
+  const std::size_t np = q.heading_pairs.size();
+
+  // Pass 2: values. line_of[] remembers where each (p, i, j, mode) came from (0 = not stored).
+  q.values.assign(np * n * n, Vec6c::Zero());
+  std::vector<int> line_of(np * n * n * 6, 0);
+  std::array<bool, 6> present{};
+  for (const Parsed& e : parsed) {
+    const std::size_t p = pair_index(position[e.b1], position[e.b2]);
+    const std::size_t flat = q.flat_index(p, omega_index(e.w1), omega_index(e.w2));
+    int& line = line_of[flat * 6 + e.mode];
+    if (line != 0)
+      fail_line(path, e.line, "duplicate row for (PER1, PER2, BETA1, BETA2, I) (first on line " +
+                                  std::to_string(line) + ")");
+    line = e.line;
+    q.values[flat][e.mode] = e.value;
+    present[e.mode] = true;
+  }
+  q.mode_present = present;
+  // Scale per mode for the partner-consistency check.
+  std::array<double, 6> scale{};
+  for (const Vec6c& v : q.values)
+    for (int m = 0; m < 6; ++m) scale[m] = std::max(scale[m], std::abs(v[m]));
+  // Completion and consistency: F-(w2, w1, b2, b1) = conj F-(w1, w2, b1, b2); F+ unchanged.
+  q.stored.assign(np * n * n, false);
+  std::size_t completed = 0;
+  double worst_partner = 0.0;
+  for (std::size_t p = 0; p < np; ++p) {
+    const std::size_t partner = pair_index(q.heading_pairs[p][1], q.heading_pairs[p][0]);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t flat = q.flat_index(p, i, j), twin = q.flat_index(partner, j, i);
+        bool any_stored = false;
+        for (int m = 0; m < 6; ++m) {
+          if (!present[m]) continue;
+          const int here = line_of[flat * 6 + m], there = line_of[twin * 6 + m];
+          if (here != 0) any_stored = true;
+          const Complex mirrored = kind == QtfKind::difference ? std::conj(q.values[twin][m]) : q.values[twin][m];
+          if (flat == twin) {
+            // Diagonal of an equal-heading pair: its own partner. A difference QTF should be real
+            // there (mean drift); a small imaginary part is kept as read and measured by
+            // check_qtf_diagonal, not treated as an error.
+            if (here == 0) throw InputError(path, "", "incomplete QTF: no diagonal row for PER1 = PER2 = " +
+                                                          fmt(kTwoPi / q.omega_rad_s[i]) + " s, mode " +
+                                                          std::to_string(m + 1));
+          } else if (here != 0 && there != 0) {
+            const double d = scale[m] > 0 ? std::abs(q.values[flat][m] - mirrored) / scale[m] : 0.0;
+            worst_partner = std::max(worst_partner, d);
+            if (d > 1e-3)
+              throw InputError(path, "", "lines " + std::to_string(here) + " and " + std::to_string(there) +
+                                             ": the (w1, w2) entry and its partner (w2, w1) of mode " +
+                                             std::to_string(m + 1) + " violate " +
+                                             (kind == QtfKind::difference ? "F(w2,w1) = conj F(w1,w2)"
+                                                                          : "F(w2,w1) = F(w1,w2)") +
+                                             " by " + fmt(d, 3) + " of the mode's largest |F|");
+          } else if (here == 0 && there != 0) {
+            q.values[flat][m] = mirrored;
+            ++completed;
+          } else if (here == 0 && there == 0) {
+            const double per1 = kTwoPi / q.omega_rad_s[i], per2 = kTwoPi / q.omega_rad_s[j];
+            throw InputError(path, "", "incomplete QTF: no row for PER1 = " + fmt(per1) + " s, PER2 = " + fmt(per2) +
+                                           " s, BETA1 = " + fmt(units::to_deg(q.heading_rad[q.heading_pairs[p][0]])) +
+                                           " deg, BETA2 = " + fmt(units::to_deg(q.heading_rad[q.heading_pairs[p][1]])) +
+                                           " deg, mode " + std::to_string(m + 1) + " nor for its (w2, w1) partner");
+          }
+        }
+        q.stored[flat] = any_stored;
+      }
+  }
+  (void)worst_partner;
+  if (completed > 0)
+    q.source += " (" + std::to_string(completed) + " entries completed from their (w2, w1) partner by " +
+                (kind == QtfKind::difference ? "F(w2,w1) = conj F(w1,w2))" : "F(w2,w1) = F(w1,w2))");
+  if (skipped_negative > 0)
+    q.source += " (" + std::to_string(skipped_negative) + " rows with negative mode index skipped)";
+  (void)skipped_other_body;
+  try {
+    q.validate();
+  } catch (const ModelError& e) {
+    throw InputError(path, "", e.what());
+  }
+  return q;
+}
+
+// --- .mmx ------------------------------------------------------------------------------------
+
+namespace {
+
+// Trailing numbers of a text line after the last ':' or ')' (labels such as
+// "Center of Gravity:  (Xg,Yg,Zg)  x y z" put the numbers last).
+std::vector<double> trailing_numbers(const std::string& path, int line, const std::string& text, std::size_t count) {
+  std::istringstream ss(text);
+  std::vector<std::string> tokens;
+  for (std::string t; ss >> t;) tokens.push_back(t);
+  std::vector<double> v;
+  for (std::size_t k = tokens.size(); k-- > 0 && v.size() < count;) {
+    double x = 0;
+    if (!parse_number(tokens[k], x)) break;
+    if (!std::isfinite(x)) fail_line(path, line, "value '" + tokens[k] + "' is not finite");
+    v.insert(v.begin(), x);
+  }
+  if (v.size() != count)
+    fail_line(path, line, "expected " + std::to_string(count) + " numbers at the end of '" + text.substr(0, 60) + "'");
+  return v;
+}
+
+// Number following `label` on the line (e.g. "Gravity:" or "NBODY =").
+double number_after(const std::string& path, int line, const std::string& text, const std::string& label) {
+  const std::size_t at = text.find(label);
+  std::istringstream ss(text.substr(at + label.size()));
+  std::string t;
+  double x = 0;
+  if (!(ss >> t) || !parse_number(t, x) || !std::isfinite(x))
+    fail_line(path, line, "expected a number after '" + label + "'");
+  return x;
+}
+
+bool contains_nocase(const std::string& text, const std::string& what) {
+  std::string a, b;
+  for (char c : text) a += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char c : what) b += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return a.find(b) != std::string::npos;
+}
+
+}  // namespace
+
+MassMatrixFileData read_mass_matrix_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open file");
+  MassMatrixFileData d;
+  enum class Block { none, mass, external };
+  Block block = Block::none;
+  std::set<int> seen;
+  Mat6 mass = Mat6::Zero();
+  std::array<Mat6, 3> ext{Mat6::Zero(), Mat6::Zero(), Mat6::Zero()};
+  auto close_block = [&](int line) {
+    if (block == Block::none) return;
+    if (d.bodies.empty()) fail_line(path, line, "matrix block before any 'for body N =' line");
+    if (seen.size() != 36)
+      throw InputError(path, "", "body " + std::to_string(d.bodies.back().number) + ": matrix block ending before line " +
+                                     std::to_string(line) + " has " + std::to_string(seen.size()) +
+                                     " of the 36 (I, J) entries of modes 1..6");
+    if (block == Block::mass) d.bodies.back().normalised_mass = mass;
+    else d.bodies.back().external_matrices_as_written = ext;
+    block = Block::none;
+    seen.clear();
+  };
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    if (!text.empty() && text.back() == '\r') text.pop_back();
+    std::istringstream ss(text);
+    std::vector<std::string> tokens;
+    for (std::string t; ss >> t;) tokens.push_back(t);
+    if (tokens.empty()) continue;
+    double first = 0;
+    const bool numeric = parse_number(tokens[0], first);
+    if (numeric) {
+      if (block == Block::none) fail_line(path, line, "numeric row outside a matrix block");
+      const std::size_t ncol = block == Block::mass ? 3 : 5;
+      if (tokens.size() != ncol)
+        fail_line(path, line, "expected " + std::to_string(ncol) + " columns (" +
+                                  (block == Block::mass ? "I J MASS(I,J)/RHO" : "I J mass damping stiffness") +
+                                  "), found " + std::to_string(tokens.size()));
+      Row r;
+      r.line = line;
+      for (const std::string& t : tokens) {
+        double v = 0;
+        if (!parse_number(t, v) || !std::isfinite(v)) fail_line(path, line, "'" + t + "' is not a finite number");
+        r.v.push_back(v);
+      }
+      const int i = integer_column(path, r, 0, "I"), j = integer_column(path, r, 1, "J");
+      if (i < 1 || j < 1) fail_line(path, line, "mode indices I, J must be >= 1");
+      if (i > 6 || j > 6) continue;  // generalised modes: not part of the rigid-body 6x6
+      if (!seen.insert((i - 1) * 6 + (j - 1)).second)
+        fail_line(path, line, "duplicate entry (I,J) = (" + std::to_string(i) + "," + std::to_string(j) + ")");
+      if (block == Block::mass) mass(i - 1, j - 1) = r.v[2];
+      else
+        for (int k = 0; k < 3; ++k) ext[k](i - 1, j - 1) = r.v[2 + k];
+      continue;
+    }
+    // Text line: a label or a column header.
+    if (contains_nocase(text, "mass matrix")) {
+      close_block(line);
+      block = Block::mass;
+      mass.setZero();
+    } else if (contains_nocase(text, "external force matrices")) {
+      close_block(line);
+      block = Block::external;
+      for (Mat6& m : ext) m.setZero();
+    } else if (contains_nocase(text, "for body N =")) {
+      close_block(line);
+      MassMatrixFileData::Body b;
+      b.number = static_cast<int>(number_after(path, line, text, "N ="));
+      if (text.find("IALTFRCN =") != std::string::npos)
+        b.ialtfrcn = static_cast<int>(number_after(path, line, text, "IALTFRCN ="));
+      d.bodies.push_back(b);
+    } else if (text.find("Gravity:") != std::string::npos) {
+      close_block(line);
+      d.gravity_m_s2 = number_after(path, line, text, "Gravity:");
+      if (text.find("Length scale:") != std::string::npos)
+        d.length_scale_m = number_after(path, line, text, "Length scale:");
+    } else if (text.find("NBODY =") != std::string::npos) {
+      close_block(line);
+      d.body_count = static_cast<int>(number_after(path, line, text, "NBODY ="));
+      if (text.find("IALTFRC =") != std::string::npos)
+        d.ialtfrc = static_cast<int>(number_after(path, line, text, "IALTFRC ="));
+    } else if (contains_nocase(text, "Volumes")) {
+      close_block(line);
+      if (d.bodies.empty()) fail_line(path, line, "volumes before any 'for body N =' line");
+      const auto v = trailing_numbers(path, line, text, 3);
+      d.bodies.back().volumes_m3 = Vec3(v[0], v[1], v[2]);
+    } else if (contains_nocase(text, "Center of Buoyancy")) {
+      close_block(line);
+      if (d.bodies.empty()) fail_line(path, line, "centre of buoyancy before any 'for body N =' line");
+      const auto v = trailing_numbers(path, line, text, 3);
+      d.bodies.back().centre_of_buoyancy_m = Vec3(v[0], v[1], v[2]);
+    } else if (contains_nocase(text, "Center of Gravity")) {
+      close_block(line);
+      if (d.bodies.empty()) fail_line(path, line, "centre of gravity before any 'for body N =' line");
+      const auto v = trailing_numbers(path, line, text, 3);
+      d.bodies.back().centre_of_gravity_m = Vec3(v[0], v[1], v[2]);
+    }
+    // Anything else (title, the "I J MASS(I,J)/RHO" column header) is descriptive text.
+  }
+  close_block(line + 1);
+  if (d.bodies.empty()) throw InputError(path, "", "no 'for body N =' block (not a WAMIT .mmx file?)");
+  if (d.body_count > 0 && static_cast<int>(d.bodies.size()) != d.body_count)
+    throw InputError(path, "", "NBODY = " + std::to_string(d.body_count) + " but " + std::to_string(d.bodies.size()) +
+                                   " body blocks found");
+  return d;
 }
 
 // --- .hst ------------------------------------------------------------------------------------
@@ -661,6 +975,29 @@ HydroDatabase read_database(const std::string& stem, const ReadOptions& options)
   if (o.read_drift) {
     attach(stem + ".8", ModeFile::drift_momentum_8, db.mean_drift_momentum, nullptr);
     attach(stem + ".9", ModeFile::drift_pressure_9, db.mean_drift_pressure, &db.mean_drift_pressure_body);
+    ModeTable control_surface_body;  // .7 negative indices (body axes) are not kept
+    attach(stem + ".7", ModeFile::drift_control_surface_7, db.mean_drift_control_surface, &control_surface_body);
+    if (!control_surface_body.empty())
+      db.notes.push_back(stem + ".7: negative mode indices (moments in body axes) not stored");
+  }
+  if (o.read_qtf) {
+    // Direct method (.12) first, then indirect (.11), then the quadratic part alone (.10).
+    auto pick = [&](QtfKind kind, const char* suffix, QuadraticTransferFunction& target) {
+      std::vector<std::string> found;
+      for (const char* level : {"12", "11", "10"}) {
+        const std::string path = stem + "." + level + suffix;
+        if (exists(path)) found.push_back(path);
+      }
+      if (found.empty()) return;
+      target = read_qtf(found.front(), kind, o);
+      db.notes.push_back(std::string(kind == QtfKind::difference ? "difference" : "sum") + " QTF from " +
+                         target.source + ": " + std::to_string(target.frequency_count()) + " frequencies " +
+                         fmt(target.omega_rad_s.front(), 4) + " .. " + fmt(target.omega_rad_s.back(), 4) + " rad/s, " +
+                         std::to_string(target.heading_pairs.size()) + " heading pair(s)" +
+                         (found.size() > 1 ? " (also present, not read: " + found[1] + (found.size() > 2 ? ", " + found[2] : "") + ")" : ""));
+    };
+    pick(QtfKind::difference, "d", db.qtf_difference);
+    pick(QtfKind::sum, "s", db.qtf_sum);
   }
 
   if (exists(stem + ".hst")) {
@@ -680,10 +1017,51 @@ HydroDatabase read_database(const std::string& stem, const ReadOptions& options)
       db.notes.push_back(stem + ".frc: RHO = " + fmt(*frc.rho_kg_m3) + " differs from the read option rho = " +
                          fmt(o.rho_kg_m3) + " kg/m^3 used to dimensionalise");
   }
+  if (o.read_mmx && exists(stem + ".mmx")) {
+    const std::string path = stem + ".mmx";
+    const MassMatrixFileData mmx = read_mass_matrix_file(path);
+    const MassMatrixFileData::Body* body = nullptr;
+    for (const auto& b : mmx.bodies)
+      if (b.number == o.body) body = &b;
+    if (!body) throw InputError(path, "", "no block for body N = " + std::to_string(o.body));
+    if (!std::isnan(mmx.length_scale_m) && std::abs(mmx.length_scale_m - o.ulen_m) > 1e-6 * o.ulen_m)
+      throw InputError(path, "", "Length scale " + fmt(mmx.length_scale_m) + " m differs from the read option ulen = " +
+                                     fmt(o.ulen_m) + " m: pass the ULEN of the run");
+    if (!std::isnan(mmx.gravity_m_s2) && std::abs(mmx.gravity_m_s2 - o.g_m_s2) > 1e-6 * o.g_m_s2)
+      db.notes.push_back(path + ": Gravity " + fmt(mmx.gravity_m_s2) + " m/s^2 differs from the read option g = " +
+                         fmt(o.g_m_s2) + " m/s^2 (the mass matrix does not depend on it)");
+    if (body->normalised_mass) {
+      if (o.ulen_m != 1.0) {
+        db.notes.push_back(path + ": mass matrix not used: its normalisation for ULEN != 1 is not established "
+                                  "(header MASS(I,J)/RHO; every public file has ULEN = 1)");
+      } else {
+        const Mat6 m = o.rho_kg_m3 * *body->normalised_mass;  // MASS(I,J)/RHO -> kg, kg m, kg m^2
+        if (db.mass_matrix) {
+          const double scale = std::max(db.mass_matrix->cwiseAbs().maxCoeff(), m.cwiseAbs().maxCoeff());
+          const double diff = (m - *db.mass_matrix).cwiseAbs().maxCoeff();
+          if (scale > 0 && diff > 1e-4 * scale)
+            db.notes.push_back("WARNING: mass matrices of " + path + " and " + stem + ".frc differ by " +
+                               fmt(diff / scale, 3) + " of the largest |M_ij|; the .mmx one (what WAMIT used) is kept");
+        }
+        db.mass_matrix = m;
+        db.notes.push_back("mass matrix from " + path + " (rho x MASS/RHO, rho = " + fmt(o.rho_kg_m3) + " kg/m^3)");
+      }
+    }
+    if (body->external_matrices_as_written)
+      db.notes.push_back(path + ": 'External force matrices' block read but not used (its normalisation is not "
+                                "documented in the available sources); external damping/stiffness come from the .frc");
+    if (body->centre_of_gravity_m && !db.centre_of_gravity_m) db.centre_of_gravity_m = body->centre_of_gravity_m;
+    if (body->centre_of_buoyancy_m) db.centre_of_buoyancy_m = body->centre_of_buoyancy_m;
+    if (body->volumes_m3) {
+      Vec3 v = *body->volumes_m3;  // VOLX, VOLY, VOLZ: the median, as they differ by discretisation only
+      std::sort(v.data(), v.data() + 3);
+      db.displaced_volume_m3 = v[1];
+    }
+  }
   if (sidecar) {
     if (sidecar->centre_of_gravity_m) db.centre_of_gravity_m = sidecar->centre_of_gravity_m;
-    db.centre_of_buoyancy_m = sidecar->centre_of_buoyancy_m;
-    db.displaced_volume_m3 = sidecar->displaced_volume_m3;
+    if (sidecar->centre_of_buoyancy_m) db.centre_of_buoyancy_m = sidecar->centre_of_buoyancy_m;
+    if (sidecar->displaced_volume_m3) db.displaced_volume_m3 = sidecar->displaced_volume_m3;
     if (!sidecar->solver.empty()) db.source += " (" + sidecar->solver + " " + sidecar->solver_version + ")";
   }
 

@@ -99,8 +99,10 @@ void write_mode_grid(const std::string& path, const HydroDatabase& db, const Mod
   if (table.values.size() != n)
     throw ModelError(path + ": table does not match the database grid (" + std::to_string(table.values.size()) +
                      " vs " + std::to_string(n) + " entries)");
-  const bool drift = kind == ModeFile::drift_momentum_8 || kind == ModeFile::drift_pressure_9;
-  const bool with_body = kind == ModeFile::drift_pressure_9 && body_axes && !body_axes->empty();
+  const bool drift = kind == ModeFile::drift_momentum_8 || kind == ModeFile::drift_pressure_9 ||
+                     kind == ModeFile::drift_control_surface_7;
+  const bool with_body = (kind == ModeFile::drift_pressure_9 || kind == ModeFile::drift_control_surface_7) &&
+                         body_axes && !body_axes->empty();
   if (with_body && body_axes->values.size() != n) throw ModelError(path + ": body-axes table does not match the grid");
   Writer w(path, o);
   const double rho = db.rho_kg_m3, g = db.g_m_s2, L = db.ulen_m;
@@ -147,6 +149,75 @@ void write_hydrostatics(const std::string& path, const HydroDatabase& db, const 
   w.finish();
 }
 
+void write_qtf(const std::string& path, const HydroDatabase& db, const QuadraticTransferFunction& q,
+               const WriteOptions& o, bool triangle_only) {
+  db.validate();
+  q.validate();
+  Writer w(path, o);
+  const double rho = db.rho_kg_m3, g = db.g_m_s2, L = db.ulen_m;
+  const std::size_t n = q.frequency_count();
+  for (std::size_t p = 0; p < q.heading_pairs.size(); ++p) {
+    const double b1 = units::to_deg(q.heading_rad[q.heading_pairs[p][0]]);
+    const double b2 = units::to_deg(q.heading_rad[q.heading_pairs[p][1]]);
+    // With triangle_only, a pair (b2, b1) whose partner (b1, b2) comes first is left out too:
+    // the reader completes it from the partner.
+    if (triangle_only && q.heading_pairs[p][0] != q.heading_pairs[p][1]) {
+      bool partner_first = false;
+      for (std::size_t r = 0; r < p; ++r)
+        if (q.heading_pairs[r][0] == q.heading_pairs[p][1] && q.heading_pairs[r][1] == q.heading_pairs[p][0])
+          partner_first = true;
+      if (partner_first) continue;
+    }
+    // Periods ascending (omega descending) in both columns, as WAMIT lists a period sweep.
+    for (std::size_t i = n; i-- > 0;)
+      for (std::size_t j = n; j-- > 0;) {
+        const bool same_pair = q.heading_pairs[p][0] == q.heading_pairs[p][1];
+        if (triangle_only && same_pair && j > i) continue;  // keep w1 >= w2 (PER1 <= PER2)
+        const Vec6c& v = q.values[q.flat_index(p, i, j)];
+        for (int m = 0; m < 6; ++m) {
+          if (!q.mode_present[m]) continue;
+          const Complex f = v[m] / drift_scale(m + 1, rho, g, L);
+          w.e(period_of(q.omega_rad_s[i])).e(period_of(q.omega_rad_s[j])).e(b1).e(b2).i(m + 1);
+          w.e(std::abs(f)).e(units::to_deg(std::arg(f))).e(f.real()).e(f.imag());
+          w.end();
+        }
+      }
+  }
+  w.finish();
+}
+
+void write_mass_matrix_file(const std::string& path, const HydroDatabase& db) {
+  db.validate();
+  if (!db.mass_matrix) throw ModelError(path + ": the database has no mass matrix to write");
+  if (db.ulen_m != 1.0)
+    throw ModelError(path + ": .mmx written only for ULEN = 1 (its length-scale normalisation is not established), "
+                            "got ULEN = " + std::to_string(db.ulen_m));
+  std::ofstream out(path);
+  if (!out) throw InputError(path, "", "cannot write file");
+  char buf[160];
+  out << " WAMIT -- Force Output File -- " << std::filesystem::path(path).filename().string()
+      << "   (written by moorspec)\n\n";
+  std::snprintf(buf, sizeof buf, " Gravity:  %12.6f                Length scale:  %12.6f\n\n", db.g_m_s2, db.ulen_m);
+  out << buf;
+  out << " NBODY =     1       IALTFRC = 2\n \n";
+  out << " WAMIT  Ouputs for body N =     1    IALTFRCN = 2\n";
+  const double vol = db.displaced_volume_m3.value_or(0.0);
+  std::snprintf(buf, sizeof buf, " Volumes (VOLX,VOLY,VOLZ):      %14.7E %14.7E %14.7E\n", vol, vol, vol);
+  out << buf;
+  const Vec3 cb = db.centre_of_buoyancy_m.value_or(Vec3::Zero()), cg = db.centre_of_gravity_m.value_or(Vec3::Zero());
+  std::snprintf(buf, sizeof buf, " Center of Buoyancy (Xb,Yb,Zb): %14.7E %14.7E %14.7E\n", cb.x(), cb.y(), cb.z());
+  out << buf;
+  std::snprintf(buf, sizeof buf, " Center of Gravity:  (Xg,Yg,Zg) %14.7E %14.7E %14.7E\n\n", cg.x(), cg.y(), cg.z());
+  out << buf;
+  out << " Normalized mass matrix: \n     I     J     MASS(I,J)/RHO\n";
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      std::snprintf(buf, sizeof buf, "%6d%6d  %16.9E\n", i + 1, j + 1, (*db.mass_matrix)(i, j) / db.rho_kg_m3 + 0.0);
+      out << buf;
+    }
+  if (!out) throw InputError(path, "", "write failed");
+}
+
 void write_force_control(const std::string& path, const HydroDatabase& db) {
   db.validate();
   std::ofstream out(path);
@@ -155,7 +226,8 @@ void write_force_control(const std::string& path, const HydroDatabase& db) {
   out << std::filesystem::path(path).filename().string() << " -- written by moorspec (IALTFRC=2, dimensional SI matrices)\n";
   // IOPTN(1..9): .1 .2 .3 .4 .5 .6 .7 .8 .9 as present in the database.
   out << "1 " << (db.excitation_haskind.empty() ? 0 : 1) << ' ' << (db.excitation.empty() ? 0 : 1) << ' '
-      << (db.reference_rao.empty() ? 0 : 1) << " 0 0 0 " << (db.mean_drift_momentum.empty() ? 0 : 1) << ' '
+      << (db.reference_rao.empty() ? 0 : 1) << " 0 0 " << (db.mean_drift_control_surface.empty() ? 0 : 1) << ' '
+      << (db.mean_drift_momentum.empty() ? 0 : 1) << ' '
       << (db.mean_drift_pressure.empty() ? 0 : 1) << "   IOPTN(1-9)\n";
   std::snprintf(buf, sizeof buf, "%.10g   RHO\n", db.rho_kg_m3);
   out << buf;
@@ -190,6 +262,11 @@ void write_database(const std::string& stem, const HydroDatabase& db, const Writ
   if (!db.mean_drift_pressure.empty())
     write_mode_grid(stem + ".9", db, db.mean_drift_pressure, ModeFile::drift_pressure_9, o,
                     &db.mean_drift_pressure_body);
+  if (!db.mean_drift_control_surface.empty())
+    write_mode_grid(stem + ".7", db, db.mean_drift_control_surface, ModeFile::drift_control_surface_7, o);
+  if (!db.qtf_difference.empty()) write_qtf(stem + ".12d", db, db.qtf_difference, o);
+  if (!db.qtf_sum.empty()) write_qtf(stem + ".12s", db, db.qtf_sum, o);
+  if (o.write_mmx) write_mass_matrix_file(stem + ".mmx", db);
   if (db.has_hydrostatics) write_hydrostatics(stem + ".hst", db, o);
   if (db.mass_matrix || db.external_damping || db.external_stiffness) write_force_control(stem + ".frc", db);
   if (o.sidecar) write_sidecar(stem + ".json", *o.sidecar);

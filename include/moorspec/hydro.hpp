@@ -61,6 +61,61 @@ struct FrequencyBracket {
   double weight_upper = 0.0;  // in [0, 1]
 };
 
+/// Which second-order quantity a QTF holds (WAMIT .10d/.11d/.12d vs .10s/.11s/.12s).
+enum class QtfKind {
+  difference,  ///< F-(w1, w2): slow drift at w1 - w2; Hermitian, F-(w2, w1) = conj F-(w1, w2)
+  sum,         ///< F+(w1, w2): springing at w1 + w2; symmetric, F+(w2, w1) = F+(w1, w2)
+};
+
+/// Quadratic transfer function of the second-order wave force, dimensional (SI), on a square
+/// (w1, w2) grid per heading pair, completed to the full square from a stored triangle.
+///
+/// Amplitude convention (WAMIT manual, second-order chapter; notes/wamit-format.md §2): for a
+/// wave record eta(t) = Re sum_i A_i e^{i w_i t} (A_i complex amplitudes) the difference-
+/// frequency force is F-(t) = Re sum_i sum_j A_i conj(A_j) T(w_i, w_j) e^{i (w_i - w_j) t}, so
+/// in a regular wave of amplitude a the mean force is a^2 T(w, w): the diagonal is the mean
+/// drift coefficient D(w) of .7/.8/.9 (same units, N/m^2 and N m/m^2).
+struct QuadraticTransferFunction {
+  QtfKind kind = QtfKind::difference;
+  std::vector<double> omega_rad_s;  ///< common w1 and w2 grid, strictly ascending, > 0 [rad/s]
+  std::vector<double> heading_rad;  ///< headings used by the pairs, ascending in [0, 2 pi) [rad]
+  /// Heading pairs (index of beta1, index of beta2) in heading_rad; beta1 = beta2 for
+  /// unidirectional seas (IEA-15 .12d: the single pair (0, 0)).
+  std::vector<std::array<std::size_t, 2>> heading_pairs;
+  /// values[(p * n + i) * n + j] = T(w_i, w_j) for pair p, n = omega count [N/m^2, N m/m^2].
+  std::vector<Vec6c> values;
+  std::array<bool, 6> mode_present{};  ///< modes present in the source
+  /// Per (p, i, j) as in `values`: true where the file stored the entry, false where it was
+  /// completed by the (Hermitian or symmetric) partner.
+  std::vector<bool> stored;
+  std::string source;  ///< file it was read from
+
+  bool empty() const { return values.empty(); }
+  std::size_t frequency_count() const { return omega_rad_s.size(); }
+  std::size_t flat_index(std::size_t pair, std::size_t i, std::size_t j) const {
+    return (pair * omega_rad_s.size() + i) * omega_rad_s.size() + j;
+  }
+  /// Index of the pair (beta1 = beta2 = heading_rad[k]) or -1 when not stored.
+  int equal_heading_pair(std::size_t k) const;
+
+  /// Throws ModelError naming the first broken invariant (sizes, ascending grid, finite values,
+  /// Hermitian/symmetric completion consistent with `kind`).
+  void validate() const;
+
+  /// T(w1, w2) for unidirectional waves at heading beta (pairs beta1 = beta2), bilinear in
+  /// (w1, w2) on the real and imaginary parts, linear in heading between equal-heading pairs
+  /// (periodic when the stored headings close the circle), with the port/starboard reflection
+  /// (signs kMirrorSigns) when `port_starboard_symmetric` and only -beta is stored.
+  /// Outside the frequency table: ModelError unless `extrapolate`, which holds the edge value
+  /// above it and scales it by sqrt(min(1, w1/w_min) min(1, w2/w_min)) below it (a QTF vanishes
+  /// with both frequencies; on the diagonal this is the Newman table's linear-to-zero rule).
+  /// ModelError for a heading neither the pairs nor symmetry provide.
+  Vec6c at(double w1_rad_s, double w2_rad_s, double beta_rad, bool port_starboard_symmetric = false,
+           bool extrapolate = false) const;
+  /// True when `at` can provide heading beta (directly, by interpolation or by reflection).
+  bool covers_heading(double beta_rad, bool port_starboard_symmetric = false) const;
+};
+
 /// The hydrodynamic coefficients of one hull/loading/water depth, dimensional (SI).
 ///
 /// A plain value type: fill the tables (a reader or the BEM does it), then call validate().
@@ -111,6 +166,10 @@ struct HydroDatabase {
   ModeTable mean_drift_momentum;       ///< .8 (surge, sway, yaw) [N/m^2, N m/m^2]
   ModeTable mean_drift_pressure;       ///< .9, global axes [N/m^2, N m/m^2]
   ModeTable mean_drift_pressure_body;  ///< .9 negative indices: moments in body axes (4..6)
+  ModeTable mean_drift_control_surface;  ///< .7 control-surface drift, 6 DOF [N/m^2, N m/m^2]
+  /// Second-order QTFs (.12d/.11d/.10d and .12s/.11s/.10s), own (w1, w2) and heading grids.
+  QuadraticTransferFunction qtf_difference;
+  QuadraticTransferFunction qtf_sum;
   ModeTable reference_rao;             ///< .4 motions per unit amplitude [m/m, rad/m], compare only
 
   // --- sizes and raw access -------------------------------------------------------------------
@@ -172,7 +231,27 @@ struct HydroCheckOptions {
   double damping_eigen_tolerance = 1e-3;
   double symmetric_excitation_tolerance = 1e-3;  ///< |X2,4,6| at beta 0/pi relative to max |X|
   double haskind_tolerance = 0.05;     ///< |X_haskind - X_diffraction| / max |X| per mode [-]
+  /// Difference QTF diagonal vs mean drift (.7/.8/.9) and |Im T(w, w)|, relative to the mode's
+  /// largest |D| [-]
+  double qtf_diagonal_tolerance = 0.05;
 };
+
+/// Diagonal of a difference QTF against a mean-drift table (.7, .8 or .9) at the frequencies and
+/// equal-heading pairs both hold: T(w, w, beta, beta) must equal D(w, beta) (real).
+struct QtfDiagonalCheck {
+  std::size_t compared = 0;  ///< (frequency, heading, mode) triples compared
+  /// max |T(w,w) - D(w)| / max |D| of that mode, per mode (0 where not compared) [-]
+  std::array<double, 6> max_relative_difference{};
+  /// max |Im T(w,w)| / max |T(w,w)| of that mode over the QTF diagonal (no table needed) [-]
+  std::array<double, 6> max_relative_imaginary{};
+  std::string table;  ///< which drift table was compared ("" when none)
+};
+
+/// Compares the difference-QTF diagonal with each mean-drift table db holds (.7, .9 global
+/// axes, .8; one entry each, in that order) at the frequencies both hold (matched within 1e-6
+/// relative) and the QTF's equal-heading pairs; with no drift table, one entry with table ""
+/// carrying only the imaginary-part measure. Empty without a difference QTF.
+std::vector<QtfDiagonalCheck> check_qtf_diagonal(const HydroDatabase& db);
 
 /// Plausibility checks; each warning is one human-readable line with the numbers that
 /// triggered it: A/B asymmetry, B not positive semi-definite, A(0) < A(inf) on a diagonal,

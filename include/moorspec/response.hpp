@@ -15,8 +15,10 @@
 // virtual work the generalised forces transform with T^T: A_G = T^T A_O T, B_G = T^T B_O T,
 // C_G = T^T C_O T, X_G = T^T X_O. Details and the verification: docs/response.md.
 //
-// Second order: slow drift by Newman's approximation from the mean drift coefficients D(w) per unit
-// amplitude squared (.8 or .9), S_F(mu) = 8 int S(w) S(w + mu) D(w + mu/2)^2 dw, low-frequency
+// Second order: slow drift from the full difference-frequency QTF T(w1, w2) when the database has
+// one covering the sea's headings, S_F(mu) = 8 int S(w) S(w + mu) |T(w + mu, w)|^2 dw, else by
+// Newman's approximation T = D((w1 + w2)/2) from the mean drift coefficients D(w) per unit
+// amplitude squared (.8, .9, .7), S_F(mu) = 8 int S(w) S(w + mu) D(w + mu/2)^2 dw; low-frequency
 // response of the full 6-DOF system forced in surge, sway and yaw; reported apart from the
 // wave-frequency part and combined for the maxima (both forms of notes §6).
 #pragma once
@@ -229,35 +231,57 @@ statistics::SpectralMoments row_moments(const Eigen::VectorXd& omega_rad_s, cons
 
 // --- second order (slow drift) ---------------------------------------------------------------------
 
+/// Which slow-drift force spectrum (docs/response.md §5).
+enum class SlowDriftMethod {
+  automatic,  ///< full QTF when the database has a difference QTF covering every wave heading, else Newman
+  newman,     ///< Newman's approximation T(w1, w2) = D((w1 + w2)/2) from the mean drift coefficients
+  full_qtf,   ///< the difference QTF (ModelError when the database has none for the sea's headings)
+};
+
 struct DriftOptions {
-  double omega_step_rad_s = 0.002;  ///< uniform step of the Newman integral [rad/s]
+  double omega_step_rad_s = 0.002;  ///< uniform step of the difference-frequency integral [rad/s]
   double energy_tail = 1e-5;        ///< integrate over the sea's energy quantiles [tail, 1 - tail]
   int low_frequency_points = 160;   ///< base points of the LF response grid
   /// Extra critical-damping ratio [-] added to surge, sway, yaw in the LF solve only (wave-drift
   /// and viscous hull damping are not in a linear database). 0 = database + design only.
   double extra_damping_ratio = 0.0;
+  SlowDriftMethod slow_drift_method = SlowDriftMethod::automatic;
 };
 
 /// Mean drift coefficients at the CoG for (surge, sway, yaw) per unit amplitude squared
-/// [N/m^2, N m/m^2] at w and heading beta (real part; .8 preferred, else .9 global axes). False
-/// when the database has none.
+/// [N/m^2, N m/m^2] at w and heading beta (real part; .8 preferred, else .9 global axes, else
+/// .7, else the difference-QTF diagonal T(w, w)). False when the database has none of these.
 bool has_drift(const HydroDatabase& db);
+
+/// True when the database's difference QTF can give the slow-drift spectrum of `sea` (it exists
+/// and its equal-heading pairs, with port/starboard reflection for a symmetric hull, cover every
+/// directional component); otherwise `why_not` (if given) says why.
+bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState& sea, std::string* why_not = nullptr);
 
 /// Mean drift force and moment about the CoG [N, N m] (6-vector, heave/roll/pitch zero) of the sea:
 /// F = sum_k 2 int S_k(w) D(w, beta_k) dw.
 Vec6 mean_drift_force(const HydroDatabase& db, const Vec3& cog_from_origin_m,
                       const waves::DirectionalSeaState& sea, const DriftOptions& options = {});
 
-/// Slow-drift force cross-spectra by Newman's approximation, per component without cross-directional
-/// interaction: S_F,pr(mu) = 8 int S(w) S(w + mu) D_p(w + mu/2) D_r(w + mu/2) dw for p, r in
-/// (surge, sway, yaw) [N^2 s/rad ...]. Sampled on mu = j * step, j = 0..n-1.
+/// Slow-drift force cross-spectra (one-sided, per directional component without cross-directional
+/// interaction) for p, r in (surge, sway, yaw about the CoG) [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]:
+/// full QTF S_pr(mu) = 8 int S(w) S(w + mu) T_p(w + mu, w) conj(T_r(w + mu, w)) dw (Hermitian:
+/// co-spectrum `s` + i quadrature), or Newman S_pr = 8 int S S D_p(w + mu/2) D_r(w + mu/2) dw (real).
+/// The factor 8 follows from |A|^2 = 2 S dw and the amplitude convention of
+/// QuadraticTransferFunction (derivation: src/response_drift.cpp, docs/response.md §5). Sampled on
+/// mu = j * step, j = 0..n-1.
 struct DriftForceSpectrum {
   double mu_step_rad_s = 0;
-  /// s[j](p, r) for p, r in {0: surge, 1: sway, 2: yaw}
+  /// s[j](p, r) = Re S_pr for p, r in {0: surge, 1: sway, 2: yaw} (symmetric)
   std::vector<Eigen::Matrix3d> s;
+  /// quadrature[j](p, r) = Im S_pr (antisymmetric); empty for Newman (real T)
+  std::vector<Eigen::Matrix3d> quadrature;
+  SlowDriftMethod method = SlowDriftMethod::newman;  ///< which form was used (never automatic)
   std::vector<std::string> notes;
-  /// Linear interpolation at mu (0 beyond the last sample).
+  /// Linear interpolation of the co-spectrum at mu (0 beyond the last sample).
   Eigen::Matrix3d at(double mu_rad_s) const;
+  /// Linear interpolation of the quadrature spectrum at mu (0 when empty or beyond the samples).
+  Eigen::Matrix3d quadrature_at(double mu_rad_s) const;
 };
 DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& cog_from_origin_m,
                                         const waves::DirectionalSeaState& sea,

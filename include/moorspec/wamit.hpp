@@ -1,4 +1,5 @@
-// WAMIT numeric-output exchange: readers and writers of .1 .2 .3 .4 .8 .9 .hst .frc, the
+// WAMIT numeric-output exchange: readers and writers of .1 .2 .3 .4 .7 .8 .9 .hst .frc .mmx and
+// the second-order QTF files .10d/.11d/.12d and .10s/.11s/.12s, the
 // non-dimensionalisation of WAMIT manual ch. 3/ch. 15 (notes/wamit-format.md §3), and a small
 // JSON sidecar (stem.json) describing a database (depth, draft, hull, solver).
 //
@@ -57,7 +58,9 @@ struct ReadOptions {
   HamsRao hams_rao = HamsRao::reject;
   Symmetry symmetry = Symmetry::detect;
   int body = 1;  ///< which body of a multibody file to extract (modes 6(body-1)+1 .. 6 body)
-  bool read_drift = true;           ///< read stem.8 / stem.9 when present
+  bool read_drift = true;           ///< read stem.7 / stem.8 / stem.9 when present
+  bool read_qtf = true;             ///< read stem.12d (else .11d, .10d) and stem.12s (...) when present
+  bool read_mmx = true;             ///< read stem.mmx when present
   bool read_reference_rao = true;   ///< read stem.4 when present
 };
 
@@ -106,7 +109,7 @@ struct ForceControlData {
 };
 
 /// Which quantity a mode-grid file holds (selects column layout and scaling).
-enum class ModeFile { haskind_2, diffraction_3, rao_4, drift_momentum_8, drift_pressure_9 };
+enum class ModeFile { haskind_2, diffraction_3, rao_4, drift_momentum_8, drift_pressure_9, drift_control_surface_7 };
 
 RadiationData read_radiation(const std::string& path, const ReadOptions& options = {});
 ModeGridData read_mode_grid(const std::string& path, ModeFile kind,
@@ -118,8 +121,55 @@ Mat6 read_hydrostatics(const std::string& path, const ReadOptions& options = {})
 ForceControlData read_force_control(const std::string& path,
                                     std::optional<double> mass_kg = std::nullopt);
 
-/// Reads the database FILE_STEM.{1,2,3,4,8,9,hst,frc,json,pot} (whichever exist; .1 is
-/// required). Grids must agree between files (InputError otherwise).
+/// A second-order QTF file (.10d/.11d/.12d or .10s/.11s/.12s): rows
+/// `PER1 PER2 BETA1 BETA2 I |F| phase Re Im`, F = rho g L^(1 + [I rot]) Fbar per unit amplitude
+/// product. One triangle of (PER1, PER2) suffices: the missing partner is completed as
+/// F-(w2, w1, b2, b1) = conj F-(w1, w2, b1, b2) (difference) or F+(w2, w1, b2, b1) = F+(...)
+/// (sum). Where both partners are stored they must agree within 1e-3 of the mode's largest |F|
+/// (else InputError naming both lines). InputError (file and line) for a malformed row, a
+/// limit period, a duplicate row, a mode index 0, and for an entry missing with its partner.
+/// Negative indices (body-axes moments) are skipped with a note.
+QuadraticTransferFunction read_qtf(const std::string& path, QtfKind kind, const ReadOptions& options = {});
+
+/// Contents of a .mmx file (WAMIT FORCE output "OPTN.MMX", one block per body). Layout as
+/// written by WAMIT v7 (docs/hydro-format.md §.mmx): title; "Gravity: g  Length scale: L";
+/// "NBODY = n  IALTFRC = k"; per body "... for body N = b  IALTFRCN = k", "Volumes (VOLX,VOLY,
+/// VOLZ): v v v", "Center of Buoyancy (Xb,Yb,Zb): x y z", "Center of Gravity: (Xg,Yg,Zg) x y z",
+/// then either "Normalized mass matrix:" with rows `I J MASS(I,J)/RHO`, or "External force
+/// matrices:" with rows `I J mass damping stiffness`.
+struct MassMatrixFileData {
+  double gravity_m_s2 = std::numeric_limits<double>::quiet_NaN();  ///< "Gravity:" [m/s^2]
+  double length_scale_m = std::numeric_limits<double>::quiet_NaN();  ///< "Length scale:" [m]
+  int body_count = 0;  ///< NBODY
+  int ialtfrc = 0;     ///< IALTFRC (0 when not stated)
+  struct Body {
+    int number = 0;    ///< N
+    int ialtfrcn = 0;  ///< IALTFRCN (0 when not stated)
+    std::optional<Vec3> volumes_m3;            ///< (VOLX, VOLY, VOLZ) [m^3]
+    std::optional<Vec3> centre_of_buoyancy_m;  ///< [m]
+    std::optional<Vec3> centre_of_gravity_m;   ///< [m]
+    /// MASS(I,J)/RHO as written (modes 1..6) [m^3, m^4, m^5 for ULEN = 1].
+    std::optional<Mat6> normalised_mass;
+    /// "External force matrices" rows as written (mass, damping, stiffness). Their
+    /// normalisation is not documented in the sources available to moorspec: kept raw, not used.
+    std::optional<std::array<Mat6, 3>> external_matrices_as_written;
+  };
+  std::vector<Body> bodies;
+  std::vector<std::string> notes;
+};
+
+/// Reads a .mmx file; InputError (file, line) for malformed numbers, a matrix row outside a
+/// matrix block, a duplicate (I, J), a missing body block or an incomplete 6x6 block.
+MassMatrixFileData read_mass_matrix_file(const std::string& path);
+
+/// Reads the database FILE_STEM.{1,2,3,4,7,8,9,12d,12s,hst,frc,mmx,json,pot} (whichever exist; .1 is
+/// required). Grids must agree between files (InputError otherwise); the QTFs keep their own
+/// (w1, w2) grid (second-order runs use fewer frequencies). QTF: .12d (direct method) is
+/// preferred over .11d (indirect) and .10d (quadratic part only), likewise .12s > .11s > .10s.
+/// Mass: the .mmx mass matrix (what WAMIT used, rho times MASS/RHO, ULEN = 1 only) wins over the
+/// .frc (which for IALTFRC = 1 cannot give the mass without the displacement); a note records
+/// when both give one and they differ by more than 1e-4 of the largest |M_ij|. External damping
+/// and stiffness come from the .frc only.
 HydroDatabase read_database(const std::string& stem, const ReadOptions& options = {});
 
 // --- JSON sidecar -----------------------------------------------------------------------------
@@ -156,22 +206,33 @@ struct WriteOptions {
   int significant_digits = 7;  ///< E format mantissa digits (WAMIT v7 writes 7)
   bool header_line = false;    ///< NUMHDR = 1 style text line first
   std::optional<Sidecar> sidecar;  ///< written as stem.json by write_database when set
+  bool write_mmx = false;          ///< write_database also writes stem.mmx (mass matrix)
 };
 
-/// Writes stem.1 (+ .3, .2, .4, .8, .9, .hst, .frc when the database has them) and stem.json
+/// Writes stem.1 (+ .3, .2, .4, .7, .8, .9, .12d, .12s, .hst, .frc when the database has them;
+/// .mmx only when WriteOptions::write_mmx) and stem.json
 /// if options.sidecar is set. Values are non-dimensionalised with db.rho_kg_m3, db.g_m_s2 and
 /// db.ulen_m. Files are WAMIT-conformant (periods, non-dimensional values, limit
 /// rows with 4 columns, full 6x6 pairs except exact zeros, headings in degrees).
 void write_database(const std::string& stem, const HydroDatabase& db,
                     const WriteOptions& options = {});
 void write_radiation(const std::string& path, const HydroDatabase& db, const WriteOptions& options = {});
-/// One .2/.3/.4/.8/.9 file from `table` on the grid of `db`; for .9, `body_axes` (if given and
+/// One .2/.3/.4/.7/.8/.9 file from `table` on the grid of `db`; for .9, `body_axes` (if given and
 /// not empty) adds the negative-index rows (moments in body axes).
 void write_mode_grid(const std::string& path, const HydroDatabase& db, const ModeTable& table,
                      ModeFile kind, const WriteOptions& options = {},
                      const ModeTable* body_axes = nullptr);
 void write_hydrostatics(const std::string& path, const HydroDatabase& db,
                         const WriteOptions& options = {});
+/// One QTF file from `qtf` (dimensional) in WAMIT's non-dimensional form with db's rho, g, ULEN:
+/// the triangle w1 >= w2 (PER1 <= PER2) per heading pair when `triangle_only`, else the full
+/// square. Rows `PER1 PER2 BETA1 BETA2 I |F| phase Re Im`.
+void write_qtf(const std::string& path, const HydroDatabase& db, const QuadraticTransferFunction& qtf,
+               const WriteOptions& options = {}, bool triangle_only = true);
+/// A one-body .mmx with db's mass matrix ("Normalized mass matrix", MASS/RHO), volume, CoB and
+/// CoG (zeros when unknown). ModelError without a mass matrix or for ULEN != 1 (the length-scale
+/// normalisation of .mmx is not established).
+void write_mass_matrix_file(const std::string& path, const HydroDatabase& db);
 /// IALTFRC = 2 .frc with mass, external damping and stiffness (zeros when absent).
 void write_force_control(const std::string& path, const HydroDatabase& db);
 

@@ -2,6 +2,7 @@
 // hydrostatics, plausibility warnings, uncoupled natural periods with an optional extra
 // diagonal stiffness, e.g. a mooring estimate).
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "hydro_cli_common.hpp"
@@ -21,6 +22,59 @@ std::string g6(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+nlohmann::json matrix_json(const Mat6& m) {
+  nlohmann::json c = nlohmann::json::array();
+  for (int r = 0; r < 6; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < 6; ++k) row.push_back(m(r, k));
+    c.push_back(row);
+  }
+  return c;
+}
+
+// Summary of a QTF (null when absent) with, for the difference QTF, the diagonal check.
+nlohmann::json qtf_json(const HydroDatabase& db, const QuadraticTransferFunction& q) {
+  if (q.empty()) return nullptr;
+  nlohmann::json j;
+  j["source"] = q.source;
+  j["frequency_count"] = q.frequency_count();
+  j["omega_min_rad_s"] = q.omega_rad_s.front();
+  j["omega_max_rad_s"] = q.omega_rad_s.back();
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : q.heading_pairs)
+    pairs.push_back({units::to_deg(q.heading_rad[p[0]]), units::to_deg(q.heading_rad[p[1]])});
+  j["heading_pairs_deg"] = pairs;
+  std::vector<int> modes;
+  for (int i = 0; i < 6; ++i)
+    if (q.mode_present[i]) modes.push_back(i + 1);
+  j["modes"] = modes;
+  std::size_t stored = 0;
+  for (bool b : q.stored) stored += b ? 1 : 0;
+  j["stored_fraction"] = q.stored.empty() ? 1.0 : static_cast<double>(stored) / static_cast<double>(q.stored.size());
+  j["units"] = "N/m^2 (forces), N m/m^2 (moments) per unit wave amplitude product";
+  if (q.kind == QtfKind::difference) {
+    nlohmann::json checks = nlohmann::json::array();
+    for (const auto& c : check_qtf_diagonal(db))
+      checks.push_back({{"drift_table", c.table.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.table)},
+                        {"compared", c.compared},
+                        {"max_relative_difference", c.max_relative_difference},
+                        {"max_relative_imaginary", c.max_relative_imaginary}});
+    j["diagonal_check"] = checks;
+    // Surge mean drift coefficient T11(w, w) at beta1 = beta2 = first equal-heading pair.
+    for (std::size_t k = 0; k < q.heading_rad.size(); ++k) {
+      const int p = q.equal_heading_pair(k);
+      if (p < 0) continue;
+      std::vector<double> diag;
+      for (std::size_t i = 0; i < q.frequency_count(); ++i)
+        diag.push_back(q.values[q.flat_index(static_cast<std::size_t>(p), i, i)][0].real());
+      j["surge_diagonal_heading_deg"] = units::to_deg(q.heading_rad[k]);
+      j["surge_diagonal_N_m2"] = diag;
+      break;
+    }
+  }
+  return j;
 }
 
 void run(const InfoArgs& a) {
@@ -56,17 +110,23 @@ void run(const InfoArgs& a) {
     j["files"] = {{"excitation", !db.excitation.empty()},          {"haskind", !db.excitation_haskind.empty()},
                   {"reference_rao", !db.reference_rao.empty()},    {"drift_momentum", !db.mean_drift_momentum.empty()},
                   {"drift_pressure", !db.mean_drift_pressure.empty()}, {"hydrostatics", db.has_hydrostatics},
-                  {"mass", db.mass_matrix.has_value()}};
+                  {"mass", db.mass_matrix.has_value()},
+                  {"drift_control_surface", !db.mean_drift_control_surface.empty()},
+                  {"qtf_difference", !db.qtf_difference.empty()},
+                  {"qtf_sum", !db.qtf_sum.empty()},
+                  {"frc", std::filesystem::is_regular_file(a.read->stem + ".frc")},
+                  {"mmx", std::filesystem::is_regular_file(a.read->stem + ".mmx")}};
+    j["mass_matrix"] = db.mass_matrix ? matrix_json(*db.mass_matrix) : nlohmann::json(nullptr);
+    j["external_damping"] = db.external_damping ? matrix_json(*db.external_damping) : nlohmann::json(nullptr);
+    j["external_stiffness"] = db.external_stiffness ? matrix_json(*db.external_stiffness) : nlohmann::json(nullptr);
+    j["matrix_units"] = "SI: kg, kg m, kg m^2 (mass); N s/m, N s, N m s/rad (damping); N/m, N, N m/rad (stiffness)";
+    j["displaced_volume_m3"] = db.displaced_volume_m3 ? nlohmann::json(*db.displaced_volume_m3) : nlohmann::json(nullptr);
+    j["qtf_difference"] = qtf_json(db, db.qtf_difference);
+    j["qtf_sum"] = qtf_json(db, db.qtf_sum);
     j["mass_kg"] = db.mass_matrix ? nlohmann::json((*db.mass_matrix)(0, 0)) : nlohmann::json(nullptr);
     if (db.centre_of_gravity_m)
       j["centre_of_gravity_m"] = {db.centre_of_gravity_m->x(), db.centre_of_gravity_m->y(), db.centre_of_gravity_m->z()};
-    nlohmann::json c = nlohmann::json::array();
-    for (int r = 0; r < 6; ++r) {
-      nlohmann::json row = nlohmann::json::array();
-      for (int k = 0; k < 6; ++k) row.push_back(db.hydrostatic_stiffness(r, k));
-      c.push_back(row);
-    }
-    j["hydrostatic_stiffness"] = c;
+    j["hydrostatic_stiffness"] = matrix_json(db.hydrostatic_stiffness);
     j["stiffness_units"] = "SI: N/m, N, N m/rad; modes surge, sway, heave, roll, pitch, yaw";
     nlohmann::json np = nlohmann::json::object();
     for (int i = 0; i < 6; ++i)
@@ -101,6 +161,32 @@ void run(const InfoArgs& a) {
   std::cout << "\n  hydrostatics: C33 " << g6(db.hydrostatic_stiffness(2, 2)) << " N/m, C44 "
             << g6(db.hydrostatic_stiffness(3, 3)) << " N m/rad, C55 " << g6(db.hydrostatic_stiffness(4, 4))
             << " N m/rad, C35 " << g6(db.hydrostatic_stiffness(2, 4)) << " N\n";
+  if (db.external_damping)
+    std::cout << "  external damping diagonal: " << g6((*db.external_damping)(0, 0)) << " N s/m (surge) .. "
+              << g6((*db.external_damping)(5, 5)) << " N m s/rad (yaw)\n";
+  {
+    std::vector<std::string> drift;
+    if (!db.mean_drift_control_surface.empty()) drift.push_back(".7 control surface");
+    if (!db.mean_drift_momentum.empty()) drift.push_back(".8 momentum");
+    if (!db.mean_drift_pressure.empty()) drift.push_back(".9 pressure");
+    std::cout << "  mean drift: ";
+    if (drift.empty()) std::cout << "none";
+    for (std::size_t k = 0; k < drift.size(); ++k) std::cout << (k ? ", " : "") << drift[k];
+    std::cout << "\n";
+  }
+  for (const QuadraticTransferFunction* q : {&db.qtf_difference, &db.qtf_sum}) {
+    if (q->empty()) continue;
+    std::cout << "  " << (q->kind == QtfKind::difference ? "difference" : "sum") << " QTF: " << q->frequency_count()
+              << " frequencies " << g6(q->omega_rad_s.front()) << " .. " << g6(q->omega_rad_s.back()) << " rad/s, "
+              << q->heading_pairs.size() << " heading pair(s)\n";
+  }
+  for (const auto& c : check_qtf_diagonal(db)) {
+    std::cout << "  QTF diagonal vs " << (c.table.empty() ? std::string("(no drift table)") : c.table)
+              << ": max rel. difference / |Im| per mode";
+    for (int i = 0; i < 6; ++i)
+      std::cout << " " << (i + 1) << ":" << g6(c.max_relative_difference[i]) << "/" << g6(c.max_relative_imaginary[i]);
+    std::cout << "\n";
+  }
   std::cout << "  natural periods [s]:";
   for (int i = 0; i < 6; ++i)
     std::cout << " " << kModeNames[i] << " " << (std::isfinite(periods[i].period_s) ? g6(periods[i].period_s) : "-");

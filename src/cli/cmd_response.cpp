@@ -18,6 +18,7 @@ struct ResponseArgs {
   double hs_m = 0, tp_s = 0, gamma = 3.3, direction_deg = 180.0;
   std::string spreading = "none";
   std::string hydrostatics = "design";
+  std::string slow_drift = "auto";
   double lf_damping_pct = 0.0;
   bool no_drift = false, spectra = false, json = false;
 };
@@ -178,6 +179,9 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--hydrostatics", a->hydrostatics, "design | database (default design)");
   sub->add_option("--lf-damping-pct", a->lf_damping_pct, "extra low-frequency damping in surge, sway, yaw [% critical]");
   sub->add_flag("--no-drift", a->no_drift, "omit the second-order slow drift");
+  sub->add_option("--slow-drift", a->slow_drift,
+                  "auto | newman | qtf: slow-drift force spectrum (auto: full difference QTF when the database "
+                  "has one for the wave headings, else Newman)");
   sub->add_flag("--spectra", a->spectra, "include the response spectra in the JSON");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->callback([a, sub] {
@@ -188,6 +192,8 @@ CommandRegistration reg([](CLI::App& app) {
       throw InputError("<command line>", sub->count("--hs") ? "--tp" : "--hs", "both --hs [m] and --tp [s] are required");
     if (a->hydrostatics != "design" && a->hydrostatics != "database")
       throw InputError("<command line>", "--hydrostatics", "expected design or database, got \"" + a->hydrostatics + "\"");
+    if (a->slow_drift != "auto" && a->slow_drift != "newman" && a->slow_drift != "qtf")
+      throw InputError("<command line>", "--slow-drift", "expected auto, newman or qtf, got \"" + a->slow_drift + "\"");
     if (!(a->lf_damping_pct >= 0 && a->lf_damping_pct <= 100))
       throw InputError("<command line>", "--lf-damping-pct", "expected a percentage in [0, 100]");
     const waves::DirectionalSeaState sea =
@@ -203,6 +209,9 @@ CommandRegistration reg([](CLI::App& app) {
     o.system.hydrostatics = a->hydrostatics == "database" ? HydrostaticsSource::database : HydrostaticsSource::design;
     o.low_frequency = !a->no_drift;
     o.drift.extra_damping_ratio = a->lf_damping_pct / 100.0;
+    o.drift.slow_drift_method = a->slow_drift == "newman" ? SlowDriftMethod::newman
+                                : a->slow_drift == "qtf"  ? SlowDriftMethod::full_qtf
+                                                          : SlowDriftMethod::automatic;
     BerthCondition c;
     c.water_level_m = a->water_level_m;
     c.loading_pct = a->loading_pct;
