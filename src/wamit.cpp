@@ -644,7 +644,7 @@ MassMatrixFileData read_mass_matrix_file(const std::string& path) {
       if (text.find("IALTFRCN =") != std::string::npos)
         b.ialtfrcn = static_cast<int>(number_after(path, line, text, "IALTFRCN ="));
       d.bodies.push_back(b);
-    } else if (text.find("Gravity:") != std::string::npos) {
+    } else if (text.find("Gravity:") != std::string::npos && !contains_nocase(text, "Center of Gravity")) {
       close_block(line);
       d.gravity_m_s2 = number_after(path, line, text, "Gravity:");
       if (text.find("Length scale:") != std::string::npos)
