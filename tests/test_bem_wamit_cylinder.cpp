@@ -9,9 +9,9 @@
 //  - eigenfunction expansion vs WAMIT: <= 2.7 % (A55), 1.2 % (A33): WAMIT's own discretisation
 //    error on 1008 panels (our constant panels err by 2-3 % at that count); 60 vs 120 modes changes
 //    the expansion by <= 0.15 % (A33) -> 3.5 %.
-//  - panel method, first-order Richardson from 240/960 full panels vs the expansion: <= 0.5 % at
-//    omega 1-4 rad/s for A33, A55, A15, B55, |X5| (the three-mesh study shows order 0.8-1.0 for A,
-//    B, order 2 for |X3|) -> 1 %.
+//  - panel method, first-order Richardson from 240/960 full panels vs the expansion at omega 1 and
+//    4 rad/s: <= 0.85 % (B15 at 1 rad/s; A33, A55, A15, B55, |X5| <= 0.5 %); the three-mesh study
+//    shows order 0.8-1.0 for A, B (order 2 for |X3|) -> 1 %.
 //  - with the lid at the heave irregular frequency (omega 8.2 rad/s): 960 -> 3840 panels moves
 //    |X3| by 5.5 % and B33 by 7 %, WAMIT and the expansion differ by 4 % / 10 % -> 12 %; without the
 //    lid |X3| is 3.7 times too large on the same mesh (checked to fail).
