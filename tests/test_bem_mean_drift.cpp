@@ -8,11 +8,13 @@
 #include <limits>
 #include <memory>
 
+#include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/mean_drift.hpp"
 #include "moorspec/bem/panel_solver.hpp"
 #include "support/bem_test_meshes.hpp"
+#include "support/test_paths.hpp"
 
 using namespace moorspec;
 using namespace moorspec::bem;
@@ -170,4 +172,28 @@ TEST_CASE("mean drift: bad requests are named", "[bem][drift]") {
   CHECK_THROWS_WITH(mean_drift_far_field(solver, r, 0, nullptr, few), Catch::Contains("n_theta"));
   CHECK_THROWS_WITH(mean_drift_near_field_fixed(solver, FiniteDepthGreenFunction(2.5, 5.0), r, 0),
                     Catch::Contains("not the one"));
+}
+
+TEST_CASE("waterline edges of a real (warped) mesh are all found", "[bem][drift]") {
+  // The MSS tanker mesh: every panel edge with both raw vertices at z = 0 is a waterline edge
+  // (counted from the file, both halves). FlatPanel projection moves warped panels' vertices off
+  // z = 0; a too-tight tolerance silently dropped 62 % of the waterline term (docs/mean-drift.md).
+  const Mesh mesh = read_gdf(test::shared_data("hydro/mss_tanker_wamit_deep/tanker.gdf"));
+  int raw = 0;
+  double raw_length = 0.0;
+  for (const auto& p : mesh.panels)
+    for (int e = 0; e < 4; ++e) {
+      const Vec3& a = p.vertices[e];
+      const Vec3& b = p.vertices[(e + 1) % 4];
+      if (a.z() == 0.0 && b.z() == 0.0 && (a - b).norm() > 1e-9) ++raw, raw_length += (a - b).norm();
+    }
+  PanelSolverOptions options;
+  options.headings_rad = {0.0};
+  const PanelSolver solver(mesh, options);
+  const std::vector<WaterlineEdge> edges = waterline_edges(solver);
+  CHECK(raw > 100);
+  CHECK(static_cast<int>(edges.size()) == 2 * raw);
+  double length = 0.0;
+  for (const auto& e : edges) length += e.length_m;
+  CHECK(length == Approx(2 * raw_length).epsilon(1e-3));  // both sides of the hull
 }

@@ -14,6 +14,7 @@
 #include "moorspec/hydro.hpp"
 #include "moorspec/wamit.hpp"
 #include "run_cli.hpp"
+#include "bem_test_meshes.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -162,6 +163,69 @@ TEST_CASE("builder on the HAMS cylinder mesh in 10 m: files round-trip and match
   CHECK(j["mesh"]["stored_panels"].get<int>() == r.stored_panels);
   CHECK(j["periods_s"].size() == 3);
   CHECK(j["timing"]["wall_time_s"].get<double>() > 0.0);
+
+  // Free-floating mean drift (.8): a body of revolution is pushed along the wave direction with
+  // the same magnitude for every heading and feels no yaw moment; the .8 round trip is exact to
+  // print precision.
+  CHECK(std::filesystem::exists(stem + ".8"));
+  REQUIRE(!back.mean_drift_momentum.empty());
+  CHECK(back.mean_drift_momentum.mode_present[0]);
+  CHECK(back.mean_drift_momentum.mode_present[5]);
+  for (std::size_t w = 0; w < back.frequency_count(); ++w) {
+    const Vec6c d0 = back.mean_drift_momentum.values[back.flat_index(w, 0)];
+    CHECK(d0[0].real() > 0.0);
+    for (std::size_t b = 0; b < back.heading_count(); ++b) {
+      const Vec6c d = back.mean_drift_momentum.values[back.flat_index(w, b)];
+      const Vec6c built = r.database.mean_drift_momentum.values[r.database.flat_index(w, b)];
+      const double beta = back.heading_rad[b];
+      INFO("T " << 2 * units::pi / back.omega_rad_s[w] << " beta " << beta / units::deg);
+      CHECK(std::hypot(d[0].real(), d[1].real()) == Approx(d0[0].real()).epsilon(0.01));
+      CHECK(std::abs(d[0].real() * std::sin(beta) - d[1].real() * std::cos(beta)) < 0.01 * d0[0].real());
+      // No yaw for a body of revolution. The free-floating disturbance is a small residual of
+      // scattered and radiated waves (drift 4 N/m^2 against 1376 N/m^2 fixed at 2.84 s), so the
+      // 276-panel polygon leaves up to 3.6e-4 rho g R^2 (R = 1 m); the fixed body 1e-5.
+      CHECK(std::abs(d[5].real()) < 1e-3 * units::rho_seawater_kg_m3 * units::gravity_m_s2);
+      CHECK(d[1].real() == Approx(built[1].real()).epsilon(1e-5).margin(1e-6 * d0[0].real()));
+    }
+  }
+}
+
+TEST_CASE("builder with the irregular-frequency lid: same A, B, X away from irregular frequencies", "[builder][bem]") {
+  // HAMS cylinder (first irregular frequency 1.18 s): at 6.3 and 2.8 s the lid must not change
+  // the answer beyond the discretisation level (docs/panel-method.md sec. 8: < 1 % below 7 rad/s).
+  const Mesh mesh = read_hams_pnl(test::shared_data("hydro/hams_cylinder_h10/Input/HullMesh.pnl"));
+  DatabaseBuildOptions o;
+  o.water_depth_m = 10.0;
+  o.periods_s = {6.3448, 2.8375};
+  o.headings_rad = {0.0, 90 * units::deg};
+  o.mass.kg_m = 0.5;
+  o.mass.kxx_m = o.mass.kyy_m = o.mass.kzz_m = 0.5;
+  const DatabaseBuildResult plain = build_database(mesh, o);
+  o.irregular_frequency_lid = true;
+  const DatabaseBuildResult lid = build_database(mesh, o);
+  CHECK(plain.lid_panels == 0);
+  CHECK(lid.lid_panels > 0);
+  // Judged against the exact eigenfunction-expansion solution of this cylinder
+  // (tests/support/bem_test_meshes.hpp): on this coarse 276-panel mesh both are within the
+  // first-order discretisation error of a few per cent, and the lid must not make it worse.
+  const test::CylinderEigenfunctionSolution exact(1.0, 0.5, 10.0, 60);
+  const double rho = units::rho_seawater_kg_m3;
+  for (std::size_t w = 0; w < 2; ++w) {
+    const double omega = plain.database.omega_rad_s[w];
+    const test::EigenfunctionResult e = exact.solve(omega, units::gravity_m_s2);
+    for (int i : {0, 2, 4}) {
+      const double a_exact = rho * e.added_mass_over_rho(i, i), b_exact = rho * omega * e.damping_over_rho_omega(i, i);
+      const double a_plain = plain.database.added_mass[w](i, i), a_lid = lid.database.added_mass[w](i, i);
+      const double b_plain = plain.database.radiation_damping[w](i, i), b_lid = lid.database.radiation_damping[w](i, i);
+      INFO("T " << 2 * units::pi / omega << " mode " << i + 1 << ": A exact " << a_exact << " plain " << a_plain << " lid "
+                << a_lid << "; B exact " << b_exact << " plain " << b_plain << " lid " << b_lid);
+      CHECK(std::abs(a_lid - a_exact) < std::max(0.04 * a_exact, 1.25 * std::abs(a_plain - a_exact)));
+      CHECK(std::abs(b_lid - b_exact) < std::max(0.04 * b_exact, 1.25 * std::abs(b_plain - b_exact)));
+    }
+  }
+  const nlohmann::json j = nlohmann::json::parse(build_record_json(lid));
+  CHECK(j["mesh"]["full_lid_panels"].get<int>() == lid.lid_panels);
+  CHECK(j["solver"]["irregular_frequency_removal"].get<std::string>().find("lid") != std::string::npos);
 }
 
 TEST_CASE("builder rejects bad input", "[builder]") {

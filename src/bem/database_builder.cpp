@@ -14,6 +14,8 @@
 #include "moorspec/bem/bem_to_hydro.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/bem/lid_mesh.hpp"
+#include "moorspec/bem/mean_drift.hpp"
 #include "moorspec/bem/mesh_checks.hpp"
 #include "moorspec/bem/rankine_limits.hpp"
 
@@ -342,7 +344,8 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
     if (best < options.irregular_frequency_tolerance)
       result.warnings.push_back("period " + g4(p) + " s is within " + g4(100 * best) +
                                 " % of an irregular frequency of the equivalent box (" + g4(nearest) +
-                                " s): results there are unreliable (no lid)");
+                                " s): results there are unreliable" +
+                                (options.irregular_frequency_lid ? std::string(" without the lid (the lid is on: check the energy identity there)") : std::string(" (no lid)")));
   }
 
   // --- solve ---------------------------------------------------------------------------------
@@ -350,17 +353,33 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   so.rho_kg_m3 = options.rho_kg_m3;
   so.gravity_m_s2 = options.gravity_m_s2;
   so.headings_rad = options.headings_rad;
+  if (options.irregular_frequency_lid) so.lid = make_lid_mesh(mesh);
   const PanelSolver solver(mesh, so);
   result.full_panels = solver.full_panel_count();
+  result.lid_panels = solver.full_lid_panel_count();
+  if (!options.external_damping.allFinite()) throw InputError(where, "external_damping", "must be finite");
   const std::size_t nf = periods.size();
   std::vector<FrequencyResult> solved(nf + (options.infinite_frequency_limit ? 1 : 0));
+  std::vector<std::vector<MeanDrift>> drift(nf);
   std::vector<std::exception_ptr> errors(nf);
   auto solve_one = [&](std::size_t i) {
     try {
       const double omega = 2 * units::pi / periods[i];
       const auto green = wave_green(omega, depth, options.gravity_m_s2);
       solved[i] = solver.solve(*green);
+      if (options.mean_drift) {
+        // Free-floating motions per heading: [-w^2 (M + A) + i w (B + B_ext) + C] xi = X.
+        const FrequencyResult& r = solved[i];
+        const Mat6c Z = (-omega * omega * (M + r.added_mass) + C).cast<Complex>() +
+                        Complex(0.0, omega) * (r.damping + options.external_damping).cast<Complex>();
+        const Eigen::FullPivLU<Mat6c> lu(Z);
+        for (std::size_t b = 0; b < r.headings_rad.size(); ++b) {
+          const Vec6c xi = lu.solve(r.excitation_diffraction[b]);
+          drift[i].push_back(mean_drift_far_field(solver, r, b, &xi));
+        }
+      }
       solved[i].radiation_potential_m.resize(0, 6);  // not needed any more: free the memory
+      solved[i].source_strength.resize(0, 0);
       if (options.progress)
         options.progress("T " + g4(periods[i]) + " s: " + g4(solved[i].total_s) + " s (assembly " +
                          g4(solved[i].assembly_s) + " s, LU " + g4(solved[i].factorization_s) + " s)");
@@ -419,6 +438,31 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   if (mesh.symmetric_y) cob.y() = 0.0;  // exact by symmetry (the integral leaves ~1e-15 m)
   db.centre_of_buoyancy_m = cob;
   db.displaced_volume_m3 = volume;
+  if (!options.external_damping.isZero()) db.external_damping = options.external_damping;
+  if (options.mean_drift) {
+    // .8 layout: surge, sway, yaw per (omega, beta), per unit amplitude squared, real.
+    db.mean_drift_momentum.mode_present = {true, true, false, false, false, true};
+    db.mean_drift_momentum.values.assign(db.frequency_count() * db.heading_count(), Vec6c::Zero());
+    for (std::size_t i = 0; i < nf; ++i)
+      for (std::size_t b = 0; b < drift[i].size(); ++b) {
+        // make_hydro_database sorts headings; find this one in the table.
+        std::size_t ib = 0;
+        double best = std::numeric_limits<double>::infinity();
+        double beta = std::fmod(options.headings_rad[b], 2 * units::pi);
+        if (beta < 0) beta += 2 * units::pi;
+        for (std::size_t h = 0; h < db.heading_count(); ++h) {
+          const double d = std::abs(std::remainder(db.heading_rad[h] - beta, 2 * units::pi));
+          if (d < best) best = d, ib = h;
+        }
+        Vec6c& v = db.mean_drift_momentum.values[db.flat_index(i, ib)];
+        v[0] = drift[i][b].surge_N_m2;
+        v[1] = drift[i][b].sway_N_m2;
+        v[5] = drift[i][b].yaw_Nm_m2;
+      }
+    db.notes.push_back("mean drift (.8): far-field momentum balance, free floating (M, C, A, B" +
+                       std::string(options.external_damping.isZero() ? "" : " + external damping") +
+                       "), moments about the frame origin; finite depth per mean_drift.hpp");
+  }
   const double longest = periods.front();
   const double k_long = solved.front().wavenumber_rad_m;
   std::string low = "no omega -> 0 row: ";
@@ -516,6 +560,7 @@ std::string build_record_json(const DatabaseBuildResult& r) {
   j["mesh"] = {{"description", r.options.mesh_description},
                {"stored_panels", r.stored_panels},
                {"full_body_panels", r.full_panels},
+               {"full_lid_panels", r.lid_panels},
                {"largest_panel_m", r.largest_panel_m},
                {"panels_per_wavelength_at_shortest_period",
                 r.panels_per_wavelength ? json(*r.panels_per_wavelength) : json(nullptr)}};
@@ -546,7 +591,9 @@ std::string build_record_json(const DatabaseBuildResult& r) {
                  {"exact_within_diameters", defaults.integrals.exact_within_diameters},
                  {"quadrature_within_diameters", defaults.integrals.quadrature_within_diameters},
                  {"regular_quadrature_within_diameters", defaults.regular_quadrature_within_diameters},
-                 {"irregular_frequency_removal", false},
+                 {"irregular_frequency_removal", r.options.irregular_frequency_lid ? "waterplane lid (extended boundary condition)" : "none"},
+                 {"mean_drift", r.options.mean_drift ? "far field (momentum), free floating, stem.8" : "not computed"},
+                 {"external_roll_damping_Nms_rad", r.options.external_damping(3, 3)},
                  {"parallel_frequencies", r.options.parallel_frequencies},
                  {"openmp_threads", r.threads}};
   json times = json::array();
@@ -645,6 +692,11 @@ DefaultDatabaseSpec default_database_spec() {
   s.panels_length = 60;
   s.panels_girth = 20;
   s.infinite_frequency_limit = true;  // omega -> inf row (PER = 0) from the finite-depth Rankine limit
+  // Waterplane lid: the hull's interior eigenfrequencies fall at 5-7 s (docs/default-database.md).
+  s.irregular_frequency_lid = true;
+  // Viscous roll damping for the drift motions: the report's 1,598,000 kN m s/rad, which MARIN
+  // added to the S125 files (ch. 6); it bounds the roll resonance (T 13-16 s) in the swell band.
+  s.roll_damping_Nms_rad = 1.598e9;
   return s;
 }
 

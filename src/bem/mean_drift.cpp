@@ -68,6 +68,37 @@ MeanDrift mean_drift_far_field(const PanelSolver& solver, const FrequencyResult&
   return out;
 }
 
+std::vector<WaterlineEdge> waterline_edges(const PanelSolver& solver) {
+  const std::vector<FlatPanel> panels = solver.full_body_panels();
+  std::vector<WaterlineEdge> edges;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const FlatPanel& panel = panels[p];
+    // FlatPanel vertices are projected onto the panel's mean plane, which moves the waterline
+    // vertices of a warped quadrilateral off z = 0 by up to ~1 % of its size (the MSS tanker
+    // mesh: 94 of its 246 waterline edges pass a 1e-6 tolerance, 176 pass 1e-3, all 1e-2).
+    const double tol = 1e-2 * panel.diameter_m;
+    for (int e = 0; e < panel.n_vertices; ++e) {
+      const Vec3& va = panel.vertices[e];
+      const Vec3& vb = panel.vertices[(e + 1) % panel.n_vertices];
+      if (std::abs(va.z()) > tol || std::abs(vb.z()) > tol) continue;
+      const double length = (vb - va).norm();
+      if (length <= tol) continue;
+      Eigen::Vector2d horizontal(panel.normal.x(), panel.normal.y());
+      if (horizontal.norm() < 1e-9)
+        throw ModelError("bem waterline_edges: panel " + std::to_string(p + 1) +
+                         " has a waterline edge but lies in a horizontal plane (no waterline normal)");
+      WaterlineEdge edge;
+      edge.panel = static_cast<int>(p);
+      edge.midpoint_m = 0.5 * (va + vb);
+      edge.midpoint_m.z() = 0.0;
+      edge.length_m = length;
+      edge.normal = horizontal.normalized();
+      edges.push_back(edge);
+    }
+  }
+  return edges;
+}
+
 MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
                                       std::size_t b, bool allow_no_waterline) {
   require_diffraction(r, b, "mean_drift_near_field_fixed");
@@ -78,14 +109,12 @@ MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunc
   const std::vector<FlatPanel> panels = solver.full_body_panels();
 
   MeanDrift out;
-  int waterline_edges = 0;
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const FlatPanel& panel = panels[p];
     Complex phi0;
     Vec3c grad0;
     incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
     const Vec3c velocity = grad0 + flow.velocity.row(static_cast<Eigen::Index>(p)).transpose();
-    const Complex phi = phi0 + flow.potential[static_cast<Eigen::Index>(p)];
     const Vec3& nn = panel.normal;  // into the fluid
     const Vec3& c = panel.centroid;
     // Mean Bernoulli pressure -rho/4 |grad phi|^2 acting on the body: F = -int p n dS.
@@ -93,33 +122,26 @@ MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunc
     out.surge_N_m2 += q * nn.x();
     out.sway_N_m2 += q * nn.y();
     out.yaw_Nm_m2 += q * (c.x() * nn.y() - c.y() * nn.x());
-
-    // Waterline edges of this panel (both ends on z = 0): relative elevation extrapolated from
-    // the centroid to the edge midpoint with the panel's own velocity (first-order Taylor).
-    const double tol = 1e-6 * std::max(1.0, panel.diameter_m);
-    for (int e = 0; e < panel.n_vertices; ++e) {
-      const Vec3& va = panel.vertices[e];
-      const Vec3& vb = panel.vertices[(e + 1) % panel.n_vertices];
-      if (std::abs(va.z()) > tol || std::abs(vb.z()) > tol) continue;
-      const double length = (vb - va).norm();
-      if (length <= tol) continue;
-      Eigen::Vector2d horizontal(nn.x(), nn.y());
-      if (horizontal.norm() < 1e-9)
-        throw ModelError("bem mean_drift_near_field_fixed: panel " + std::to_string(p + 1) +
-                         " has a waterline edge but a horizontal plane (no waterline normal)");
-      horizontal.normalize();
-      const Vec3 mid = 0.5 * (va + vb);
-      const Vec3 d = mid - c;
-      const Complex phi_wl = phi + velocity.x() * d.x() + velocity.y() * d.y() + velocity.z() * d.z();
-      const Complex zeta = Complex(0.0, -omega / g) * phi_wl;
-      const double w = 0.25 * rho * g * std::norm(zeta) * length;
-      out.surge_N_m2 -= w * horizontal.x();
-      out.sway_N_m2 -= w * horizontal.y();
-      out.yaw_Nm_m2 -= w * (mid.x() * horizontal.y() - mid.y() * horizontal.x());
-      ++waterline_edges;
-    }
   }
-  if (waterline_edges == 0 && !allow_no_waterline)
+  // Waterline term: relative elevation extrapolated from the panel centroid to the edge midpoint
+  // with the panel's own velocity (first-order Taylor), then -(rho g/4) |zeta|^2 N dl.
+  const std::vector<WaterlineEdge> edges = waterline_edges(solver);
+  for (const WaterlineEdge& e : edges) {
+    const FlatPanel& panel = panels[e.panel];
+    Complex phi0;
+    Vec3c grad0;
+    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
+    const Vec3c velocity = grad0 + flow.velocity.row(e.panel).transpose();
+    const Vec3 d = e.midpoint_m - panel.centroid;
+    const Complex phi_wl = phi0 + flow.potential[e.panel] + velocity.x() * d.x() + velocity.y() * d.y() + velocity.z() * d.z();
+    const Complex zeta = Complex(0.0, -omega / g) * phi_wl;
+    const double w = 0.25 * rho * g * std::norm(zeta) * e.length_m;
+    out.surge_N_m2 -= w * e.normal.x();
+    out.sway_N_m2 -= w * e.normal.y();
+    out.yaw_Nm_m2 -= w * (e.midpoint_m.x() * e.normal.y() - e.midpoint_m.y() * e.normal.x());
+  }
+  const std::size_t waterline_count = edges.size();
+  if (waterline_count == 0 && !allow_no_waterline)
     throw ModelError("bem mean_drift_near_field_fixed: the mesh has no waterline edges (z = 0); "
                      "pass allow_no_waterline for a submerged body");
   return out;

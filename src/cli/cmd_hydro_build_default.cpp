@@ -64,6 +64,8 @@ void run(const BuildDefaultArgs& a) {
   manifest["periods_s"] = spec.periods_s;
   manifest["headings_deg"] = spec.headings_deg;
   manifest["water_depths_m"] = spec.water_depths_m;
+  manifest["irregular_frequency_lid"] = spec.irregular_frequency_lid;
+  manifest["roll_damping_Nms_rad"] = spec.roll_damping_Nms_rad;
   nlohmann::json entries = nlohmann::json::array();
   for (const auto& job : jobs) {
     const bem::DefaultCondition& c = *job.condition;
@@ -79,6 +81,8 @@ void run(const BuildDefaultArgs& a) {
     o.mass.kyy_m = c.kyy_m;
     o.mass.kzz_m = c.kzz_m;
     o.infinite_frequency_limit = spec.infinite_frequency_limit;
+    o.irregular_frequency_lid = spec.irregular_frequency_lid;
+    o.external_damping(3, 3) = spec.roll_damping_Nms_rad;
     o.parallel_frequencies = a.parallel_frequencies;
     o.hull_name = p.name;
     o.hull_source = c.hull_file;

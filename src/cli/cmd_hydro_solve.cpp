@@ -16,8 +16,10 @@ namespace {
 struct SolveArgs {
   std::string mesh_file, hull_file, out_stem, depth, periods, headings, gyration;
   std::optional<double> draft_m, kg_m;
+  double roll_damping_kNms_rad = 0.0;
   int panels_length = 60, panels_girth = 20;
   bool infinite_frequency = false, parallel_frequencies = false, json = false, quiet = false;
+  bool lid = false, no_drift = false;
 };
 
 double parse_depth(const std::string& text) {
@@ -32,6 +34,7 @@ nlohmann::json result_json(const bem::DatabaseBuildResult& r, const std::string&
   nlohmann::json j = nlohmann::json::parse(bem::build_record_json(r));
   j["out_stem"] = stem;
   j["files"] = {stem + ".1", stem + ".2", stem + ".3", stem + ".hst", stem + ".frc", stem + ".json", stem + ".build.json"};
+  if (r.options.mean_drift) j["files"].push_back(stem + ".8");
   return j;
 }
 
@@ -52,6 +55,11 @@ void run(const SolveArgs& a) {
   }
   o.infinite_frequency_limit = a.infinite_frequency;
   o.parallel_frequencies = a.parallel_frequencies;
+  o.irregular_frequency_lid = a.lid;
+  o.mean_drift = !a.no_drift;
+  if (!(a.roll_damping_kNms_rad >= 0.0) || !std::isfinite(a.roll_damping_kNms_rad))
+    throw InputError("<command line>", "--roll-damping", "external roll damping must be >= 0 kN m s/rad");
+  o.external_damping(3, 3) = a.roll_damping_kNms_rad * 1e3;
   if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
   bem::Mesh mesh;
   if (!a.hull_file.empty()) {
@@ -124,6 +132,10 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--gyration", a->gyration, "radii of gyration kxx,kyy,kzz about the CoG [m] (default 0.35B, 0.25L, 0.25L)");
   sub->add_option("--panels-length", a->panels_length, "hull mesh: panels along the length (default 60)");
   sub->add_option("--panels-girth", a->panels_girth, "hull mesh: panels around the half girth (default 20)");
+  sub->add_flag("--lid", a->lid, "remove irregular frequencies with a waterplane lid (1.3-1.7x solve time)");
+  sub->add_flag("--no-drift", a->no_drift, "do not compute the free-floating mean drift (.8)");
+  sub->add_option("--roll-damping", a->roll_damping_kNms_rad,
+                  "external roll damping for the drift motions [kN m s/rad] (report: 1598000), written to the .frc");
   sub->add_flag("--infinite-frequency", a->infinite_frequency, "also write the omega -> inf added-mass row (PER = 0)");
   sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently (one thread each)");
   sub->add_flag("--quiet", a->quiet, "no per-frequency progress on stderr");

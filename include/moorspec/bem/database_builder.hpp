@@ -60,6 +60,16 @@ struct DatabaseBuildOptions {
   MassModel mass;
   /// Also compute the omega -> inf added mass (finite-depth or deep Rankine limit kernel).
   bool infinite_frequency_limit = false;
+  /// Free-floating mean drift at every period and heading (far field: surge, sway, yaw about the
+  /// frame origin; mean_drift.hpp), written as stem.8. The motions come from M, C, A(w), B(w)
+  /// plus external_damping, as WAMIT's .8 does with its .frc.
+  bool mean_drift = true;
+  /// Linear external damping for the free-floating motions (e.g. viscous roll damping, which
+  /// bounds the roll resonance and with it the sway/yaw drift near it); written to the .frc [SI].
+  Mat6 external_damping = Mat6::Zero();
+  /// Irregular-frequency removal by a waterplane lid (make_lid_mesh, PanelSolverOptions::lid):
+  /// about 1.3-1.7x the solve time; makes periods near the hull's interior eigenfrequencies usable.
+  bool irregular_frequency_lid = false;
   /// Solve several frequencies concurrently (one thread each; the solver's own parallel loops
   /// then run serially) instead of one frequency at a time with the solver's parallel assembly.
   bool parallel_frequencies = false;
@@ -120,6 +130,7 @@ struct DatabaseBuildResult {
   std::vector<FrequencyTiming> timings;  ///< per solved frequency, ascending omega
   int stored_panels = 0;                 ///< panels stored (half hull for symmetric meshes)
   int full_panels = 0;                   ///< panels of the full body
+  int lid_panels = 0;                    ///< panels of the full irregular-frequency lid (0: none)
   double draft_m = 0.0;                  ///< -(lowest vertex z) [m]
   double largest_panel_m = 0.0;          ///< longest panel edge [m]
   std::optional<double> panels_per_wavelength;  ///< shortest wavelength / largest panel [-]
@@ -177,6 +188,9 @@ struct DefaultDatabaseSpec {
   std::vector<double> headings_deg;    ///< 0-180 deg (symmetric hulls)
   int panels_length = 0, panels_girth = 0;
   bool infinite_frequency_limit = false;
+  bool irregular_frequency_lid = false;
+  /// Viscous roll damping for the free-floating drift motions [N m s/rad].
+  double roll_damping_Nms_rad = 0.0;
   /// Stem (without directory) of one database, e.g. "nw-ballast-t9.00-h16.5".
   std::string stem(const DefaultCondition& c, double depth_m) const;
 };

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "moorspec/bem/green_function.hpp"
 #include "moorspec/bem/panel_solver.hpp"
@@ -54,6 +55,19 @@ struct FarFieldDriftOptions {
 /// a result without diffraction, an index out of range or n_theta < 8.
 MeanDrift mean_drift_far_field(const PanelSolver& solver, const FrequencyResult& result, std::size_t heading_index,
                                const Vec6c* motion_per_amplitude = nullptr, const FarFieldDriftOptions& options = {});
+
+/// One edge of the mean waterline: a hull panel edge with both ends on z = 0.
+struct WaterlineEdge {
+  int panel = 0;               ///< index into PanelSolver::full_body_panels()
+  Vec3 midpoint_m = Vec3::Zero();
+  double length_m = 0.0;
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  ///< horizontal unit normal into the fluid
+};
+
+/// Waterline edges of the full body. Vertices count as on z = 0 within 1 % of the panel size
+/// (FlatPanel projects warped quadrilaterals onto their mean plane). ModelError for a waterline
+/// edge on a horizontal panel.
+std::vector<WaterlineEdge> waterline_edges(const PanelSolver& solver);
 
 /// Near-field (pressure-integration) mean drift of the FIXED body for heading index
 /// `heading_index`; `green` is the Green function `result` was solved with. Costs one
