@@ -59,6 +59,24 @@ void blend_optional(std::optional<T>& a, const std::optional<T>& b, double t) {
     a.reset();
 }
 
+// QTFs blend only on identical (omega, heading-pair) grids; otherwise the blend drops them (the
+// caller's slow drift then falls back to Newman's approximation from the blended mean drift).
+void blend_qtf(QuadraticTransferFunction& a, const QuadraticTransferFunction& b, double t) {
+  if (a.empty()) return;
+  bool same = !b.empty() && a.kind == b.kind && a.omega_rad_s.size() == b.omega_rad_s.size() &&
+              a.heading_rad.size() == b.heading_rad.size() && a.heading_pairs == b.heading_pairs &&
+              a.values.size() == b.values.size();
+  for (std::size_t i = 0; same && i < a.omega_rad_s.size(); ++i)
+    same = std::abs(a.omega_rad_s[i] - b.omega_rad_s[i]) <= 1e-9 * a.omega_rad_s[i];
+  for (std::size_t i = 0; same && i < a.heading_rad.size(); ++i) same = std::abs(a.heading_rad[i] - b.heading_rad[i]) <= 1e-9;
+  if (!same) {
+    a = QuadraticTransferFunction{};
+    return;
+  }
+  for (std::size_t i = 0; i < a.values.size(); ++i) blend(a.values[i], b.values[i], t);
+  for (int m = 0; m < 6; ++m) a.mode_present[m] = a.mode_present[m] && b.mode_present[m];
+}
+
 bool same_grid(const HydroDatabase& a, const HydroDatabase& b) {
   if (a.omega_rad_s.size() != b.omega_rad_s.size() || a.heading_rad.size() != b.heading_rad.size()) return false;
   for (std::size_t i = 0; i < a.omega_rad_s.size(); ++i)
@@ -81,6 +99,9 @@ HydroDatabase interpolate(HydroDatabase a, const HydroDatabase& b, double t) {
   blend_table(a.mean_drift_momentum, b.mean_drift_momentum, t);
   blend_table(a.mean_drift_pressure, b.mean_drift_pressure, t);
   blend_table(a.mean_drift_pressure_body, b.mean_drift_pressure_body, t);
+  blend_table(a.mean_drift_control_surface, b.mean_drift_control_surface, t);
+  blend_qtf(a.qtf_difference, b.qtf_difference, t);
+  blend_qtf(a.qtf_sum, b.qtf_sum, t);
   a.reference_rao = ModeTable{};
   a.has_hydrostatics = a.has_hydrostatics && b.has_hydrostatics;
   blend(a.hydrostatic_stiffness, b.hydrostatic_stiffness, t);

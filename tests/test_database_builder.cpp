@@ -11,6 +11,7 @@
 #include "moorspec/bem/database_builder.hpp"
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/dispersion.hpp"
 #include "moorspec/hydro.hpp"
 #include "moorspec/wamit.hpp"
 #include "run_cli.hpp"
@@ -330,6 +331,48 @@ TEST_CASE("default database hydro/: spec, sidecar, symmetry, energy identity, ya
     ++checked;
   }
   CHECK(checked >= 25);
+  // With the waterplane lid the irregular-frequency band (6-7 s for this hull) is usable: the
+  // identity holds to 3.5 % there (without the lid it failed by 20-34 % at 6 s). 5 s stays
+  // unreliable (6.3 panels per wavelength and the lid's own resolution).
+  for (std::size_t w = 0; w < db.frequency_count(); ++w) {
+    const double period = 2 * units::pi / db.omega_rad_s[w];
+    if (period < 5.5 || period >= 7.5) continue;
+    for (int j : {0, 1, 2, 4, 5}) {
+      const double e = energy_integral(full, w, j);
+      INFO("lid band: T " << period << " mode " << j + 1 << " B " << db.radiation_damping[w](j, j) << " energy " << e);
+      CHECK(std::abs(e - db.radiation_damping[w](j, j)) <
+            0.04 * std::max(db.radiation_damping[w](j, j), 0.05 * db.radiation_damping[w].diagonal().cwiseAbs().maxCoeff()));
+    }
+  }
+
+  // Mean drift (.8), free floating: head seas push the ship astern with no sway or yaw (symmetric
+  // hull); beam seas push it along the wave, never beyond total reflection of a 2-D wall of the
+  // waterline length, rho g n L (docs/mean-drift.md; 20 % margin for 3-D focusing).
+  REQUIRE(!db.mean_drift_momentum.empty());
+  const double rho_g = units::rho_seawater_kg_m3 * units::gravity_m_s2;
+  std::size_t head = db.heading_count(), beam = db.heading_count();
+  for (std::size_t b = 0; b < db.heading_count(); ++b) {
+    if (std::abs(db.heading_rad[b] - units::pi) < 1e-6) head = b;
+    if (std::abs(db.heading_rad[b] - units::pi / 2) < 1e-6) beam = b;
+  }
+  REQUIRE(head < db.heading_count());
+  REQUIRE(beam < db.heading_count());
+  const double length_wl = 259.0;  // Northwest hull Lpp (docs/withnell-bay.md); the waterline is about this
+  for (std::size_t w = 0; w < db.frequency_count(); ++w) {
+    const double period = 2 * units::pi / db.omega_rad_s[w];
+    if (period < 7.5 || period > 25.0) continue;
+    const Vec6c dh = db.mean_drift_momentum.values[db.flat_index(w, head)];
+    const Vec6c db90 = db.mean_drift_momentum.values[db.flat_index(w, beam)];
+    const double n = waves::group_velocity_m_s(db.omega_rad_s[w], 16.5) / waves::phase_velocity_m_s(db.omega_rad_s[w], 16.5);
+    INFO("T " << period << " head (" << dh[0].real() / rho_g << ", " << dh[1].real() / rho_g << ", " << dh[5].real() / rho_g
+              << ") beam (" << db90[0].real() / rho_g << ", " << db90[1].real() / rho_g << ", " << db90[5].real() / rho_g
+              << ") rho g A^2");
+    CHECK(dh[0].real() < 0.0);
+    CHECK(std::abs(dh[1].real()) < 1e-6 * std::abs(db90[1].real()));
+    CHECK(std::abs(dh[5].real()) < 1e-6 * std::abs(db90[1].real()) * length_wl);
+    CHECK(db90[1].real() > 0.0);
+    CHECK(db90[1].real() < 1.2 * rho_g * n * length_wl);
+  }
   // Yaw added inertia near the 16.4 s natural period: of order the report's 3.2e11 kg m^2 (8.2.2).
   const double a66 = db.added_mass_at(2 * units::pi / 16.0)(5, 5);
   INFO("A66(16 s) " << a66);
