@@ -2,13 +2,14 @@
 // far field against WAMIT's near-field .9; and 16 m water, fixed hull, far field against our own
 // near-field pressure integration (and free floating, far field). Prints one line per case.
 //
-//   cmake --build build --target study_mean_drift && build/study_mean_drift
+//   cmake --build build --target study_mean_drift && build/study_mean_drift [DATA_DIR [deep]]
 //
 // Takes a few minutes on 2 cores (one N_full^2 body-flow pass per near-field case).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
@@ -64,9 +65,23 @@ int main(int argc, char** argv) {
                   period, options.headings_rad[b] / units::deg, f.surge_N_m2 / s, f.sway_N_m2 / s, f.yaw_Nm_m2 / s,
                   w[0].real() / s, w[1].real() / s, w[5].real() / s, fixed.surge_N_m2 / s, fixed.sway_N_m2 / s,
                   fixed.yaw_Nm_m2 / s, nf.surge_N_m2 / s, nf.sway_N_m2 / s, nf.yaw_Nm_m2 / s);
+      // Yaw-moment definitions: the far field is the mean moment about the FIXED origin. About
+      // the body's oscillating origin it is smaller by <xi_t x F1>_z, and in body axes also by
+      // <alpha x M1>_z (F1, M1: first-order total force and moment = -w^2 M xi for a free body).
+      const Vec6c f1 = -omega * omega * (db.mass_matrix->cast<Complex>() * xi);
+      const double c1 = 0.5 * (xi[0] * std::conj(f1[1]) - xi[1] * std::conj(f1[0])).real();
+      const double c2 = 0.5 * (xi[3] * std::conj(f1[4]) - xi[4] * std::conj(f1[3])).real();
+      std::size_t ib = 0;
+      for (std::size_t h = 0; h < db.heading_count(); ++h)
+        if (std::abs(db.heading_rad[h] - options.headings_rad[b]) < std::abs(db.heading_rad[ib] - options.headings_rad[b])) ib = h;
+      const Vec6c wb = db.mean_drift_pressure_body.empty() ? Vec6c::Zero()
+                                                          : db.mean_drift_pressure_body.values[db.flat_index(io, ib)];
+      std::printf("   yaw: far %10.1f  far - <xi x F1> %10.1f  - <alpha x M1> %10.1f | WAMIT .9 global %10.1f body axes %10.1f\n",
+                  f.yaw_Nm_m2 / s, (f.yaw_Nm_m2 - c1) / s, (f.yaw_Nm_m2 - c1 - c2) / s, w[5].real() / s, wb[5].real() / s);
       std::fflush(stdout);
     }
   }
+  if (argc > 2 && std::string(argv[2]) == "deep") return 0;  // deep-water part only
   std::printf("# 16 m water: fixed hull far vs near; free floating far (WAMIT mass etc., our 16 m A, B, X)\n");
   std::printf("# period_s beta_deg | fixed far | fixed near | free far\n");
   for (double period : {12.64, 16.88, 22.61}) {
