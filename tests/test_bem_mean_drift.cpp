@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "moorspec/bem/database_builder.hpp"
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
@@ -196,4 +197,45 @@ TEST_CASE("waterline edges of a real (warped) mesh are all found", "[bem][drift]
   double length = 0.0;
   for (const auto& e : edges) length += e.length_m;
   CHECK(length == Approx(2 * raw_length).epsilon(1e-3));  // both sides of the hull
+}
+
+TEST_CASE("free-floating drift through the builder: translating the body adds d x F to the yaw moment", "[bem][drift]") {
+  // The builder's free-floating motions (mass, hydrostatics and radiation about the frame origin)
+  // change completely when the body is moved away from the origin, while the physics does not:
+  // the drift force must be unchanged and the moment about the origin must gain (d x F)_z. This
+  // checks the motion terms of the far-field moment (radiated waves of every mode, rotational
+  // modes about the right point) beyond the fixed-body checks above.
+  const Vec3 d(2.0, -1.2, 0.0);
+  DatabaseBuildOptions o;
+  o.water_depth_m = 2.0;
+  o.periods_s = {2 * units::pi / omega_for_k(0.4, 2.0), 2 * units::pi / omega_for_k(0.8, 2.0)};
+  o.headings_rad = {0.0, 40 * units::deg, 90 * units::deg, 150 * units::deg, 200 * units::deg, 300 * units::deg};
+  o.mass.kg_m = 0.9;  // CoG 0.1 m below the waterline (keel at -1 m)
+  o.mass.kxx_m = 0.5;
+  o.mass.kyy_m = o.mass.kzz_m = 1.5;
+  o.external_damping(3, 3) = 200.0;  // bound the roll resonance
+  const DatabaseBuildResult a = build_database(spheroid_mesh(4.0, 1.0, 8, 48, false), o);
+  const DatabaseBuildResult b = build_database(spheroid_mesh(4.0, 1.0, 8, 48, false, d), o);
+  const ModeTable& ta = a.database.mean_drift_momentum;
+  const ModeTable& tb = b.database.mean_drift_momentum;
+  REQUIRE(ta.values.size() == tb.values.size());
+  for (std::size_t i = 0; i < ta.values.size(); ++i) {
+    const double fx = ta.values[i][0].real(), fy = ta.values[i][1].real(), mz = ta.values[i][5].real();
+    const double f = std::hypot(fx, fy);
+    INFO("entry " << i << ": centred (" << fx << ", " << fy << ", " << mz << ") moved (" << tb.values[i][0].real() << ", "
+                  << tb.values[i][1].real() << ", " << tb.values[i][5].real() << ")");
+    CHECK(std::abs(tb.values[i][0].real() - fx) < 1e-5 * f + 1e-9);
+    CHECK(std::abs(tb.values[i][1].real() - fy) < 1e-5 * f + 1e-9);
+    CHECK(std::abs(tb.values[i][5].real() - (mz + d.x() * fy - d.y() * fx)) < 1e-5 * f * 4.0 + 1e-9);
+  }
+  // And the motions matter: free-floating drift differs from the fixed body's.
+  PanelSolverOptions so;
+  so.headings_rad = {40 * units::deg};
+  const PanelSolver fixed_solver(spheroid_mesh(4.0, 1.0, 8, 48, false), so);
+  const FrequencyResult r = fixed_solver.solve(FiniteDepthGreenFunction(omega_for_k(0.4, 2.0), 2.0));
+  const MeanDrift fixed = mean_drift_far_field(fixed_solver, r, 0);
+  std::size_t i_omega = a.database.omega_rad_s[0] < a.database.omega_rad_s[1] ? 0 : 1;  // omega of k = 0.4
+  const Vec6c free40 = ta.values[a.database.flat_index(i_omega, 1)];
+  INFO("fixed sway " << fixed.sway_N_m2 << " free " << free40[1].real());
+  CHECK(std::abs(free40[1].real() - fixed.sway_N_m2) > 0.05 * std::abs(fixed.sway_N_m2));
 }
