@@ -28,6 +28,30 @@ Vec6 generalised_normal(const Vec3& x, const Vec3& n, const Vec3& ref) {
   return g;
 }
 
+// The smooth (regular) part of G integrated over a source panel at the field point x: with the
+// panel's Gauss points when x is within `q_reg` panel diameters of the source or of its
+// free-surface image (where the finite-depth regular part varies logarithmically), otherwise with
+// the one-point centroid rule. Adds to value [m] and gradient [-].
+void add_regular_panel_integral(const GreenFunction& green, const FlatPanel& src, const Vec3& x, double q_reg,
+                                Complex& value, Vec3c& gradient) {
+  const Vec3& c = src.centroid;
+  const Vec3 c_fs(c.x(), c.y(), -c.z());
+  const double lim2 = q_reg * q_reg * src.diameter_m * src.diameter_m;
+  Complex val;
+  Vec3c grad;
+  if ((x - c).squaredNorm() < lim2 || (x - c_fs).squaredNorm() < lim2) {
+    for (int q = 0; q < src.n_gauss; ++q) {
+      green.regular_part(x, src.gauss_points[q], val, grad);
+      value += src.gauss_weights_m2[q] * val;
+      gradient += src.gauss_weights_m2[q] * grad;
+    }
+  } else {
+    green.regular_part(x, c, val, grad);
+    value += src.area_m2 * val;
+    gradient += src.area_m2 * grad;
+  }
+}
+
 }  // namespace
 
 bool PanelSolverOptions::IsValid(std::string* error) const {
@@ -181,22 +205,11 @@ FrequencyResult PanelSolver::solve(const GreenFunction& green) const {
         }
         Complex s = sv, d = nx.dot(gv);
         if (regular) {
-          const Vec3& c = src.centroid;
-          const Vec3 c_fs(c.x(), c.y(), -c.z());
-          const double lim2 = q_reg * q_reg * src.diameter_m * src.diameter_m;
-          Complex val;
-          Vec3c grad;
-          if ((x - c).squaredNorm() < lim2 || (x - c_fs).squaredNorm() < lim2) {
-            for (int q = 0; q < src.n_gauss; ++q) {
-              green.regular_part(x, src.gauss_points[q], val, grad);
-              s += src.gauss_weights_m2[q] * val;
-              d += src.gauss_weights_m2[q] * (nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z());
-            }
-          } else {
-            green.regular_part(x, c, val, grad);
-            s += src.area_m2 * val;
-            d += src.area_m2 * (nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z());
-          }
+          Complex value = 0.0;
+          Vec3c grad = Vec3c::Zero();
+          add_regular_panel_integral(green, src, x, q_reg, value, grad);
+          s += value;
+          d += nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z();
         }
         s_side[side] = s;
         d_side[side] = d;
@@ -439,6 +452,11 @@ PanelSolver::BodyFlow PanelSolver::body_flow(const GreenFunction& green, const F
   const bool regular = green.has_regular_part();
   const PanelIntegralOptions& iopt = options_.integrals;
   const double q_reg = options_.regular_quadrature_within_diameters;
+  // Image panels of every source, once (not per field point).
+  std::vector<std::vector<FlatPanel>> source_images(sources.size());
+  for (std::size_t q = 0; q < sources.size(); ++q)
+    for (const RankineImage& im : images)
+      source_images[q].push_back(is_identity(im) ? *sources[q] : image_panel_z(*sources[q], im.z_factor, im.z_offset_m));
   BodyFlow flow;
   flow.potential.resize(n_full);
   flow.velocity.resize(n_full, 3);
@@ -452,33 +470,14 @@ PanelSolver::BodyFlow PanelSolver::body_flow(const GreenFunction& green, const F
       const bool self = static_cast<int>(s) == i;  // hull sources come first, in field order
       Vec3 gv = Vec3::Zero();
       double sv = 0.0;
-      for (const RankineImage& im : images) {
-        const bool identity = im.z_factor > 0.0 && im.z_offset_m == 0.0;
-        const FlatPanel ip = identity ? src : image_panel_z(src, im.z_factor, im.z_offset_m);
-        const RankineIntegral ri = rankine_integral(ip, x, iopt, self && identity);
-        gv += im.coefficient * ri.gradient;
-        sv += im.coefficient * ri.value_m;
+      for (std::size_t m = 0; m < images.size(); ++m) {
+        const RankineIntegral ri = rankine_integral(source_images[s][m], x, iopt, self && is_identity(images[m]));
+        gv += images[m].coefficient * ri.gradient;
+        sv += images[m].coefficient * ri.value_m;
       }
       Vec3c grad = gv.cast<Complex>();
       Complex value = sv;
-      if (regular) {
-        const Vec3& c = src.centroid;
-        const Vec3 c_fs(c.x(), c.y(), -c.z());
-        const double lim2 = q_reg * q_reg * src.diameter_m * src.diameter_m;
-        Complex val;
-        Vec3c gr;
-        if ((x - c).squaredNorm() < lim2 || (x - c_fs).squaredNorm() < lim2) {
-          for (int q = 0; q < src.n_gauss; ++q) {
-            green.regular_part(x, src.gauss_points[q], val, gr);
-            grad += src.gauss_weights_m2[q] * gr;
-            value += src.gauss_weights_m2[q] * val;
-          }
-        } else {
-          green.regular_part(x, c, val, gr);
-          grad += src.area_m2 * gr;
-          value += src.area_m2 * val;
-        }
-      }
+      if (regular) add_regular_panel_integral(green, src, x, q_reg, value, grad);
       sum += sigma[rows[s]] * grad;
       potential += sigma[rows[s]] * value;
     }
