@@ -48,6 +48,15 @@ std::string line_ref(int line) { return "line " + std::to_string(line); }
   throw InputError(path, "", line_ref(line) + ": " + rule);
 }
 
+// Whitespace-separated tokens of one text line (a trailing '\r' of CRLF files removed first).
+std::vector<std::string> split_tokens(std::string& text) {
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  std::istringstream ss(text);
+  std::vector<std::string> tokens;
+  for (std::string t; ss >> t;) tokens.push_back(t);
+  return tokens;
+}
+
 std::vector<Row> read_rows(const std::string& path, std::size_t min_cols, std::size_t max_cols,
                            const char* layout) {
   std::ifstream in(path);
@@ -57,10 +66,7 @@ std::vector<Row> read_rows(const std::string& path, std::size_t min_cols, std::s
   int line = 0;
   while (std::getline(in, text)) {
     ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    std::istringstream ss(text);
-    std::vector<std::string> tokens;
-    for (std::string t; ss >> t;) tokens.push_back(t);
+    const std::vector<std::string> tokens = split_tokens(text);
     if (tokens.empty()) continue;
     double first = 0;
     if (!parse_number(tokens[0], first)) {
@@ -597,10 +603,7 @@ MassMatrixFileData read_mass_matrix_file(const std::string& path) {
   int line = 0;
   while (std::getline(in, text)) {
     ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    std::istringstream ss(text);
-    std::vector<std::string> tokens;
-    for (std::string t; ss >> t;) tokens.push_back(t);
+    const std::vector<std::string> tokens = split_tokens(text);
     if (tokens.empty()) continue;
     double first = 0;
     const bool numeric = parse_number(tokens[0], first);
