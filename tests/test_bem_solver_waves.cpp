@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bem_test_meshes.hpp"
+#include "raw_numeric_files.hpp"
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/panel_solver.hpp"
@@ -15,6 +16,9 @@
 
 using namespace moorspec;
 using namespace moorspec::bem;
+using test::period_key;
+using test::read_dot1;
+using test::read_dot3;
 
 namespace {
 
@@ -57,39 +61,6 @@ WamitOutBlock read_wamit_out_period(const std::string& path, const std::string& 
   return block;
 }
 
-// HAMS/WAMIT numeric files .1 (PER I J A B) and .3 (PER BETA I MOD PHA RE IM), keyed by period text
-// rounded to 1e-4 s.
-long period_key(double per) { return std::lround(per * 1e4); }
-
-std::map<std::pair<long, int>, std::pair<double, double>> read_dot1(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::map<std::pair<long, int>, std::pair<double, double>> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    double per, a, b = 0.0;
-    int i, j;
-    if (!(s >> per >> i >> j >> a)) continue;
-    s >> b;
-    out[{period_key(per), 10 * i + j}] = {a, b};
-  }
-  return out;
-}
-
-std::map<std::tuple<long, long, int>, Complex> read_dot3(const std::string& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::map<std::tuple<long, long, int>, Complex> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    double per, beta, mod, pha, re, im;
-    int i;
-    if (s >> per >> beta >> i >> mod >> pha >> re >> im) out[{period_key(per), std::lround(beta), i}] = {re, im};
-  }
-  return out;
-}
 
 double phase_deg(const Complex& c) { return std::arg(c) / units::deg; }
 

@@ -19,6 +19,8 @@
 #include "moorspec/bem/mesh_checks.hpp"
 #include "moorspec/bem/rankine_limits.hpp"
 
+#include "wall_clock.hpp"
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -26,8 +28,8 @@
 namespace moorspec::bem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using detail::Clock;
+using detail::seconds_since;
 
 std::string g4(double v) {
   char buf[64];

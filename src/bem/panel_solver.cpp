@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "wall_clock.hpp"
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -13,8 +15,8 @@
 namespace moorspec::bem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using detail::Clock;
+using detail::seconds_since;
 
 using MatrixXc = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic>;
 
