@@ -161,9 +161,14 @@ void run(const InfoArgs& a) {
   std::cout << "\n  hydrostatics: C33 " << g6(db.hydrostatic_stiffness(2, 2)) << " N/m, C44 "
             << g6(db.hydrostatic_stiffness(3, 3)) << " N m/rad, C55 " << g6(db.hydrostatic_stiffness(4, 4))
             << " N m/rad, C35 " << g6(db.hydrostatic_stiffness(2, 4)) << " N\n";
-  if (db.external_damping)
-    std::cout << "  external damping diagonal: " << g6((*db.external_damping)(0, 0)) << " N s/m (surge) .. "
-              << g6((*db.external_damping)(5, 5)) << " N m s/rad (yaw)\n";
+  if (db.external_damping) {
+    // Every diagonal term with its unit (translations N s/m, rotations N m s/rad).
+    static const char* const names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    std::cout << "  external damping diagonal:";
+    for (int i = 0; i < 6; ++i)
+      std::cout << (i ? ", " : " ") << names[i] << " " << g6((*db.external_damping)(i, i)) << (i < 3 ? " N s/m" : " N m s/rad");
+    std::cout << "\n";
+  }
   {
     std::vector<std::string> drift;
     if (!db.mean_drift_control_surface.empty()) drift.push_back(".7 control surface");
