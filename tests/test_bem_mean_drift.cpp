@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <memory>
 
 #include "moorspec/bem/database_builder.hpp"
@@ -13,6 +14,7 @@
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/mean_drift.hpp"
+#include "moorspec/bem/mesh_hydrostatics.hpp"
 #include "moorspec/bem/panel_solver.hpp"
 #include "support/bem_test_meshes.hpp"
 #include "support/test_paths.hpp"
@@ -45,6 +47,42 @@ Mesh spheroid_mesh(double a, double b, int n_theta, int n_phi, bool half_y, cons
 
 double wavenumber_for_kh(double kh, double h) { return kh / h; }
 double omega_for_k(double k, double h) { return std::sqrt(kG * k * (std::isinf(h) ? 1.0 : std::tanh(k * h))); }
+
+std::unique_ptr<GreenFunction> wave_green(double omega, double h) {
+  if (std::isinf(h)) return std::make_unique<DeepWaterGreenFunction>(omega);
+  return std::make_unique<FiniteDepthGreenFunction>(omega, h);
+}
+
+// A freely floating spheroid as the database builder sets it up (mass rho V, centre of gravity
+// above the centre of buoyancy at z_G = -0.1 m, radii of gyration 0.5/1.5/1.5 m), mass and
+// hydrostatics about the frame origin, so a translated mesh changes every matrix.
+struct FreeBody {
+  Mat6 mass = Mat6::Zero(), restoring = Mat6::Zero(), external_damping = Mat6::Zero();
+};
+FreeBody free_body(const Mesh& mesh) {
+  const MeshHydrostatics hs = compute_mesh_hydrostatics(mesh);
+  const double m = kRho * hs.volume_m3;
+  const Vec3 cog(hs.centre_of_buoyancy_m.x(), mesh.symmetric_y ? 0.0 : hs.centre_of_buoyancy_m.y(), -0.1);
+  FreeBody body;
+  body.mass.topLeftCorner<3, 3>() = m * Mat3::Identity();
+  body.mass.topRightCorner<3, 3>() = -m * skew(cog);
+  body.mass.bottomLeftCorner<3, 3>() = m * skew(cog);
+  body.mass.bottomRightCorner<3, 3>() = m * Vec3(0.25, 2.25, 2.25).asDiagonal().toDenseMatrix() +
+                                        m * (cog.squaredNorm() * Mat3::Identity() - cog * cog.transpose());
+  RestoringOptions ro;
+  ro.centre_of_gravity_m = cog;
+  ro.mass_kg = m;
+  body.restoring = hydrostatic_restoring_matrix(hs, ro);
+  body.external_damping(3, 3) = 200.0;  // bound the roll resonance (GM ~ 0.05 m)
+  return body;
+}
+// Free-floating motions [-w^2 (M + A) + i w (B + B_ext) + C] xi = X about the origin.
+Vec6c free_motion(const FreeBody& body, const FrequencyResult& r, std::size_t b) {
+  const double w = r.omega_rad_s;
+  const Mat6c Z = (-w * w * (body.mass + r.added_mass) + body.restoring).cast<Complex>() +
+                  Complex(0.0, w) * (r.damping + body.external_damping).cast<Complex>();
+  return Z.fullPivLu().solve(r.excitation_diffraction[b]);
+}
 
 }  // namespace
 
@@ -238,4 +276,164 @@ TEST_CASE("free-floating drift through the builder: translating the body adds d 
   const Vec6c free40 = ta.values[a.database.flat_index(i_omega, 1)];
   INFO("fixed sway " << fixed.sway_N_m2 << " free " << free40[1].real());
   CHECK(std::abs(free40[1].real() - fixed.sway_N_m2) > 0.05 * std::abs(fixed.sway_N_m2));
+}
+
+TEST_CASE("free near field with no motion is the fixed near field", "[bem][drift]") {
+  PanelSolverOptions options;
+  options.headings_rad = {0.0, 67.5 * units::deg};
+  const PanelSolver solver(spheroid_mesh(4.0, 1.0, 8, 24, true), options);
+  for (double h : {2.0, std::numeric_limits<double>::infinity()}) {
+    const auto green = wave_green(omega_for_k(0.5, h), h);
+    const FrequencyResult r = solver.solve(*green);
+    for (std::size_t b = 0; b < 2; ++b) {
+      NearFieldDriftTerms t;
+      const MeanDrift free = mean_drift_near_field_free(solver, *green, r, b, Vec6c::Zero(), Mat6::Identity(), &t);
+      const MeanDrift fixed = mean_drift_near_field_fixed(solver, *green, r, b);
+      const double f = std::hypot(fixed.surge_N_m2, fixed.sway_N_m2);
+      CHECK(std::abs(free.surge_N_m2 - fixed.surge_N_m2) < 1e-12 * f);
+      CHECK(std::abs(free.sway_N_m2 - fixed.sway_N_m2) < 1e-12 * f);
+      CHECK(std::abs(free.yaw_Nm_m2 - fixed.yaw_Nm_m2) < 1e-12 * f * 4.0);
+      CHECK(t.displacement.sway_N_m2 == 0.0);
+      CHECK(t.rotation.yaw_Nm_m2 == 0.0);
+      CHECK(t.waterline_motion.surge_N_m2 == 0.0);
+      CHECK(std::abs(t.pinkster.yaw_Nm_m2 - free.yaw_Nm_m2) < 1e-12 * f * 4.0);
+    }
+  }
+  PanelSolverOptions off = options;
+  off.reference_point_m = Vec3(0.0, 0.0, -0.2);
+  const PanelSolver offset(spheroid_mesh(4.0, 1.0, 4, 8, true), off);
+  const auto green = wave_green(omega_for_k(0.5, 2.0), 2.0);
+  const FrequencyResult r = offset.solve(*green);
+  CHECK_THROWS_WITH(mean_drift_near_field_free(offset, *green, r, 0, Vec6c::Zero(), Mat6::Identity()),
+                    Catch::Contains("reference point must be the origin"));
+}
+
+TEST_CASE("free-floating near field: translating the body adds d x F to the yaw moment", "[bem][drift]") {
+  // Same physical motion, but mass, hydrostatics, motions and rotational radiation all about an
+  // origin 2.3 m away from the body: the lever-arm terms (xi x F1, alpha x M1, X . grad Phi_t
+  // with X = xi + alpha x x) must recombine into M(origin) = M(body) + (d x F)_z.
+  const Vec3 d(2.0, -1.2, 0.0);
+  PanelSolverOptions options;
+  options.headings_rad = {40 * units::deg, 150 * units::deg};
+  const Mesh mesh0 = spheroid_mesh(4.0, 1.0, 8, 48, false), mesh1 = spheroid_mesh(4.0, 1.0, 8, 48, false, d);
+  const PanelSolver s0(mesh0, options), s1(mesh1, options);
+  const FreeBody b0 = free_body(mesh0), b1 = free_body(mesh1);
+  for (double h : {2.0, std::numeric_limits<double>::infinity()}) {
+    const auto green = wave_green(omega_for_k(0.6, h), h);
+    const FrequencyResult r0 = s0.solve(*green), r1 = s1.solve(*green);
+    for (std::size_t b = 0; b < 2; ++b) {
+      const Vec6c xi0 = free_motion(b0, r0, b), xi1 = free_motion(b1, r1, b);
+      // The motions themselves obey the rigid-body transformation xi1 = xi0 - alpha x d.
+      // The motions obey the rigid-body transformation xi1 = xi0 - alpha x d, times the
+      // incident-wave phase at the moved body, e^{-i k d . e_beta}.
+      const double beta = options.headings_rad[b];
+      const Complex phase = std::polar(1.0, -r0.wavenumber_rad_m * (d.x() * std::cos(beta) + d.y() * std::sin(beta)));
+      const Vec3c alpha = xi0.tail<3>();  // alpha x d written out: Eigen's complex cross() conjugates
+      const Vec3c shift(alpha.y() * d.z() - alpha.z() * d.y(), alpha.z() * d.x() - alpha.x() * d.z(),
+                        alpha.x() * d.y() - alpha.y() * d.x());
+      CHECK((xi1.head<3>() - phase * (xi0.head<3>() - shift)).norm() < 1e-6 * xi0.norm());
+      CHECK((xi1.tail<3>() - phase * xi0.tail<3>()).norm() < 1e-6 * xi0.norm());
+      const MeanDrift n0 = mean_drift_near_field_free(s0, *green, r0, b, xi0, b0.mass);
+      const MeanDrift n1 = mean_drift_near_field_free(s1, *green, r1, b, xi1, b1.mass);
+      const double f = std::hypot(n0.surge_N_m2, n0.sway_N_m2);
+      INFO("h " << h << " beta " << options.headings_rad[b] / units::deg << ": centred (" << n0.surge_N_m2 << ", "
+                << n0.sway_N_m2 << ", " << n0.yaw_Nm_m2 << ") moved (" << n1.surge_N_m2 << ", " << n1.sway_N_m2 << ", "
+                << n1.yaw_Nm_m2 << ")");
+      CHECK(std::abs(n1.surge_N_m2 - n0.surge_N_m2) < 1e-5 * f);
+      CHECK(std::abs(n1.sway_N_m2 - n0.sway_N_m2) < 1e-5 * f);
+      CHECK(std::abs(n1.yaw_Nm_m2 - (n0.yaw_Nm_m2 + d.x() * n0.sway_N_m2 - d.y() * n0.surge_N_m2)) < 1e-5 * f * 4.0);
+    }
+  }
+}
+
+TEST_CASE("free-floating spheroid: near field equals far field (surge, sway, yaw)", "[bem][drift]") {
+  // The independent check of the far field's motion terms: free motions (builder's set-up,
+  // roll-damped) in h = 2 m (kh 0.8, 1.6) and deep water (k a = 2), head to stern-quartering
+  // seas. The free body follows these waves closely, so its drift is a small remainder (a few %
+  // to 25 % of the fixed body's) of near-field terms of order the fixed drift (W2 and R reach 5
+  // rho g A^2 m^2 in yaw where the total is 0.1-1): a demanding check of every motion term.
+  // Measured (docs/mean-drift.md): the near/far gap shrinks like 1/n between the 8 x 24 and
+  // 12 x 36 half meshes (ratio ~ 0.67-0.7 in sway and yaw), and the 1/n Richardson extrapolation
+  // of the near field lands on the far field.
+  const double a = 4.0, s = kRho * kG;
+  PanelSolverOptions options;
+  options.headings_rad = {0.0, 40 * units::deg, 67.5 * units::deg, 90 * units::deg, 150 * units::deg};
+  struct Case {
+    double h, k;
+  };
+  const Case cases[] = {{2.0, 0.4}, {2.0, 0.8}, {std::numeric_limits<double>::infinity(), 0.5}};
+  const int meshes[] = {8, 12};
+  const std::size_t nb = options.headings_rad.size();
+  struct Row {
+    MeanDrift near, far, fixed, pinkster;
+  };
+  std::vector<Row> rows[2];
+  for (int m = 0; m < 2; ++m) {
+    const Mesh mesh = spheroid_mesh(a, 1.0, meshes[m], 3 * meshes[m], true);
+    const PanelSolver solver(mesh, options);
+    const FreeBody body = free_body(mesh);
+    for (const Case& c : cases) {
+      const auto green = wave_green(omega_for_k(c.k, c.h), c.h);
+      const FrequencyResult r = solver.solve(*green);
+      for (std::size_t b = 0; b < nb; ++b) {
+        const Vec6c xi = free_motion(body, r, b);
+        NearFieldDriftTerms t;
+        Row row;
+        row.near = mean_drift_near_field_free(solver, *green, r, b, xi, body.mass, &t);
+        row.far = mean_drift_far_field(solver, r, b, &xi);
+        row.fixed = mean_drift_far_field(solver, r, b);
+        // Pinkster's arrangement with -omega^2 M xi differs by the roll damper's moment
+        // <alpha x M_ext>_z, M_ext = -i omega B44 alpha_1 e_x (and by hydrostatic discretisation).
+        const Complex m_ext = Complex(0.0, -r.omega_rad_s) * body.external_damping(3, 3) * xi[3];
+        row.pinkster = t.pinkster;
+        row.pinkster.yaw_Nm_m2 -= 0.5 * (-xi[4] * std::conj(m_ext)).real();
+        rows[m].push_back(row);
+        std::printf("free-drift n %2d h %4g k %.1f beta %5.1f | far %8.4f %8.4f %8.4f | near %8.4f %8.4f %8.4f | "
+                    "fixed %7.4f %7.4f %7.4f | yaw W1 %7.3f W2 %7.3f B %7.3f D %7.3f R %7.3f | Pinkster-ext %8.4f\n",
+                    meshes[m], c.h, c.k, options.headings_rad[b] / units::deg, row.far.surge_N_m2 / s,
+                    row.far.sway_N_m2 / s, row.far.yaw_Nm_m2 / s, row.near.surge_N_m2 / s, row.near.sway_N_m2 / s,
+                    row.near.yaw_Nm_m2 / s, row.fixed.surge_N_m2 / s, row.fixed.sway_N_m2 / s, row.fixed.yaw_Nm_m2 / s,
+                    t.waterline.yaw_Nm_m2 / s, t.waterline_motion.yaw_Nm_m2 / s, t.bernoulli.yaw_Nm_m2 / s,
+                    t.displacement.yaw_Nm_m2 / s, t.rotation.yaw_Nm_m2 / s, row.pinkster.yaw_Nm_m2 / s);
+      }
+    }
+  }
+  double worst[6] = {0, 0, 0, 0, 0, 0};  // coarse force, fine force, extrapolated force, same for yaw
+  for (std::size_t i = 0; i < rows[0].size(); ++i) {
+    const Row &c = rows[0][i], &f = rows[1][i];
+    const double scale = std::hypot(f.fixed.surge_N_m2, f.fixed.sway_N_m2);  // the fixed body's drift
+    auto extrapolate = [&](double coarse, double fine) {  // error ~ 1/n
+      return (meshes[1] * fine - meshes[0] * coarse) / (meshes[1] - meshes[0]);
+    };
+    const double gap_c = std::hypot(c.near.surge_N_m2 - c.far.surge_N_m2, c.near.sway_N_m2 - c.far.sway_N_m2) / scale;
+    const double gap_f = std::hypot(f.near.surge_N_m2 - f.far.surge_N_m2, f.near.sway_N_m2 - f.far.sway_N_m2) / scale;
+    const double gap_x = std::hypot(extrapolate(c.near.surge_N_m2, f.near.surge_N_m2) - f.far.surge_N_m2,
+                                    extrapolate(c.near.sway_N_m2, f.near.sway_N_m2) - f.far.sway_N_m2) / scale;
+    const double yaw_c = std::abs(c.near.yaw_Nm_m2 - c.far.yaw_Nm_m2) / (scale * a);
+    const double yaw_f = std::abs(f.near.yaw_Nm_m2 - f.far.yaw_Nm_m2) / (scale * a);
+    const double yaw_x = std::abs(extrapolate(c.near.yaw_Nm_m2, f.near.yaw_Nm_m2) - f.far.yaw_Nm_m2) / (scale * a);
+    const double g[6] = {gap_c, gap_f, gap_x, yaw_c, yaw_f, yaw_x};
+    for (int q = 0; q < 6; ++q) worst[q] = std::max(worst[q], g[q]);
+    INFO("case " << i << ": force gap / |F_fixed| " << gap_c << " -> " << gap_f << " (extrapolated " << gap_x
+                 << "), yaw gap / (|F_fixed| a) " << yaw_c << " -> " << yaw_f << " (extrapolated " << yaw_x << ")");
+    CHECK(gap_f < 0.035);
+    CHECK(gap_x < 0.015);
+    CHECK(yaw_f < 0.03);
+    CHECK(yaw_x < 0.008);
+    CHECK(gap_f < gap_c + 1e-3);  // converging (or already at the noise level)
+    CHECK(yaw_f < yaw_c + 1e-3);
+    // Where the free-floating yaw is well above that noise, near and far agree in sign and the
+    // extrapolated near field is within 10 % of the far field (measured <= 8 %; a wrong lever
+    // arm or phase would miss by far more: the terms are 5x the total).
+    if (std::abs(f.far.yaw_Nm_m2) > 0.05 * scale * a) {
+      CHECK(f.near.yaw_Nm_m2 * f.far.yaw_Nm_m2 > 0.0);
+      CHECK(std::abs(extrapolate(c.near.yaw_Nm_m2, f.near.yaw_Nm_m2) - f.far.yaw_Nm_m2) < 0.1 * std::abs(f.far.yaw_Nm_m2));
+    }
+    // Pinkster's arrangement (zeta_r, -omega^2 M xi) is the same load up to the hydrostatic
+    // discretisation.
+    CHECK(std::abs(f.pinkster.yaw_Nm_m2 - f.near.yaw_Nm_m2) < 4e-3 * scale * a);
+    CHECK(std::abs(f.pinkster.sway_N_m2 - f.near.sway_N_m2) < 4e-3 * scale);
+  }
+  std::printf("free-drift worst: force gap/|F_fixed| %.4f -> %.4f (extrapolated %.4f); yaw gap/(|F_fixed| a) %.4f -> %.4f "
+              "(extrapolated %.4f)\n", worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);
 }

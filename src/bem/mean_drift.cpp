@@ -147,4 +147,129 @@ MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunc
   return out;
 }
 
+namespace {
+
+void add(MeanDrift& to, const MeanDrift& a) {
+  to.surge_N_m2 += a.surge_N_m2;
+  to.sway_N_m2 += a.sway_N_m2;
+  to.yaw_Nm_m2 += a.yaw_Nm_m2;
+}
+
+// Bilinear cross product of complex amplitudes. Not Eigen's cross(): for complex scalars that
+// returns the CONJUGATE of the bilinear product (Eigen/src/Geometry/OrthoMethods.h), which gave
+// X = xi + alpha x x with the wrong phase of the rotational part.
+Vec3c cross(const Vec3c& a, const Vec3c& b) {
+  return Vec3c(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x());
+}
+
+// <Re(a e^{iwt}) x Re(b e^{iwt})> = Re(a x conj(b)) / 2, component-wise for 3-vectors.
+Vec3 mean_cross(const Vec3c& a, const Vec3c& b) { return 0.5 * cross(a, b.conjugate()).real(); }
+
+}  // namespace
+
+MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
+                                     std::size_t b, const Vec6c& motion, const Mat6& mass, NearFieldDriftTerms* terms) {
+  require_diffraction(r, b, "mean_drift_near_field_free");
+  if (solver.options().reference_point_m.norm() != 0.0)
+    throw ModelError("bem mean_drift_near_field_free: the solver's reference point must be the origin (motions, "
+                     "rotational radiation potentials and the yaw moment are all about x = y = z = 0)");
+  if (!motion.allFinite() || !mass.allFinite())
+    throw ModelError("bem mean_drift_near_field_free: motions and mass matrix must be finite");
+  const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, h = r.depth_m;
+  const double g = solver.options().gravity_m_s2, rho = solver.options().rho_kg_m3;
+  const double beta = r.headings_rad[b];
+  const Complex iw(0.0, omega);
+  const Vec3c xi = motion.head<3>(), alpha = motion.tail<3>();
+  const PanelSolver::BodyFlow flow = solver.body_flow(green, r, disturbance_weights(r, b, &motion));
+  const std::vector<FlatPanel> panels = solver.full_body_panels();
+  const std::vector<Vec6>& gn = solver.full_generalised_normals();
+
+  NearFieldDriftTerms t;
+  Vec3c f1 = Vec3c::Zero(), m1 = Vec3c::Zero();  // hydrodynamic first-order load about the origin
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const FlatPanel& panel = panels[p];
+    Complex phi0;
+    Vec3c grad0;
+    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
+    const Eigen::Index ip = static_cast<Eigen::Index>(p);
+    const Vec3c velocity = grad0 + flow.velocity.row(ip).transpose();
+    const Complex phi = phi0 + flow.potential[ip];
+    const Vec3& nn = panel.normal;  // into the fluid
+    const Vec3& c = panel.centroid;
+    const double arm = c.x() * nn.y() - c.y() * nn.x();  // (x x n)_z
+    // B: mean Bernoulli pressure -rho/4 |grad phi|^2, F = -int p n dS.
+    const double q = 0.25 * rho * velocity.squaredNorm() * panel.area_m2;
+    t.bernoulli.surge_N_m2 += q * nn.x();
+    t.bernoulli.sway_N_m2 += q * nn.y();
+    t.bernoulli.yaw_Nm_m2 += q * arm;
+    // D: pressure gradient over the displacement, -rho <X . grad Phi_t> acting with -n.
+    const Vec3c X = xi + cross(alpha, c.cast<Complex>());
+    const Vec3c grad_t = iw * velocity;
+    Complex xg = 0.0;
+    for (int i = 0; i < 3; ++i) xg += X[i] * std::conj(grad_t[i]);
+    const double d = 0.5 * rho * xg.real() * panel.area_m2;
+    t.displacement.surge_N_m2 += d * nn.x();
+    t.displacement.sway_N_m2 += d * nn.y();
+    t.displacement.yaw_Nm_m2 += d * arm;
+    // First-order hydrodynamic load, p_1 = -rho i omega phi.
+    const Vec6& gnp = gn[p];
+    f1 += (iw * rho * phi * panel.area_m2) * gnp.head<3>().cast<Complex>();
+    m1 += (iw * rho * phi * panel.area_m2) * gnp.tail<3>().cast<Complex>();
+  }
+  // R: rotation of the normal (force and moment) and the moving lever arm (moment).
+  const Vec3 af = mean_cross(alpha, f1), xf = mean_cross(xi, f1), am = mean_cross(alpha, m1);
+  t.rotation.surge_N_m2 = af.x();
+  t.rotation.sway_N_m2 = af.y();
+  t.rotation.yaw_Nm_m2 = xf.z() + am.z();
+  // Pinkster's rotation term with the total first-order load of a free body, -omega^2 M xi.
+  const Vec6c load_total = -omega * omega * (mass.cast<Complex>() * motion);
+  const Vec3 aft = mean_cross(alpha, load_total.head<3>()), xft = mean_cross(xi, load_total.head<3>()),
+             amt = mean_cross(alpha, load_total.tail<3>());
+  t.pinkster_rotation.surge_N_m2 = aft.x();
+  t.pinkster_rotation.sway_N_m2 = aft.y();
+  t.pinkster_rotation.yaw_Nm_m2 = xft.z() + amt.z();
+
+  // W1, W2: waterline, elevation extrapolated from the top panel's centroid as in the fixed case.
+  const std::vector<WaterlineEdge> edges = waterline_edges(solver);
+  if (edges.empty())
+    throw ModelError("bem mean_drift_near_field_free: the mesh has no waterline edges (z = 0)");
+  for (const WaterlineEdge& e : edges) {
+    const FlatPanel& panel = panels[e.panel];
+    Complex phi0;
+    Vec3c grad0;
+    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
+    const Vec3c velocity = grad0 + flow.velocity.row(e.panel).transpose();
+    const Vec3 dx = e.midpoint_m - panel.centroid;
+    const Complex phi_wl = phi0 + flow.potential[e.panel] + velocity.x() * dx.x() + velocity.y() * dx.y() + velocity.z() * dx.z();
+    const Complex zeta = Complex(0.0, -omega / g) * phi_wl;
+    const Complex x3 = xi.z() + alpha.x() * e.midpoint_m.y() - alpha.y() * e.midpoint_m.x();
+    const double arm = e.midpoint_m.x() * e.normal.y() - e.midpoint_m.y() * e.normal.x();
+    const double w1 = -0.25 * rho * g * std::norm(zeta) * e.length_m;
+    const double w2 = 0.5 * rho * g * (zeta * std::conj(x3)).real() * e.length_m;
+    const double wr = -0.25 * rho * g * std::norm(zeta - x3) * e.length_m;
+    t.waterline.surge_N_m2 += w1 * e.normal.x();
+    t.waterline.sway_N_m2 += w1 * e.normal.y();
+    t.waterline.yaw_Nm_m2 += w1 * arm;
+    t.waterline_motion.surge_N_m2 += w2 * e.normal.x();
+    t.waterline_motion.sway_N_m2 += w2 * e.normal.y();
+    t.waterline_motion.yaw_Nm_m2 += w2 * arm;
+    t.pinkster_waterline.surge_N_m2 += wr * e.normal.x();
+    t.pinkster_waterline.sway_N_m2 += wr * e.normal.y();
+    t.pinkster_waterline.yaw_Nm_m2 += wr * arm;
+  }
+  // Sum in the fixed-body order (pressure terms, then waterline) so that xi = 0 reproduces
+  // mean_drift_near_field_fixed to rounding.
+  t.total = t.bernoulli;
+  add(t.total, t.displacement);
+  add(t.total, t.rotation);
+  add(t.total, t.waterline);
+  add(t.total, t.waterline_motion);
+  t.pinkster = t.bernoulli;
+  add(t.pinkster, t.displacement);
+  add(t.pinkster, t.pinkster_rotation);
+  add(t.pinkster, t.pinkster_waterline);
+  if (terms) *terms = t;
+  return t.total;
+}
+
 }  // namespace moorspec::bem
