@@ -1,10 +1,11 @@
 // Mean-drift study on the MSS 246 m tanker mesh (docs/mean-drift.md): deep water, free floating,
-// far field against WAMIT's near-field .9; and 16 m water, fixed hull, far field against our own
+// our far field against our free-floating near field and WAMIT's near-field .9 (with the
+// near-field terms printed separately); and 16 m water, fixed hull, far field against our own
 // near-field pressure integration (and free floating, far field). Prints one line per case.
 //
 //   cmake --build build --target study_mean_drift && build/study_mean_drift [DATA_DIR [deep]]
 //
-// Takes a few minutes on 2 cores (one N_full^2 body-flow pass per near-field case).
+// Takes several minutes on 2 cores (one N_full^2 body-flow pass per near-field case, 9 in deep water).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,8 +45,10 @@ int main(int argc, char** argv) {
       if (std::abs(db.heading_rad[b] - beta) < std::abs(db.heading_rad[ib] - beta)) ib = b;
     return db.mean_drift_pressure.values[db.flat_index(io, ib)];
   };
-  std::printf("# deep water, free floating (WAMIT mass, .hst, .frc roll damping; our A, B, X): far field vs WAMIT .9\n");
-  std::printf("# period_s beta_deg | far: Fx/rho g  Fy/rho g  Mz/rho g [m, m, m^2] | WAMIT .9 | fixed far | fixed near\n");
+  std::printf("# deep water, free floating (WAMIT mass, .hst, .frc roll damping; our A, B, X): far field vs our near field vs WAMIT .9\n");
+  std::printf("# period_s beta_deg | far: Fx/rho g  Fy/rho g  Mz/rho g [m, m, m^2] | near (free) | WAMIT .9 | fixed far\n");
+  const Mat6 mass = *db.mass_matrix;
+  const Mat6 b_ext = db.external_damping.value_or(Mat6::Zero());
   for (double period : {8.63, 12.64, 16.88}) {
     const double omega = 2 * units::pi / period;
     const std::size_t io = index_of(omega);
@@ -59,25 +62,28 @@ int main(int argc, char** argv) {
       const MeanDrift f = mean_drift_far_field(solver, r, b, &xi);
       const MeanDrift fixed = mean_drift_far_field(solver, r, b);
       const Vec6c w = wamit_drift(io, options.headings_rad[b]);
-      const bool near = b == 0 && period == 12.64;
-      const MeanDrift nf = near ? mean_drift_near_field_fixed(solver, green, r, b) : MeanDrift{};
+      NearFieldDriftTerms t;
+      const auto t0 = std::chrono::steady_clock::now();
+      const MeanDrift nf = mean_drift_near_field_free(solver, green, r, b, xi, mass, &t);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%6.2f %5.0f | %9.3f %9.3f %10.1f | %9.3f %9.3f %10.1f | %9.3f %9.3f %10.1f | %9.3f %9.3f %10.1f\n",
                   period, options.headings_rad[b] / units::deg, f.surge_N_m2 / s, f.sway_N_m2 / s, f.yaw_Nm_m2 / s,
-                  w[0].real() / s, w[1].real() / s, w[5].real() / s, fixed.surge_N_m2 / s, fixed.sway_N_m2 / s,
-                  fixed.yaw_Nm_m2 / s, nf.surge_N_m2 / s, nf.sway_N_m2 / s, nf.yaw_Nm_m2 / s);
-      // Yaw-moment definitions: the far field is the mean moment about the FIXED origin. About
-      // the body's oscillating origin it is smaller by <xi_t x F1>_z, and in body axes also by
-      // <alpha x M1>_z (F1, M1: first-order total force and moment = -w^2 M xi for a free body).
-      const Vec6c f1 = -omega * omega * (db.mass_matrix->cast<Complex>() * xi);
-      const double c1 = 0.5 * (xi[0] * std::conj(f1[1]) - xi[1] * std::conj(f1[0])).real();
-      const double c2 = 0.5 * (xi[3] * std::conj(f1[4]) - xi[4] * std::conj(f1[3])).real();
-      std::size_t ib = 0;
-      for (std::size_t h = 0; h < db.heading_count(); ++h)
-        if (std::abs(db.heading_rad[h] - options.headings_rad[b]) < std::abs(db.heading_rad[ib] - options.headings_rad[b])) ib = h;
-      const Vec6c wb = db.mean_drift_pressure_body.empty() ? Vec6c::Zero()
-                                                          : db.mean_drift_pressure_body.values[db.flat_index(io, ib)];
-      std::printf("   yaw: far %10.1f  far - <xi x F1> %10.1f  - <alpha x M1> %10.1f | WAMIT .9 global %10.1f body axes %10.1f\n",
-                  f.yaw_Nm_m2 / s, (f.yaw_Nm_m2 - c1) / s, (f.yaw_Nm_m2 - c1 - c2) / s, w[5].real() / s, wb[5].real() / s);
+                  nf.surge_N_m2 / s, nf.sway_N_m2 / s, nf.yaw_Nm_m2 / s, w[0].real() / s, w[1].real() / s,
+                  w[5].real() / s, fixed.surge_N_m2 / s, fixed.sway_N_m2 / s, fixed.yaw_Nm_m2 / s);
+      // Near-field terms (mean_drift.hpp): W1 waterline with the wave elevation, W2 waterline x
+      // heave of the hull point, B Bernoulli, D displacement x pressure gradient, R rotation and
+      // lever arm with the hydrodynamic first-order load. Pinkster's arrangement (relative
+      // elevation, -w^2 M xi) differs by the external roll damper's <alpha x M_ext> (removed in
+      // "Pinkster - ext") and by WAMIT's hydrostatics not being exactly our mesh's.
+      const Vec6c l_ext = Complex(0.0, -omega) * (b_ext.cast<Complex>() * xi);  // external load -i w B_ext xi
+      const double ext_yaw = 0.5 * (xi[0] * std::conj(l_ext[1]) - xi[1] * std::conj(l_ext[0]) +
+                                    xi[3] * std::conj(l_ext[4]) - xi[4] * std::conj(l_ext[3])).real();
+      std::printf("   yaw terms: W1 %8.1f W2 %8.1f B %8.1f D %8.1f R %8.1f | Pinkster %8.1f Pinkster - ext %8.1f | "
+                  "sway terms: W1 %7.2f W2 %7.2f B %7.2f D %7.2f R %7.2f | near-field pass %.0f s\n",
+                  t.waterline.yaw_Nm_m2 / s, t.waterline_motion.yaw_Nm_m2 / s, t.bernoulli.yaw_Nm_m2 / s,
+                  t.displacement.yaw_Nm_m2 / s, t.rotation.yaw_Nm_m2 / s, t.pinkster.yaw_Nm_m2 / s,
+                  (t.pinkster.yaw_Nm_m2 - ext_yaw) / s, t.waterline.sway_N_m2 / s, t.waterline_motion.sway_N_m2 / s,
+                  t.bernoulli.sway_N_m2 / s, t.displacement.sway_N_m2 / s, t.rotation.sway_N_m2 / s, seconds);
       std::fflush(stdout);
     }
   }
