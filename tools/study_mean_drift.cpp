@@ -30,8 +30,12 @@ int main(int argc, char** argv) {
   const Mesh mesh = read_gdf(stem + ".gdf");
   const double rho = units::rho_seawater_kg_m3, g = units::gravity_m_s2, s = rho * g;
   PanelSolverOptions options;
-  options.headings_rad = {90 * units::deg, 135 * units::deg, 180 * units::deg};
+  // Deep water: headings WAMIT tabulated (0-180 every 10 deg), so .9 is compared at the same beta.
+  options.headings_rad = {90 * units::deg, 130 * units::deg, 180 * units::deg};
   const PanelSolver solver(mesh, options);
+  PanelSolverOptions shallow_options = options;
+  shallow_options.headings_rad = {90 * units::deg, 135 * units::deg};
+  const PanelSolver shallow_solver(mesh, shallow_options);
   auto index_of = [&](double omega) {
     std::size_t io = 0;
     for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i)
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
     std::size_t ib = 0;
     for (std::size_t b = 0; b < db.heading_count(); ++b)
       if (std::abs(db.heading_rad[b] - beta) < std::abs(db.heading_rad[ib] - beta)) ib = b;
+    if (std::abs(db.heading_rad[ib] - beta) > 1e-6) throw ModelError("WAMIT .9 has no heading " + std::to_string(beta / units::deg));
     return db.mean_drift_pressure.values[db.flat_index(io, ib)];
   };
   std::printf("# deep water, free floating (WAMIT mass, .hst, .frc roll damping; our A, B, X): far field vs our near field vs WAMIT .9\n");
@@ -94,18 +99,18 @@ int main(int argc, char** argv) {
     const double omega = 2 * units::pi / period;
     const std::size_t io = index_of(omega);
     const FiniteDepthGreenFunction green(omega, 16.0);
-    const FrequencyResult r = solver.solve(green);
+    const FrequencyResult r = shallow_solver.solve(green);
     HydroDatabase shallow = db;
     shallow.added_mass[io] = r.added_mass;
     shallow.radiation_damping[io] = r.damping;
     shallow.omega_rad_s[io] = omega;
     for (std::size_t b = 0; b < 2; ++b) {
-      const MeanDrift fixed = mean_drift_far_field(solver, r, b);
-      const MeanDrift nf = mean_drift_near_field_fixed(solver, green, r, b);
+      const MeanDrift fixed = mean_drift_far_field(shallow_solver, r, b);
+      const MeanDrift nf = mean_drift_near_field_fixed(shallow_solver, green, r, b);
       const Vec6c xi = free_floating_rao(shallow, io, r.excitation_diffraction[b]);
-      const MeanDrift f = mean_drift_far_field(solver, r, b, &xi);
+      const MeanDrift f = mean_drift_far_field(shallow_solver, r, b, &xi);
       std::printf("%6.2f %5.0f | %9.3f %9.3f %10.1f | %9.3f %9.3f %10.1f | %9.3f %9.3f %10.1f\n", period,
-                  options.headings_rad[b] / units::deg, fixed.surge_N_m2 / s, fixed.sway_N_m2 / s, fixed.yaw_Nm_m2 / s,
+                  shallow_options.headings_rad[b] / units::deg, fixed.surge_N_m2 / s, fixed.sway_N_m2 / s, fixed.yaw_Nm_m2 / s,
                   nf.surge_N_m2 / s, nf.sway_N_m2 / s, nf.yaw_Nm_m2 / s, f.surge_N_m2 / s, f.sway_N_m2 / s,
                   f.yaw_Nm_m2 / s);
       std::fflush(stdout);
