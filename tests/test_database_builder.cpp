@@ -111,6 +111,12 @@ TEST_CASE("builder on the HAMS cylinder mesh in 10 m: files round-trip and match
   CHECK(r.invariants.energy_identity_max_relative_error[0] < 0.025);
   CHECK(r.invariants.energy_identity_max_relative_error[2] < 0.015);
   CHECK(r.invariants.energy_identity_max_relative_error[4] < 0.06);
+  // The same identity with Haskind X on a 1-degree circle (independent of the stored headings).
+  CHECK(r.invariants.fine_heading_count == 360);
+  REQUIRE(r.invariants.energy_identity_fine_haskind_relative_error.size() == 3);
+  CHECK(r.invariants.energy_identity_fine_haskind_max_relative_error[0] < 0.025);
+  CHECK(r.invariants.energy_identity_fine_haskind_max_relative_error[2] < 0.015);
+  CHECK(r.invariants.energy_identity_fine_haskind_max_relative_error[4] < 0.06);
   CHECK(r.invariants.max_asymmetry_added_mass < 0.02);
   CHECK(r.invariants.haskind_max_relative_difference[0] < 0.02);
   CHECK(r.invariants.haskind_max_relative_difference[2] < 0.02);
@@ -163,6 +169,8 @@ TEST_CASE("builder on the HAMS cylinder mesh in 10 m: files round-trip and match
   const nlohmann::json j = nlohmann::json::parse(rec);
   CHECK(j["mesh"]["stored_panels"].get<int>() == r.stored_panels);
   CHECK(j["periods_s"].size() == 3);
+  CHECK(j["invariants"].contains("energy_identity_fine_haskind"));
+  CHECK(j["timing"]["per_frequency"][0].contains("energy_identity_fine_haskind_relative_error"));
   CHECK(j["timing"]["wall_time_s"].get<double>() > 0.0);
 
   // Free-floating mean drift (.8): a body of revolution is pushed along the wave direction with

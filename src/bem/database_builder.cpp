@@ -363,6 +363,9 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   const std::size_t nf = periods.size();
   std::vector<FrequencyResult> solved(nf + (options.infinite_frequency_limit ? 1 : 0));
   std::vector<std::vector<MeanDrift>> drift(nf);
+  // Energy integral k/(8 pi rho g c_g) int |X_j^Haskind|^2 dtheta on a 1-degree circle.
+  constexpr int kFineHeadings = 360;
+  std::vector<Vec6> fine_energy(nf, Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
   std::vector<std::exception_ptr> errors(nf);
   auto solve_one = [&](std::size_t i) {
     try {
@@ -379,6 +382,17 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
           const Vec6c xi = lu.solve(r.excitation_diffraction[b]);
           drift[i].push_back(mean_drift_far_field(solver, r, b, &xi));
         }
+      }
+      {
+        const FrequencyResult& r = solved[i];
+        const double cg = group_velocity_m_s(omega, r.wavenumber_rad_m, depth);
+        Vec6 sum = Vec6::Zero();
+        for (int t = 0; t < kFineHeadings; ++t) {
+          const Vec6c x = solver.haskind_excitation(r, 2 * units::pi * t / kFineHeadings);
+          for (int j = 0; j < 6; ++j) sum[j] += std::norm(x[j]);
+        }
+        fine_energy[i] = (r.wavenumber_rad_m / (8 * units::pi * options.rho_kg_m3 * options.gravity_m_s2 * cg) *
+                          (2 * units::pi / kFineHeadings)) * sum;
       }
       solved[i].radiation_potential_m.resize(0, 6);  // not needed any more: free the memory
       solved[i].source_strength.resize(0, 0);
@@ -478,6 +492,28 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
 
   // --- checks --------------------------------------------------------------------------------
   result.invariants = compute_invariants(db, flagged);
+  {
+    DatabaseInvariants& inv = result.invariants;
+    inv.fine_heading_count = kFineHeadings;
+    Vec6 bmax = Vec6::Zero();
+    for (const auto& b : db.radiation_damping)
+      for (int j = 0; j < 6; ++j) bmax[j] = std::max(bmax[j], b(j, j));
+    inv.energy_identity_fine_haskind_relative_error.assign(nf, {});
+    inv.energy_identity_fine_haskind_max_relative_error.fill(0.0);
+    inv.energy_identity_fine_haskind_worst_period_s.fill(std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t w = 0; w < nf; ++w)
+      for (int j = 0; j < 6; ++j) {
+        const double bjj = db.radiation_damping[w](j, j);
+        const double denom = std::max(std::abs(bjj), 0.05 * bmax[j]);
+        if (!(denom > 0)) continue;
+        const double err = std::abs(bjj - fine_energy[w][j]) / denom;
+        inv.energy_identity_fine_haskind_relative_error[w][j] = err;
+        if (err > inv.energy_identity_fine_haskind_max_relative_error[j]) {
+          inv.energy_identity_fine_haskind_max_relative_error[j] = err;
+          inv.energy_identity_fine_haskind_worst_period_s[j] = periods[w];
+        }
+      }
+  }
   const DatabaseInvariants& inv = result.invariants;
   std::size_t n_flagged = 0;
   for (bool f : flagged) n_flagged += f ? 1 : 0;
@@ -502,17 +538,36 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   if (inv.energy_identity_checked) {
     // Data-driven hint: the box estimate is only approximate for a ship hull, so periods where
     // the identity fails badly (surge, sway, heave, pitch, yaw) are named as well.
-    std::string suspects;
+    // Where the fine-heading Haskind identity holds, the failure is the stored heading step
+    // undersampling |X(theta)|^2 (short waves on a long hull): the check, not the data.
+    std::string suspects, undersampled;
     for (std::size_t w = 0; w < inv.energy_identity_relative_error.size(); ++w) {
-      double worst = 0.0;
-      for (int j : {0, 1, 2, 4, 5}) worst = std::max(worst, inv.energy_identity_relative_error[w][j]);
-      if (worst > 0.05) suspects += (suspects.empty() ? "" : ", ") + g4(2 * units::pi / db.omega_rad_s[w]) + " s (" +
-                                    g4(100 * worst) + " %)";
+      double worst = 0.0, worst_fine = 0.0;
+      for (int j : {0, 1, 2, 4, 5}) {
+        worst = std::max(worst, inv.energy_identity_relative_error[w][j]);
+        if (w < inv.energy_identity_fine_haskind_relative_error.size())
+          worst_fine = std::max(worst_fine, inv.energy_identity_fine_haskind_relative_error[w][j]);
+      }
+      if (worst <= 0.05) continue;
+      const std::string entry = g4(2 * units::pi / db.omega_rad_s[w]) + " s (" + g4(100 * worst) + " %";
+      if (worst_fine <= options.energy_identity_tolerance)
+        undersampled += (undersampled.empty() ? "" : ", ") + entry + ", 1-degree Haskind " + g4(100 * worst_fine) + " %)";
+      else
+        suspects += (suspects.empty() ? "" : ", ") + entry + ", 1-degree Haskind " + g4(100 * worst_fine) + " %)";
     }
     if (!suspects.empty())
       result.warnings.push_back("energy identity off by more than 5 % at " + suspects +
-                                ": probably irregular frequencies of the hull; do not use these periods");
+                                ": irregular frequencies of the hull or too coarse a mesh; do not use these periods");
+    if (!undersampled.empty())
+      result.warnings.push_back("energy identity with the stored headings off by more than 5 % at " + undersampled +
+                                ": the heading step undersamples |X|^2 there; the radiation solution passes");
   }
+  for (int j = 0; j < 6; ++j)
+    if (inv.energy_identity_fine_haskind_max_relative_error[j] > options.energy_identity_tolerance)
+      result.warnings.push_back(std::string("energy identity with 1-degree Haskind X, ") + kModeNames[j] + ": max error " +
+                                g4(100 * inv.energy_identity_fine_haskind_max_relative_error[j]) + " % at T " +
+                                g4(inv.energy_identity_fine_haskind_worst_period_s[j]) + " s (tolerance " +
+                                g4(100 * options.energy_identity_tolerance) + " %)");
   for (int j = 0; j < 6; ++j)
     if (inv.haskind_max_relative_difference[j] > options.haskind_tolerance)
       result.warnings.push_back(std::string("Haskind vs diffraction X, ") + kModeNames[j] + ": max difference " +
@@ -612,14 +667,21 @@ std::string build_record_json(const DatabaseBuildResult& r) {
       for (double v : r.invariants.energy_identity_relative_error[w]) e.push_back(v);
       times.back()["energy_identity_relative_error"] = e;
     }
+    if (w < r.invariants.energy_identity_fine_haskind_relative_error.size()) {
+      json e = json::array();
+      for (double v : r.invariants.energy_identity_fine_haskind_relative_error[w]) e.push_back(v);
+      times.back()["energy_identity_fine_haskind_relative_error"] = e;
+    }
     solve_sum += t.total_s;
   }
   j["timing"] = {{"wall_time_s", r.wall_time_s}, {"sum_of_solve_times_s", solve_sum}, {"per_frequency", times}};
   const DatabaseInvariants& inv = r.invariants;
-  json energy = json::object(), haskind = json::object();
+  json energy = json::object(), haskind = json::object(), fine = json::object();
   for (int m = 0; m < 6; ++m) {
     energy[kModeNames[m]] = {{"max_relative_error", num(inv.energy_identity_max_relative_error[m])},
                              {"at_period_s", num(inv.energy_identity_worst_period_s[m])}};
+    fine[kModeNames[m]] = {{"max_relative_error", num(inv.energy_identity_fine_haskind_max_relative_error[m])},
+                           {"at_period_s", num(inv.energy_identity_fine_haskind_worst_period_s[m])}};
     haskind[kModeNames[m]] = inv.haskind_max_relative_difference[m];
   }
   json regular = {{"max_asymmetry_added_mass", inv.max_asymmetry_added_mass_regular},
@@ -635,6 +697,11 @@ std::string build_record_json(const DatabaseBuildResult& r) {
                      {"energy_identity_definition",
                       "|B_jj - k/(8 pi rho g c_g) int |X_j|^2 dtheta| / max(B_jj, 0.05 max_omega B_jj), diffraction X, "
                       "periodic trapezoid over the headings completed by symmetry"},
+                     {"energy_identity_fine_haskind", fine},
+                     {"energy_identity_fine_haskind_definition",
+                      "as energy_identity with the Haskind X of the radiation potentials at " +
+                          std::to_string(inv.fine_heading_count) +
+                          " equal heading steps over 360 deg (independent of the stored heading step)"},
                      {"haskind_vs_diffraction", haskind},
                      {"excluding_periods_near_irregular_frequencies", regular},
                      {"haskind_definition", "max over (omega, beta) |X_haskind - X_diffraction| / max_beta |X_diffraction|"}};

@@ -106,6 +106,14 @@ struct DatabaseInvariants {
   /// period was flagged as near an irregular frequency.
   std::vector<std::array<double, 6>> energy_identity_relative_error;
   std::vector<bool> near_irregular_frequency;
+  /// The same identity with the Haskind X of the radiation solution on a fine heading circle
+  /// (fine_heading_count equal steps over 360 deg), independent of the stored heading step, which
+  /// undersamples |X(theta)|^2 once kL exceeds ~30 (5 s for a 260 m hull at 10 deg steps):
+  /// per frequency (ascending omega) and per mode, and the maxima over frequencies [-].
+  std::vector<std::array<double, 6>> energy_identity_fine_haskind_relative_error;
+  std::array<double, 6> energy_identity_fine_haskind_max_relative_error{};
+  std::array<double, 6> energy_identity_fine_haskind_worst_period_s{};
+  int fine_heading_count = 0;
   /// The maxima above restricted to the periods NOT flagged as near an irregular frequency.
   double max_asymmetry_added_mass_regular = 0.0, max_asymmetry_damping_regular = 0.0;
   std::array<double, 6> energy_identity_max_relative_error_regular{};
