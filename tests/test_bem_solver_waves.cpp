@@ -10,6 +10,7 @@
 #include "bem_test_meshes.hpp"
 #include "raw_numeric_files.hpp"
 #include "moorspec/bem/gdf.hpp"
+#include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/panel_solver.hpp"
 #include "test_paths.hpp"
@@ -246,5 +247,32 @@ TEST_CASE("far field: radiated energy equals B, optical theorem", "[bem][wave]")
       const double optical = -2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real();
       CHECK(integral_a2(6 + b) == Approx(optical).epsilon(1e-3));
     }
+  }
+}
+
+TEST_CASE("finite depth converges to the deep-water solution as the depth grows", "[bem][wave]") {
+  // Same mesh and frequency (nu R = 0.4), the finite-depth Green function at h/R = 2, 4, 10, 40
+  // against the deep-water one: the largest difference in A, B (diagonals) and |X| must fall
+  // with depth and vanish (< 0.5 %) once the wave no longer feels the bed (kh = 16).
+  const double R = 1.0, omega = std::sqrt(0.4 * kG / R);
+  PanelSolverOptions options;
+  options.headings_rad = {0.0};
+  const PanelSolver solver(test::hemisphere_mesh(R, 8, 16, true), options);
+  const FrequencyResult deep = solver.solve(DeepWaterGreenFunction(omega));
+  double previous = std::numeric_limits<double>::infinity();
+  for (double h : {2.0, 4.0, 10.0, 40.0}) {
+    const FrequencyResult r = solver.solve(FiniteDepthGreenFunction(omega, h * R));
+    double worst = 0.0;
+    for (int j : {0, 2, 4}) {
+      worst = std::max(worst, std::abs(r.added_mass(j, j) - deep.added_mass(j, j)) / std::abs(deep.added_mass(j, j)));
+      worst = std::max(worst, std::abs(r.damping(j, j) - deep.damping(j, j)) / std::abs(deep.damping(j, j)));
+      worst = std::max(worst, std::abs(std::abs(r.excitation_diffraction[0][j]) - std::abs(deep.excitation_diffraction[0][j])) /
+                                  std::abs(deep.excitation_diffraction[0][j]));
+    }
+    INFO("h/R " << h << ": largest relative difference from deep water " << worst);
+    CHECK(worst < previous);
+    previous = worst;
+    if (h >= 40.0) CHECK(worst < 0.005);
+    if (h <= 2.0) CHECK(worst > 0.05);  // and the bed does matter in shallow water
   }
 }
