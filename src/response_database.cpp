@@ -59,31 +59,32 @@ void blend_optional(std::optional<T>& a, const std::optional<T>& b, double t) {
     a.reset();
 }
 
+// Same frequency grid (relative 1e-9) and heading grid (1e-9 rad): the tolerance of every blend.
+bool same_grid(const std::vector<double>& omega_a, const std::vector<double>& omega_b,
+               const std::vector<double>& heading_a, const std::vector<double>& heading_b) {
+  if (omega_a.size() != omega_b.size() || heading_a.size() != heading_b.size()) return false;
+  for (std::size_t i = 0; i < omega_a.size(); ++i)
+    if (std::abs(omega_a[i] - omega_b[i]) > 1e-9 * omega_a[i]) return false;
+  for (std::size_t i = 0; i < heading_a.size(); ++i)
+    if (std::abs(heading_a[i] - heading_b[i]) > 1e-9) return false;
+  return true;
+}
+
+bool same_grid(const HydroDatabase& a, const HydroDatabase& b) {
+  return same_grid(a.omega_rad_s, b.omega_rad_s, a.heading_rad, b.heading_rad);
+}
+
 // QTFs blend only on identical (omega, heading-pair) grids; otherwise the blend drops them (the
 // caller's slow drift then falls back to Newman's approximation from the blended mean drift).
 void blend_qtf(QuadraticTransferFunction& a, const QuadraticTransferFunction& b, double t) {
   if (a.empty()) return;
-  bool same = !b.empty() && a.kind == b.kind && a.omega_rad_s.size() == b.omega_rad_s.size() &&
-              a.heading_rad.size() == b.heading_rad.size() && a.heading_pairs == b.heading_pairs &&
-              a.values.size() == b.values.size();
-  for (std::size_t i = 0; same && i < a.omega_rad_s.size(); ++i)
-    same = std::abs(a.omega_rad_s[i] - b.omega_rad_s[i]) <= 1e-9 * a.omega_rad_s[i];
-  for (std::size_t i = 0; same && i < a.heading_rad.size(); ++i) same = std::abs(a.heading_rad[i] - b.heading_rad[i]) <= 1e-9;
-  if (!same) {
+  if (b.empty() || a.kind != b.kind || a.heading_pairs != b.heading_pairs || a.values.size() != b.values.size() ||
+      !same_grid(a.omega_rad_s, b.omega_rad_s, a.heading_rad, b.heading_rad)) {
     a = QuadraticTransferFunction{};
     return;
   }
   for (std::size_t i = 0; i < a.values.size(); ++i) blend(a.values[i], b.values[i], t);
   for (int m = 0; m < 6; ++m) a.mode_present[m] = a.mode_present[m] && b.mode_present[m];
-}
-
-bool same_grid(const HydroDatabase& a, const HydroDatabase& b) {
-  if (a.omega_rad_s.size() != b.omega_rad_s.size() || a.heading_rad.size() != b.heading_rad.size()) return false;
-  for (std::size_t i = 0; i < a.omega_rad_s.size(); ++i)
-    if (std::abs(a.omega_rad_s[i] - b.omega_rad_s[i]) > 1e-9 * a.omega_rad_s[i]) return false;
-  for (std::size_t i = 0; i < a.heading_rad.size(); ++i)
-    if (std::abs(a.heading_rad[i] - b.heading_rad[i]) > 1e-9) return false;
-  return true;
 }
 
 /// Linear interpolation of two databases on the same grid: (1 - t) a + t b.
