@@ -1,5 +1,5 @@
 // Mean drift force and yaw moment: far field (momentum / angular momentum) and near field
-// (pressure integration, fixed body). Formulas and their derivation: mean_drift.hpp and
+// (pressure integration; the fixed body is the zero-motion case of the moving one). Formulas and their derivation: mean_drift.hpp and
 // docs/mean-drift.md.
 #include "moorspec/bem/mean_drift.hpp"
 
@@ -99,60 +99,20 @@ std::vector<WaterlineEdge> waterline_edges(const PanelSolver& solver) {
   return edges;
 }
 
-MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
-                                      std::size_t b, bool allow_no_waterline) {
-  require_diffraction(r, b, "mean_drift_near_field_fixed");
-  const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, h = r.depth_m;
-  const double g = solver.options().gravity_m_s2, rho = solver.options().rho_kg_m3;
-  const double beta = r.headings_rad[b];
-  const PanelSolver::BodyFlow flow = solver.body_flow(green, r, disturbance_weights(r, b, nullptr));
-  const std::vector<FlatPanel> panels = solver.full_body_panels();
-
-  MeanDrift out;
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    const FlatPanel& panel = panels[p];
-    Complex phi0;
-    Vec3c grad0;
-    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
-    const Vec3c velocity = grad0 + flow.velocity.row(static_cast<Eigen::Index>(p)).transpose();
-    const Vec3& nn = panel.normal;  // into the fluid
-    const Vec3& c = panel.centroid;
-    // Mean Bernoulli pressure -rho/4 |grad phi|^2 acting on the body: F = -int p n dS.
-    const double q = 0.25 * rho * velocity.squaredNorm() * panel.area_m2;
-    out.surge_N_m2 += q * nn.x();
-    out.sway_N_m2 += q * nn.y();
-    out.yaw_Nm_m2 += q * (c.x() * nn.y() - c.y() * nn.x());
-  }
-  // Waterline term: relative elevation extrapolated from the panel centroid to the edge midpoint
-  // with the panel's own velocity (first-order Taylor), then -(rho g/4) |zeta|^2 N dl.
-  const std::vector<WaterlineEdge> edges = waterline_edges(solver);
-  for (const WaterlineEdge& e : edges) {
-    const FlatPanel& panel = panels[e.panel];
-    Complex phi0;
-    Vec3c grad0;
-    incident_potential(panel.centroid, omega, k, h, beta, g, phi0, grad0);
-    const Vec3c velocity = grad0 + flow.velocity.row(e.panel).transpose();
-    const Vec3 d = e.midpoint_m - panel.centroid;
-    const Complex phi_wl = phi0 + flow.potential[e.panel] + velocity.x() * d.x() + velocity.y() * d.y() + velocity.z() * d.z();
-    const Complex zeta = Complex(0.0, -omega / g) * phi_wl;
-    const double w = 0.25 * rho * g * std::norm(zeta) * e.length_m;
-    out.surge_N_m2 -= w * e.normal.x();
-    out.sway_N_m2 -= w * e.normal.y();
-    out.yaw_Nm_m2 -= w * (e.midpoint_m.x() * e.normal.y() - e.midpoint_m.y() * e.normal.x());
-  }
-  const std::size_t waterline_count = edges.size();
-  if (waterline_count == 0 && !allow_no_waterline)
-    throw ModelError("bem mean_drift_near_field_fixed: the mesh has no waterline edges (z = 0); "
-                     "pass allow_no_waterline for a submerged body");
-  return out;
-}
-
 namespace {
 
 void add(MeanDrift& to, const MeanDrift& a) {
   to.surge_N_m2 += a.surge_N_m2;
   to.sway_N_m2 += a.sway_N_m2;
   to.yaw_Nm_m2 += a.yaw_Nm_m2;
+}
+
+// A load w [N/m^2 per unit normal] along the horizontal normal (nx, ny) with yaw lever arm
+// (x n_y - y n_x) [m].
+void add_along(MeanDrift& to, double w, double nx, double ny, double arm) {
+  to.surge_N_m2 += w * nx;
+  to.sway_N_m2 += w * ny;
+  to.yaw_Nm_m2 += w * arm;
 }
 
 // Bilinear cross product of complex amplitudes. Not Eigen's cross(): for complex scalars that
@@ -165,16 +125,11 @@ Vec3c cross(const Vec3c& a, const Vec3c& b) {
 // <Re(a e^{iwt}) x Re(b e^{iwt})> = Re(a x conj(b)) / 2, component-wise for 3-vectors.
 Vec3 mean_cross(const Vec3c& a, const Vec3c& b) { return 0.5 * cross(a, b.conjugate()).real(); }
 
-}  // namespace
-
-MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
-                                     std::size_t b, const Vec6c& motion, const Mat6& mass, NearFieldDriftTerms* terms) {
-  require_diffraction(r, b, "mean_drift_near_field_free");
-  if (solver.options().reference_point_m.norm() != 0.0)
-    throw ModelError("bem mean_drift_near_field_free: the solver's reference point must be the origin (motions, "
-                     "rotational radiation potentials and the yaw moment are all about x = y = z = 0)");
-  if (!motion.allFinite() || !mass.allFinite())
-    throw ModelError("bem mean_drift_near_field_free: motions and mass matrix must be finite");
+// All near-field terms for a prescribed motion (zero: the fixed body). The callers check the
+// preconditions; a mesh without waterline edges throws `no_waterline_error` unless it is null.
+NearFieldDriftTerms near_field_terms(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
+                                     std::size_t b, const Vec6c& motion, const Mat6& mass,
+                                     const char* no_waterline_error) {
   const double omega = r.omega_rad_s, k = r.wavenumber_rad_m, h = r.depth_m;
   const double g = solver.options().gravity_m_s2, rho = solver.options().rho_kg_m3;
   const double beta = r.headings_rad[b];
@@ -199,18 +154,14 @@ MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunct
     const double arm = c.x() * nn.y() - c.y() * nn.x();  // (x x n)_z
     // B: mean Bernoulli pressure -rho/4 |grad phi|^2, F = -int p n dS.
     const double q = 0.25 * rho * velocity.squaredNorm() * panel.area_m2;
-    t.bernoulli.surge_N_m2 += q * nn.x();
-    t.bernoulli.sway_N_m2 += q * nn.y();
-    t.bernoulli.yaw_Nm_m2 += q * arm;
+    add_along(t.bernoulli, q, nn.x(), nn.y(), arm);
     // D: pressure gradient over the displacement, -rho <X . grad Phi_t> acting with -n.
     const Vec3c X = xi + cross(alpha, c.cast<Complex>());
     const Vec3c grad_t = iw * velocity;
     Complex xg = 0.0;
     for (int i = 0; i < 3; ++i) xg += X[i] * std::conj(grad_t[i]);
     const double d = 0.5 * rho * xg.real() * panel.area_m2;
-    t.displacement.surge_N_m2 += d * nn.x();
-    t.displacement.sway_N_m2 += d * nn.y();
-    t.displacement.yaw_Nm_m2 += d * arm;
+    add_along(t.displacement, d, nn.x(), nn.y(), arm);
     // First-order hydrodynamic load, p_1 = -rho i omega phi.
     const Vec6& gnp = gn[p];
     f1 += (iw * rho * phi * panel.area_m2) * gnp.head<3>().cast<Complex>();
@@ -229,10 +180,10 @@ MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunct
   t.pinkster_rotation.sway_N_m2 = aft.y();
   t.pinkster_rotation.yaw_Nm_m2 = xft.z() + amt.z();
 
-  // W1, W2: waterline, elevation extrapolated from the top panel's centroid as in the fixed case.
+  // W1, W2: waterline, the elevation extrapolated from the top panel's centroid to the edge
+  // midpoint with the panel's own velocity (first-order Taylor).
   const std::vector<WaterlineEdge> edges = waterline_edges(solver);
-  if (edges.empty())
-    throw ModelError("bem mean_drift_near_field_free: the mesh has no waterline edges (z = 0)");
+  if (edges.empty() && no_waterline_error) throw ModelError(no_waterline_error);
   for (const WaterlineEdge& e : edges) {
     const FlatPanel& panel = panels[e.panel];
     Complex phi0;
@@ -247,18 +198,10 @@ MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunct
     const double w1 = -0.25 * rho * g * std::norm(zeta) * e.length_m;
     const double w2 = 0.5 * rho * g * (zeta * std::conj(x3)).real() * e.length_m;
     const double wr = -0.25 * rho * g * std::norm(zeta - x3) * e.length_m;
-    t.waterline.surge_N_m2 += w1 * e.normal.x();
-    t.waterline.sway_N_m2 += w1 * e.normal.y();
-    t.waterline.yaw_Nm_m2 += w1 * arm;
-    t.waterline_motion.surge_N_m2 += w2 * e.normal.x();
-    t.waterline_motion.sway_N_m2 += w2 * e.normal.y();
-    t.waterline_motion.yaw_Nm_m2 += w2 * arm;
-    t.pinkster_waterline.surge_N_m2 += wr * e.normal.x();
-    t.pinkster_waterline.sway_N_m2 += wr * e.normal.y();
-    t.pinkster_waterline.yaw_Nm_m2 += wr * arm;
+    add_along(t.waterline, w1, e.normal.x(), e.normal.y(), arm);
+    add_along(t.waterline_motion, w2, e.normal.x(), e.normal.y(), arm);
+    add_along(t.pinkster_waterline, wr, e.normal.x(), e.normal.y(), arm);
   }
-  // Sum in the fixed-body order (pressure terms, then waterline) so that xi = 0 reproduces
-  // mean_drift_near_field_fixed to rounding.
   t.total = t.bernoulli;
   add(t.total, t.displacement);
   add(t.total, t.rotation);
@@ -268,6 +211,32 @@ MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunct
   add(t.pinkster, t.displacement);
   add(t.pinkster, t.pinkster_rotation);
   add(t.pinkster, t.pinkster_waterline);
+  return t;
+}
+
+}  // namespace
+
+MeanDrift mean_drift_near_field_fixed(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
+                                      std::size_t b, bool allow_no_waterline) {
+  require_diffraction(r, b, "mean_drift_near_field_fixed");
+  // Zero motion: the displacement, rotation and waterline-motion terms vanish exactly.
+  return near_field_terms(solver, green, r, b, Vec6c::Zero(), Mat6::Zero(),
+                          allow_no_waterline ? nullptr
+                                             : "bem mean_drift_near_field_fixed: the mesh has no waterline edges "
+                                               "(z = 0); pass allow_no_waterline for a submerged body")
+      .total;
+}
+
+MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunction& green, const FrequencyResult& r,
+                                     std::size_t b, const Vec6c& motion, const Mat6& mass, NearFieldDriftTerms* terms) {
+  require_diffraction(r, b, "mean_drift_near_field_free");
+  if (solver.options().reference_point_m.norm() != 0.0)
+    throw ModelError("bem mean_drift_near_field_free: the solver's reference point must be the origin (motions, "
+                     "rotational radiation potentials and the yaw moment are all about x = y = z = 0)");
+  if (!motion.allFinite() || !mass.allFinite())
+    throw ModelError("bem mean_drift_near_field_free: motions and mass matrix must be finite");
+  const NearFieldDriftTerms t = near_field_terms(
+      solver, green, r, b, motion, mass, "bem mean_drift_near_field_free: the mesh has no waterline edges (z = 0)");
   if (terms) *terms = t;
   return t.total;
 }
