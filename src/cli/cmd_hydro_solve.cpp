@@ -127,12 +127,12 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--depth", a->depth, "water depth [m] or 'inf'")->required();
   sub->add_option("--periods", a->periods, "wave periods [s]: list a,b,c and/or ranges start:stop:step")->required();
   sub->add_option("--headings", a->headings, "wave headings [deg] (WAMIT beta): list and/or start:stop:step")->required();
-  sub->add_option("--out", a->out_stem, "output file stem (STEM.1, .2, .3, .hst, .frc, .json, .build.json)")->required();
+  sub->add_option("--out", a->out_stem, "output file stem (STEM.1, .2, .3, .8, .hst, .frc, .json, .build.json)")->required();
   sub->add_option("--kg", a->kg_m, "centre of gravity above the keel [m] (default: on the waterline, warned)");
   sub->add_option("--gyration", a->gyration, "radii of gyration kxx,kyy,kzz about the CoG [m] (default 0.35B, 0.25L, 0.25L)");
   sub->add_option("--panels-length", a->panels_length, "hull mesh: panels along the length (default 60)");
   sub->add_option("--panels-girth", a->panels_girth, "hull mesh: panels around the half girth (default 20)");
-  sub->add_flag("--lid", a->lid, "remove irregular frequencies with a waterplane lid (1.3-1.7x solve time)");
+  sub->add_flag("--lid", a->lid, "remove irregular frequencies with a waterplane lid (2-3x the solve time on the default ship meshes)");
   sub->add_flag("--no-drift", a->no_drift, "do not compute the free-floating mean drift (.8)");
   sub->add_option("--roll-damping", a->roll_damping_kNms_rad,
                   "external roll damping for the drift motions [kN m s/rad] (report: 1598000), written to the .frc");

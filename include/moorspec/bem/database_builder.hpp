@@ -68,7 +68,8 @@ struct DatabaseBuildOptions {
   /// bounds the roll resonance and with it the sway/yaw drift near it); written to the .frc [SI].
   Mat6 external_damping = Mat6::Zero();
   /// Irregular-frequency removal by a waterplane lid (make_lid_mesh, PanelSolverOptions::lid):
-  /// about 1.3-1.7x the solve time; makes periods near the hull's interior eigenfrequencies usable.
+  /// 2-3x the solve time on the default ship meshes (1104 lid unknowns beside 1200 hull ones
+  /// per parity); makes periods near the hull's interior eigenfrequencies usable.
   bool irregular_frequency_lid = false;
   /// Solve several frequencies concurrently (one thread each; the solver's own parallel loops
   /// then run serially) instead of one frequency at a time with the solver's parallel assembly.
