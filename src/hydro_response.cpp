@@ -42,6 +42,14 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+MotionEquation::MotionEquation(double w, const Mat6& inertia, const Mat6& damping, const Mat6& stiffness,
+                               const std::string& label)
+    : lu_((-w * w * inertia + stiffness).cast<Complex>() + Complex(0.0, w) * damping.cast<Complex>()) {
+  if (!lu_.isInvertible() || lu_.rcond() < 1e-14)
+    throw ModelError(label + ": motion equation singular at " + fmt(w) + " rad/s (rcond " + fmt(lu_.rcond(), 3) +
+                     "); an unrestrained mode without damping?");
+}
+
 Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, std::size_t i_heading,
                         const FreeFloatingOptions& options) {
   if (db.excitation.empty()) throw ModelError(label(db) + ": free-floating RAO needs excitation (.3)");
@@ -58,12 +66,7 @@ Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, const Vec6
   const Mat6 inertia = *db.mass_matrix + db.added_mass[i_omega];                  // M + A(w)
   const Mat6 damping = db.radiation_damping[i_omega] + extra_damping(db, options);  // B + B_ext
   const Mat6 stiffness = total_stiffness(db, options);                              // C + C_ext
-  const Mat6c z = (-w * w * inertia + stiffness).cast<Complex>() + Complex(0.0, w) * damping.cast<Complex>();
-  const Eigen::FullPivLU<Mat6c> lu(z);
-  if (!lu.isInvertible() || lu.rcond() < 1e-14)
-    throw ModelError(label(db) + ": motion equation singular at " + fmt(w) + " rad/s (rcond " +
-                     fmt(lu.rcond(), 3) + "); an unrestrained mode without damping?");
-  return lu.solve(excitation);
+  return MotionEquation(w, inertia, damping, stiffness, label(db)).solve(excitation);
 }
 
 ModeTable free_floating_raos(const HydroDatabase& db, const FreeFloatingOptions& options) {

@@ -269,6 +269,21 @@ struct FreeFloatingOptions {
   bool include_external_stiffness = true;    ///< use db.external_stiffness when present
 };
 
+/// The rigid-body motion equation at one frequency, factorised once for any number of
+/// excitations: Z(w) xi = X, Z = -w^2 inertia + i w damping + stiffness (WAMIT manual ch. 3,
+/// e^{+i w t}); SI matrices about one reference point, xi [m, rad] per unit of X [N, N m].
+class MotionEquation {
+ public:
+  /// ModelError naming `label` and omega when Z is singular (rcond < 1e-14): an unrestrained
+  /// mode without damping.
+  MotionEquation(double omega_rad_s, const Mat6& inertia, const Mat6& damping, const Mat6& stiffness,
+                 const std::string& label);
+  Vec6c solve(const Vec6c& excitation) const { return lu_.solve(excitation); }
+
+ private:
+  Eigen::FullPivLU<Mat6c> lu_;
+};
+
 /// Free-floating RAO at the tabulated frequency i_omega and heading i_heading:
 /// [-w^2 (M + A) + i w (B + B_ext) + C + C_ext] xi = X  (WAMIT manual ch. 3), xi per unit wave
 /// amplitude [m/m, rad/m]. ModelError without a mass matrix or for a singular system.

@@ -375,11 +375,10 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
       if (options.mean_drift) {
         // Free-floating motions per heading: [-w^2 (M + A) + i w (B + B_ext) + C] xi = X.
         const FrequencyResult& r = solved[i];
-        const Mat6c Z = (-omega * omega * (M + r.added_mass) + C).cast<Complex>() +
-                        Complex(0.0, omega) * (r.damping + options.external_damping).cast<Complex>();
-        const Eigen::FullPivLU<Mat6c> lu(Z);
+        const MotionEquation motion(omega, M + r.added_mass, r.damping + options.external_damping, C,
+                                    where + " (free-floating drift motions, T " + g4(periods[i]) + " s)");
         for (std::size_t b = 0; b < r.headings_rad.size(); ++b) {
-          const Vec6c xi = lu.solve(r.excitation_diffraction[b]);
+          const Vec6c xi = motion.solve(r.excitation_diffraction[b]);
           drift[i].push_back(mean_drift_far_field(solver, r, b, &xi));
         }
       }
