@@ -23,28 +23,36 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 
 # The library: every module under src/ (one concept per file), public headers in include/moorspec/.
 file(GLOB_RECURSE MOORSPEC_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER MOORSPEC_LIB_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
+list(FILTER MOORSPEC_LIB_SOURCES EXCLUDE REGEX ".*/src/(cli|paths)/.*")
 add_library(moorspec_lib STATIC ${MOORSPEC_LIB_SOURCES})
-target_include_directories(moorspec_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CHOLMOD_INCLUDE_DIR})
+# src/ is a private include root so that a domain reaches another domain's internal header as
+# "core/quadrature.hpp"; public headers are reached as "moorspec/<domain>/<module>.hpp".
+target_include_directories(moorspec_lib PUBLIC ${PROJECT_SOURCE_DIR}/include
+                           PRIVATE ${PROJECT_SOURCE_DIR}/src ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(moorspec_lib PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json NLopt::nlopt
                       ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY} Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(moorspec_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()
 target_compile_options(moorspec_lib PRIVATE -Wall -Wextra)
-target_compile_definitions(moorspec_lib PUBLIC MOORSPEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The configured source path lives in one object (src/paths/), linked by the CLI, the tests, the
+# benchmarks and the tools; no other object carries it, so ccache can share objects between trees.
+add_library(moorspec_source_dir STATIC ${PROJECT_SOURCE_DIR}/src/paths/source_dir.cpp)
+target_compile_definitions(moorspec_source_dir PRIVATE MOORSPEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(moorspec_source_dir PUBLIC ${PROJECT_SOURCE_DIR}/src/paths)
 
 # The command line: a thin layer, one file per subcommand, each registering itself.
 file(GLOB MOORSPEC_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(moorspec ${MOORSPEC_CLI_SOURCES})
-target_link_libraries(moorspec PRIVATE moorspec_lib CLI11::CLI11)
+target_link_libraries(moorspec PRIVATE moorspec_lib moorspec_source_dir CLI11::CLI11)
 target_compile_options(moorspec PRIVATE -Wall -Wextra)
 
-# Tests: one Catch2 executable per tests/test_*.cpp, each registered with CTest.
+# Tests: one Catch2 executable per tests/<domain>/test_*.cpp, each registered with CTest.
 enable_testing()
 add_library(moorspec_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/catch_main.cpp)
-target_link_libraries(moorspec_catch_main PUBLIC Catch2::Catch2)
-file(GLOB MOORSPEC_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
+target_link_libraries(moorspec_catch_main PUBLIC Catch2::Catch2 moorspec_source_dir)
+file(GLOB_RECURSE MOORSPEC_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
 foreach(test_source ${MOORSPEC_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
@@ -62,7 +70,8 @@ add_custom_target(benchmarks)
 foreach(bench_source ${MOORSPEC_BENCH_SOURCES})
   get_filename_component(bench_name ${bench_source} NAME_WE)
   add_executable(${bench_name} EXCLUDE_FROM_ALL ${bench_source})
-  target_link_libraries(${bench_name} PRIVATE moorspec_lib)
+  target_include_directories(${bench_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(${bench_name} PRIVATE moorspec_lib moorspec_source_dir)
   add_dependencies(benchmarks ${bench_name})
 endforeach()
 
@@ -71,5 +80,6 @@ file(GLOB MOORSPEC_TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/*.
 foreach(tool_source ${MOORSPEC_TOOL_SOURCES})
   get_filename_component(tool_name ${tool_source} NAME_WE)
   add_executable(${tool_name} EXCLUDE_FROM_ALL ${tool_source})
-  target_link_libraries(${tool_name} PRIVATE moorspec_lib)
+  target_include_directories(${tool_name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(${tool_name} PRIVATE moorspec_lib moorspec_source_dir)
 endforeach()

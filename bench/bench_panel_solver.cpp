@@ -8,6 +8,7 @@
 // (deep, mss_tanker_wamit_deep, including the omega -> 0 / inf rows): diagonal A and B, |X1|, |X2|,
 // |X6| at 30/60/90/120/150 deg (and |X1|, |X3|, |X5| at 180 deg).
 #include <sys/resource.h>
+#include "source_dir.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -31,7 +32,7 @@ using namespace moorspec::bem;
 namespace {
 std::string data_dir() {
   if (const char* env = std::getenv("MOORSPEC_SHARED_DATA")) return env;
-  return std::string(MOORSPEC_SOURCE_DIR) + "/../shared/data";
+  return std::string(moorspec::configured_source_dir()) + "/../shared/data";
 }
 long key(double per) { return std::lround(per * 100); }
 }  // namespace

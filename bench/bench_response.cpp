@@ -3,12 +3,13 @@
 //  2. a scatter table of 10,000 sea states reusing the per-frequency transfer functions.
 // Usage: bench_response [n_sea_states]
 #include <chrono>
+#include "source_dir.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 
-#include "moorspec/response.hpp"
-#include "moorspec/wamit.hpp"
+#include "moorspec/response/response.hpp"
+#include "moorspec/hydro/wamit.hpp"
 
 using namespace moorspec;
 using namespace moorspec::response;
@@ -20,7 +21,7 @@ static double seconds_since(Clock::time_point t0) {
 
 int main(int argc, char** argv) {
   const int n_batch = argc > 1 ? std::atoi(argv[1]) : 10000;
-  const std::string root = MOORSPEC_SOURCE_DIR;
+  const std::string root = moorspec::configured_source_dir();
   Design design = load_design(root + "/designs/withnell-bay/design.json");
   set_lengths_from_pretension(design);
   const HydroDatabase db = wamit::read_database(root + "/../shared/data/wamit/mss-tanker/tanker");

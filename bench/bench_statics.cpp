@@ -2,17 +2,18 @@
 // Withnell Bay berth (16 lines, 6 fenders, 12 dolphins: 30 degrees of freedom).
 //   scripts/bench   or   build/bench_statics [repetitions]
 #include <chrono>
+#include "source_dir.hpp"
 #include <cstdlib>
 #include <iostream>
 
-#include "moorspec/statics.hpp"
+#include "moorspec/mooring/statics.hpp"
 
 using namespace moorspec;
 using Clock = std::chrono::steady_clock;
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::atoi(argv[1]) : 200;
-  Design design = load_design(std::string(MOORSPEC_SOURCE_DIR) + "/designs/withnell-bay/design.json");
+  Design design = load_design(std::string(moorspec::configured_source_dir()) + "/designs/withnell-bay/design.json");
   auto t0 = Clock::now();
   set_lengths_from_pretension(design);
   const double t_pre = std::chrono::duration<double>(Clock::now() - t0).count();

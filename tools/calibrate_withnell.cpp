@@ -15,8 +15,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "moorspec/json_input.hpp"
-#include "moorspec/statics.hpp"
+#include "moorspec/core/json_input.hpp"
+#include "moorspec/mooring/statics.hpp"
 
 
 using namespace moorspec;

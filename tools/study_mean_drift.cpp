@@ -17,8 +17,8 @@
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/mean_drift.hpp"
 #include "moorspec/bem/panel_solver.hpp"
-#include "moorspec/hydro.hpp"
-#include "moorspec/wamit.hpp"
+#include "moorspec/hydro/hydro.hpp"
+#include "moorspec/hydro/wamit.hpp"
 
 using namespace moorspec;
 using namespace moorspec::bem;

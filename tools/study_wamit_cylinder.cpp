@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
-#include "../tests/support/bem_test_meshes.hpp"
+#include "bem_test_meshes.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"
 #include "moorspec/bem/lid_mesh.hpp"
 #include "moorspec/bem/panel_solver.hpp"
 #include "moorspec/bem/rankine_limits.hpp"
-#include "moorspec/wamit.hpp"
+#include "moorspec/hydro/wamit.hpp"
 
 using namespace moorspec;
 using namespace moorspec::bem;

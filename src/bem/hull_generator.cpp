@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "moorspec/json_input.hpp"
+#include "moorspec/core/json_input.hpp"
 
 namespace moorspec::bem {
 

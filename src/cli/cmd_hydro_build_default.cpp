@@ -3,6 +3,7 @@
 // depths, periods, headings and mesh resolution. Writes one WAMIT file set per condition and depth
 // plus hydro/manifest.json.
 #include <chrono>
+#include "source_dir.hpp"
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,7 +18,7 @@ namespace {
 
 struct BuildDefaultArgs {
   std::string out_dir = "hydro";
-  std::string source_dir = MOORSPEC_SOURCE_DIR;
+  std::string source_dir = moorspec::configured_source_dir();
   std::string only;
   int panels_length = 0, panels_girth = 0;
   bool list = false, parallel_frequencies = false, json = false, quiet = false;

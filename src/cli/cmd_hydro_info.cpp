@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "hydro_cli_common.hpp"
-#include "moorspec/hydro.hpp"
+#include "moorspec/hydro/hydro.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {

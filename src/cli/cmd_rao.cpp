@@ -2,9 +2,10 @@
 // tensions) per heading at the database frequencies, Z(w) xi = X with the mooring stiffness of the
 // static equilibrium (docs/response.md).
 #include <iostream>
+#include "source_dir.hpp"
 
 #include "common.hpp"
-#include "moorspec/response.hpp"
+#include "moorspec/response/response.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -37,7 +38,7 @@ CommandRegistration reg([](CLI::App& app) {
     const LoadingCondition loading = design.ship.at_loading(a->loading_pct);
     const double depth = a->water_level_m - design.jetty.bottom_level_m;
     const DatabaseChoice choice =
-        choose_database(a->hydro.empty() ? std::string(MOORSPEC_SOURCE_DIR) + "/hydro" : a->hydro, loading.draft_m, depth);
+        choose_database(a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro, loading.draft_m, depth);
     BerthCondition c;
     c.water_level_m = a->water_level_m;
     c.loading_pct = a->loading_pct;

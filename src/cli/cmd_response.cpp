@@ -1,10 +1,11 @@
 // moorspec response DESIGN --hydro STEM|DIR --sea SEA.json: spectral response of the moored ship
 // (motions, manifold, line tensions, fender forces; WF + slow drift; report eq. 6.3-6.5 statistics).
 #include <filesystem>
+#include "source_dir.hpp"
 #include <iostream>
 
 #include "common.hpp"
-#include "moorspec/response.hpp"
+#include "moorspec/response/response.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -203,7 +204,7 @@ CommandRegistration reg([](CLI::App& app) {
     const PretensionResult pre = set_lengths_from_pretension(design);
     const LoadingCondition loading = design.ship.at_loading(a->loading_pct);
     const double depth = a->water_level_m - design.jetty.bottom_level_m;
-    const std::string hydro = a->hydro.empty() ? std::string(MOORSPEC_SOURCE_DIR) + "/hydro" : a->hydro;
+    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
     const DatabaseChoice choice = choose_database(hydro, loading.draft_m, depth);
     ResponseOptions o;
     o.system.hydrostatics = a->hydrostatics == "database" ? HydrostaticsSource::database : HydrostaticsSource::design;

@@ -1,9 +1,10 @@
 // moorspec static DESIGN: non-linear equilibrium, line and fender forces, stiffness, natural periods.
 #include <iostream>
+#include "source_dir.hpp"
 
 #include "common.hpp"
-#include "moorspec/response.hpp"
-#include "moorspec/statics.hpp"
+#include "moorspec/response/response.hpp"
+#include "moorspec/mooring/statics.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -115,7 +116,7 @@ CommandRegistration reg([](CLI::App& app) {
     std::string added_mass_source = "design estimate (added_mass_factors)";
     // Natural periods with a hydrodynamic database's A(w) at the CoG when one is given or the
     // repository's default database exists; a missing default is not an error (estimate kept).
-    const std::string default_hydro = std::string(MOORSPEC_SOURCE_DIR) + "/hydro";
+    const std::string default_hydro = std::string(moorspec::configured_source_dir()) + "/hydro";
     const std::string hydro = args->hydro.empty() ? default_hydro : args->hydro;
     try {
       const double depth = c.water_level_m - design.jetty.bottom_level_m;

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "common.hpp"
-#include "moorspec/statics.hpp"
+#include "moorspec/mooring/statics.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {

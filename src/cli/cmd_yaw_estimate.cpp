@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "common.hpp"
-#include "moorspec/statics.hpp"
-#include "moorspec/yaw.hpp"
+#include "moorspec/mooring/statics.hpp"
+#include "moorspec/response/yaw.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::cli {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/wamit.hpp"
+#include "moorspec/hydro/wamit.hpp"
 
 namespace moorspec::cli::hydro {
 

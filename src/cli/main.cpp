@@ -1,7 +1,7 @@
 // moorspec: frequency-domain preliminary-design calculator for ships moored at open jetties.
 #include <iostream>
 
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 #include "registry.hpp"
 
 int main(int argc, char** argv) {

@@ -145,7 +145,7 @@ inline double mesh_volume_m3(const bem::Mesh& mesh) {
 }
 
 // --- Reference solution: matched eigenfunction expansion for the truncated cylinder -------------
-// (used by tests/test_bem_wamit_cylinder.cpp and tools/study_wamit_cylinder.cpp)
+// (used by tests/bem/test_bem_wamit_cylinder.cpp and tools/study_wamit_cylinder.cpp)
 // Truncated vertical cylinder (radius a, draft T) in depth h, radiation per unit velocity
 // (Garrett 1971, J. Fluid Mech. 50:433; Yeung 1981, Appl. Ocean Res. 3:119). phi = psi(r, z)
 // cos(m theta), m = 0 (heave) or 1 (surge, pitch about the waterline origin).

@@ -13,7 +13,7 @@
 #include <tuple>
 #include <utility>
 
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::test {
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdlib>
+#include "source_dir.hpp"
 #include <filesystem>
 #include <string>
 
@@ -10,18 +11,18 @@ namespace moorspec::test {
 
 inline std::string shared_data_dir() {
   if (const char* env = std::getenv("MOORSPEC_SHARED_DATA")) return env;
-  return std::string(MOORSPEC_SOURCE_DIR) + "/../shared/data";
+  return std::string(moorspec::configured_source_dir()) + "/../shared/data";
 }
 
 inline std::string shared_data(const std::string& relative) { return shared_data_dir() + "/" + relative; }
 
 inline std::string source_path(const std::string& relative) {
-  return std::string(MOORSPEC_SOURCE_DIR) + "/" + relative;
+  return std::string(moorspec::configured_source_dir()) + "/" + relative;
 }
 
 inline std::string cli_path() {
   if (const char* env = std::getenv("MOORSPEC_CLI")) return env;
-  return std::string(MOORSPEC_SOURCE_DIR) + "/build/moorspec";
+  return std::string(moorspec::configured_source_dir()) + "/build/moorspec";
 }
 
 }  // namespace moorspec::test

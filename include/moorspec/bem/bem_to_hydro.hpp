@@ -5,7 +5,7 @@
 #include <string>
 
 #include "moorspec/bem/panel_solver.hpp"
-#include "moorspec/hydro.hpp"
+#include "moorspec/hydro/hydro.hpp"
 
 namespace moorspec::bem {
 

@@ -32,8 +32,8 @@
 #include "moorspec/bem/mesh.hpp"
 #include "moorspec/bem/mesh_hydrostatics.hpp"
 #include "moorspec/bem/panel_solver.hpp"
-#include "moorspec/hydro.hpp"
-#include "moorspec/wamit.hpp"
+#include "moorspec/hydro/hydro.hpp"
+#include "moorspec/hydro/wamit.hpp"
 
 namespace moorspec::bem {
 

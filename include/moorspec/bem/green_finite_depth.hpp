@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "moorspec/bem/green_function.hpp"
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::bem {
 

@@ -17,7 +17,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::bem {
 

@@ -72,7 +72,7 @@
 
 #include "moorspec/bem/green_function.hpp"
 #include "moorspec/bem/panel_solver.hpp"
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::bem {
 

@@ -23,7 +23,7 @@
 
 #include <array>
 
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::bem {
 

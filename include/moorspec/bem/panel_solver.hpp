@@ -30,7 +30,7 @@
 #include "moorspec/bem/green_function.hpp"
 #include "moorspec/bem/mesh.hpp"
 #include "moorspec/bem/panel_integrals.hpp"
-#include "moorspec/core.hpp"
+#include "moorspec/core/core.hpp"
 
 namespace moorspec::bem {
 

@@ -1,0 +1,114 @@
+// Mooring elements: non-linear line segments in series, fenders and dolphins.
+//
+// Each element is a plain object you can inspect (MoorPy style). Forces are in N, lengths in m.
+// Lines act in tension only (slack below their unstretched length), fenders in compression only.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "moorspec/core/core.hpp"
+
+namespace moorspec {
+
+/// A smooth monotone curve y(x) through tabulated points (Fritsch-Carlson monotone cubic Hermite),
+/// so that tangents (stiffnesses) are continuous and Newton iterations and finite-difference checks
+/// behave. Beyond the last point it continues linearly with the end slope; below the first point
+/// (x < x0) it is not defined and callers must handle it (slack line, fender out of contact).
+class MonotoneCurve {
+ public:
+  MonotoneCurve() = default;
+  /// x strictly increasing, y non-decreasing; throws std::invalid_argument otherwise.
+  MonotoneCurve(std::vector<double> x, std::vector<double> y);
+
+  double value(double x) const;
+  double slope(double x) const;
+  /// Inverse x(y) for a strictly increasing curve (Newton with bisection safeguard).
+  double inverse(double y) const;
+
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  double x_max() const { return x_.back(); }
+  double y_max() const { return y_.back(); }
+
+ private:
+  std::vector<double> x_, y_, m_;  // m_: Hermite tangents
+};
+
+/// Load-elongation characteristic of a rope type, OCIMF style: strain [-] as a function of
+/// tension [N] (from a table of strain in % against load in % of MBL).
+struct LineType {
+  std::string name;
+  double mbl_N = 0.0;          // minimum breaking load
+  MonotoneCurve strain_of_tension;  // x: tension [N], y: strain [-]
+
+  double strain(double tension_N) const;
+  /// d(strain)/d(tension) [1/N]; its inverse times the length is the axial stiffness.
+  double compliance(double tension_N) const;
+};
+
+/// One piece of a mooring line (e.g. 42 mm steel wire, 11 m polyester tail).
+struct LineSegment {
+  const LineType* type = nullptr;  // owned by the Design
+  double unstretched_length_m = 0.0;
+  bool length_from_pretension = false;  // this segment takes up the length set by the pretension
+};
+
+/// A mooring line from a ship fairlead to a dolphin hook: segments in series, straight (the short,
+/// heavy-tension jetty lines have negligible sag: for 42 mm wire at 10 t the catenary sag over
+/// 60 m is ~0.1 m, changing the span by < 1 mm).
+struct MooringLine {
+  int id = 0;
+  std::string group;            // "head", "breast fwd", ...
+  std::string fairlead_name;
+  Vec3 fairlead_from_keel_midship_m = Vec3::Zero();  // x fwd of midship, y to port, z above keel
+  int dolphin_index = -1;
+  std::vector<LineSegment> segments;
+  std::optional<double> pretension_N;  // target at the design's pretension reference state
+
+  double unstretched_length_m() const;
+  /// Tension [N] for a fairlead-hook distance [m]; 0 when slack. Optionally dT/dD [N/m].
+  double tension(double distance_m, double* dtension_ddistance = nullptr) const;
+  /// Total length [m] at tension T (the sum of stretched segment lengths).
+  double stretched_length(double tension_N) const;
+  /// Smallest MBL of its segments [N].
+  double mbl_N() const;
+  /// The segment whose length the pretension sets (or nullptr).
+  LineSegment* free_segment();
+  const LineSegment* free_segment() const;
+};
+
+/// Reaction-deflection characteristic of one fender unit.
+struct FenderType {
+  std::string name;
+  MonotoneCurve reaction_of_deflection;  // x: deflection [m], y: reaction [N]
+  double rated_deflection_m = 0.0;
+  double rated_reaction_N = 0.0;
+  double friction_coefficient = 0.0;     // hull-fender friction; shear capacity mu * R
+  double panel_area_m2 = 0.0;            // for hull pressure (0: unknown)
+};
+
+/// A fender on a breasting dolphin: its face at rest is a point in the earth frame, pressing
+/// along `normal` (unit, horizontal, pointing from the jetty towards the ship).
+struct Fender {
+  std::string id;
+  int dolphin_index = -1;
+  const FenderType* type = nullptr;
+  int units = 1;                     // identical units behind one panel (report 6.2.3: two)
+  Vec3 face_position_m = Vec3::Zero();  // X1, X2, elevation above datum
+  Vec3 normal = Vec3::UnitY();
+
+  /// Reaction [N] at compression [m] (0 when out of contact); optionally dR/d(deflection) [N/m].
+  double reaction(double deflection_m, double* stiffness_N_m = nullptr) const;
+};
+
+/// A mooring or breasting dolphin: a hook position and a horizontal spring to the sea bed.
+struct Dolphin {
+  std::string id;
+  bool breasting = false;
+  Vec3 hook_position_m = Vec3::Zero();  // X1, X2, hook elevation above datum
+  double horizontal_stiffness_N_m = 0.0;
+};
+
+}  // namespace moorspec

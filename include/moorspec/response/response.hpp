@@ -1,0 +1,362 @@
+// Spectral response of the moored ship (issue 3): the linear 6-DOF system per frequency
+//
+//     Z(w) xi = X(w, beta),   Z(w) = -w^2 (M + A(w)) + i w (B(w) + B_visc) + C_hydrostatic + K_mooring,
+//
+// with motions xi of the CoG (ship axes at the berth: x1 to the bow, x2 to port, x3 up; rotations in
+// rad), e^{+i w t} time dependence as in the hydro database, X per unit wave amplitude. Every output
+// quantity (CoG motions, translations of named points, line tensions, fender forces) is a real
+// linear functional of xi, y = L xi (line tensions: L = dT/du, the static tension Jacobian), so
+// response spectra are S_y(w) = sum_k S_k(w) |L xi(w, beta_k)|^2 over the directional components k
+// of the sea state (report ch. 6.3 for the statistics, notes/mooring-and-statistics.md §2, §6).
+//
+// Reference points. The hydro database refers to its own origin O (WAMIT body origin, midship on
+// the waterline); everything here refers to the CoG G. With r = G - O (database axes) the rigid-body
+// transport is xi_O = T xi_G, T = [[I, skew(r)], [0, I]] (u_O = u_G + theta x (O - G)), and by
+// virtual work the generalised forces transform with T^T: A_G = T^T A_O T, B_G = T^T B_O T,
+// C_G = T^T C_O T, X_G = T^T X_O. Details and the verification: docs/response.md.
+//
+// Second order: slow drift from the full difference-frequency QTF T(w1, w2) when the database has
+// one covering the sea's headings, S_F(mu) = 8 int S(w) S(w + mu) |T(w + mu, w)|^2 dw, else by
+// Newman's approximation T = D((w1 + w2)/2) from the mean drift coefficients D(w) per unit
+// amplitude squared (.8, .9, .7), S_F(mu) = 8 int S(w) S(w + mu) D(w + mu/2)^2 dw; low-frequency
+// response of the full 6-DOF system forced in surge, sway and yaw; reported apart from the
+// wave-frequency part and combined for the maxima (both forms of notes §6).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "moorspec/core/core.hpp"
+#include "moorspec/mooring/design.hpp"
+#include "moorspec/hydro/hydro.hpp"
+#include "moorspec/waves/sea_state.hpp"
+#include "moorspec/mooring/statics.hpp"
+#include "moorspec/statistics/statistics.hpp"
+
+namespace moorspec::response {
+
+// --- rigid-body transport ------------------------------------------------------------------------
+
+/// T(r) with xi_O = T xi_G for r = G - O [m] (6x6, dimensionless / m): translations at O from the
+/// motions of G. Generalised forces about G from those about O: F_G = T^T F_O.
+Mat6 rigid_body_transport(const Vec3& r_m);
+
+/// Rows of the translation (3 x 6) of a point P (ship frame relative to G, p_m = P - G [m]) from
+/// the CoG motions: u_P = u_G + theta x p.
+Eigen::Matrix<double, 3, 6> point_translation_rows(const Vec3& p_m);
+
+// --- the linear system ---------------------------------------------------------------------------
+
+/// Where the hydrostatic restoring comes from.
+enum class HydrostaticsSource {
+  design,    ///< the design's loading condition (statics: GM, GML, Aw about the CoG). Default: it is
+             ///< consistent with the equilibrium and the mass, whatever database stands in.
+  database,  ///< the database's C (.hst), transported to the CoG (T^T C T)
+};
+
+struct SystemOptions {
+  HydrostaticsSource hydrostatics = HydrostaticsSource::design;
+  /// Use the database's mass matrix (.frc, transported to the CoG) instead of the design's
+  /// loading condition (verification against the database's own RAOs).
+  bool mass_from_database = false;
+  bool include_database_external_damping = false;    ///< .frc B_ext (transported) [SI]
+  bool include_database_external_stiffness = false;  ///< .frc C_ext (transported) [SI]
+  /// Position of the database origin relative to midship on the still waterline, ship axes [m]
+  /// (WAMIT convention: zero). The CoG in database axes is then (lcg, 0, KG - T) - origin.
+  Vec3 database_origin_from_midship_waterline_m = Vec3::Zero();
+  double hydrostatics_tolerance = 0.05;  ///< warn when C33, C44, C55 differ by more [-]
+  double mass_tolerance = 0.03;          ///< warn when the displacements differ by more [-]
+  double cog_tolerance_m = 1.0;          ///< warn when the database's CoG differs by more [m]
+};
+
+/// The frequency-independent parts of Z(w), all about the CoG in ship axes [SI].
+struct MotionSystem {
+  Mat6 mass = Mat6::Zero();                   ///< M [kg, kg m^2]
+  Mat6 hydrostatic_stiffness = Mat6::Zero();  ///< C [N/m, N, N m/rad]
+  Mat6 mooring_stiffness = Mat6::Zero();      ///< K (lines, fenders, dolphins condensed) [SI]
+  Mat6 linear_damping = Mat6::Zero();         ///< B_visc (+ database external damping) [SI]
+  Vec3 cog_from_database_origin_m = Vec3::Zero();  ///< r = G - O [m]
+  Mat6 transport = Mat6::Identity();          ///< T(r)
+  std::string hydrostatics_source;            ///< "design" / "database" (for reports)
+  std::vector<std::string> warnings;
+  Mat6 stiffness() const { return hydrostatic_stiffness + mooring_stiffness; }
+};
+
+/// System of the moored ship: mass and hydrostatics of the design's loading condition (or the
+/// database's, per options), the mooring stiffness of the equilibrium, the design's viscous damping.
+/// Warns when the database's displacement, hydrostatics or CoG differ from the design's.
+MotionSystem make_motion_system(const Design& design, const Equilibrium& equilibrium,
+                                const HydroDatabase& db, const SystemOptions& options = {});
+
+/// System of the database alone (its mass, hydrostatics, external damping and stiffness, all
+/// transported to its CoG) plus an extra mooring stiffness about the CoG: verification against the
+/// database's own RAOs. ModelError without a mass matrix or CoG.
+MotionSystem database_motion_system(const HydroDatabase& db, const Mat6& mooring_stiffness = Mat6::Zero());
+
+/// A(w), B(w) at the CoG for any w >= 0 [SI]: linear inside the table; below it A goes linearly
+/// to the w = 0 row (when a true limit) and B linearly to 0 at w = 0; above it A goes to the
+/// w = inf row (in 1/w) and B is held (the solver never needs it: the WF grid stays inside).
+void radiation_at_cog(const HydroDatabase& db, const Mat6& transport, double omega_rad_s,
+                      Mat6& added_mass, Mat6& damping);
+
+/// Natural periods [s] of the moored system with the database's added mass: fixed point per
+/// mode, T_i from the eigen-analysis of (M + A(2 pi/T_i), C + K) (natural_periods_s of statics).
+/// Also the modal damping ratios zeta_i = (B_ii + B_visc,ii) / (2 w_i (M + A)_ii) [-].
+struct NaturalModes {
+  Vec6 period_s = Vec6::Constant(std::numeric_limits<double>::infinity());
+  Vec6 damping_ratio = Vec6::Zero();
+  std::vector<std::string> notes;
+};
+NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& system);
+
+// --- output quantities ---------------------------------------------------------------------------
+
+enum class QuantityKind { motion, point, line, fender };
+
+/// One response quantity y = L xi + mean (a real linear functional of the CoG motions).
+struct Quantity {
+  QuantityKind kind = QuantityKind::motion;
+  std::string name;    ///< e.g. "surge", "manifold.x", "line 3", "fender F2"
+  std::string unit;    ///< SI unit of y: m, rad, N
+  Eigen::Matrix<double, 1, 6> row = Eigen::Matrix<double, 1, 6>::Zero();  ///< L [unit per m or rad]
+  double mean = 0.0;   ///< static value [unit] (tension, fender force; 0 for motions)
+  int index = -1;      ///< line/fender/point index in its list, mode for motions
+  double mbl_N = 0.0;  ///< lines: minimum breaking load [N]
+};
+
+/// A named point of the ship whose translations are reported (ship frame relative to the CoG).
+struct NamedPoint {
+  std::string name;
+  Vec3 from_cog_m = Vec3::Zero();
+};
+
+/// The 6 motions, 3 translations per point, every line tension and fender force of an equilibrium.
+std::vector<Quantity> standard_quantities(const Design& design, const Equilibrium& equilibrium,
+                                          const std::vector<NamedPoint>& points);
+/// The manifold point (ship.manifold_from_midship_m forward of midship, centreline, deck level).
+NamedPoint manifold_point(const Design& design, const LoadingCondition& loading);
+/// The rows of the quantities stacked (n x 6).
+Eigen::MatrixXd quantity_rows(const std::vector<Quantity>& quantities);
+
+// --- transfer functions ----------------------------------------------------------------------------
+
+/// Motions xi_G and quantity transfer functions H_q = L_q xi per unit amplitude on a frequency grid
+/// and the database's heading set (completed by symmetry if the hull is symmetric; heading
+/// interpolation is linear in complex H, the same as interpolating X).
+struct TransferTable {
+  Eigen::VectorXd omega_rad_s;        ///< grid [rad/s]
+  std::vector<double> heading_rad;    ///< headings [rad], ascending in [0, 2 pi)
+  bool periodic = false;              ///< headings close the circle
+  /// motion[i_omega * n_heading + i_heading] = xi_G [m/m, rad/m]
+  std::vector<Vec6c> motion;
+  /// output(q, i_omega * n_heading + i_heading) = H_q [unit/m]
+  Eigen::MatrixXcd output;
+  std::size_t heading_count() const { return heading_rad.size(); }
+  /// Bracket of a heading: value = (1 - w) * h[lower] + w * h[upper]. ModelError (naming the
+  /// heading and the stored range) when the headings do not cover it.
+  FrequencyBracket heading_bracket(double heading_rad) const;
+};
+
+struct TransferOptions {
+  ExcitationInterpolation interpolation = ExcitationInterpolation::modulus_phase;
+  double min_rcond = 1e-13;  ///< reciprocal condition of Z below which a frequency is singular
+};
+
+/// One LU of Z(w) per frequency (partial pivoting), all headings as right-hand sides. ModelError
+/// for a frequency outside the database (naming it and the range) or a singular Z (naming w).
+/// `quantity_rows` is n_q x 6 (may be 0 x 6).
+TransferTable compute_transfer(const HydroDatabase& db, const MotionSystem& system,
+                               const Eigen::VectorXd& omega_rad_s, const Eigen::MatrixXd& quantity_rows,
+                               const TransferOptions& options = {});
+
+/// Heading set used by compute_transfer: the database's, completed by port/starboard symmetry.
+HydroDatabase prepare_headings(const HydroDatabase& db);
+
+// --- spectra and statistics -------------------------------------------------------------------------
+
+/// Reusable buffers of the spectral sum (sized on first use; a batch allocates nothing after).
+struct SpectrumWorkspace {
+  Eigen::MatrixXd density;  ///< component densities (n_omega x n_components)
+  Eigen::MatrixXd spectra;  ///< (n_q x n_omega)
+};
+
+/// S_q(w) = sum_k S_k(w) |H_q(w, beta_k)|^2 [unit^2 s/rad], written to ws.spectra (n_q x n_omega).
+void response_spectra(const TransferTable& table, const waves::DirectionalSeaState& sea,
+                      SpectrumWorkspace& ws);
+
+/// Which extreme-value form gave the 3-hour maximum.
+enum class MaximumForm { eq_6_4_narrow_band, eq_6_5_gumbel };
+
+struct StatisticsOptions {
+  double interval_s = 600.0;          ///< eq. 6.1 interval (10 min)
+  double duration_s = 3.0 * 3600.0;   ///< target duration (3 h = 18 intervals)
+  /// Narrow band (eq. 6.4) when the bandwidth parameter eps = sqrt(1 - m2^2/(m0 m4)) is at most
+  /// this, else eq. 6.5 (report ch. 6.3: narrow for head/breast/stern lines, not for springs).
+  double narrow_band_epsilon = 0.6;
+};
+
+/// Statistics of one quantity (dynamic part zero-mean Gaussian; maxima as deviations from the mean,
+/// eq. 6.1) [unit of the quantity].
+struct QuantityStatistics {
+  double mean = 0;                  ///< static value
+  double std = 0;                   ///< sigma = sqrt(m0)
+  double significant = 0;           ///< 2 sigma (eq. 8.7, significant amplitude)
+  double tz_s = 0;                  ///< 2 pi sqrt(m0/m2)
+  double bandwidth_epsilon = 0;
+  double cycles_per_interval = 0;   ///< N = interval / Tz
+  double most_probable_max = 0;     ///< sigma sqrt(2 ln N), per interval
+  double mean_max_interval = 0;     ///< mean of the interval maxima (eq. 6.3, exact)
+  double std_max_interval = 0;      ///< std of the interval maxima (eq. 6.3, exact)
+  double max_duration = 0;          ///< expected maximum over the duration (eq. 6.4 or 6.5)
+  MaximumForm form = MaximumForm::eq_6_4_narrow_band;
+  double max_duration_exact = 0;    ///< eq. 6.3 with (duration/interval) N cycles, for comparison
+  double mpm_duration = 0;          ///< sigma sqrt(2 ln(duration/Tz))
+  statistics::SpectralMoments moments;
+};
+
+/// Mean and std of the largest of N Rayleigh amplitudes (eq. 6.3) [unit of sigma], from a table of
+/// the exact moments (relative error < 1e-5); N below 2 is held at 2.
+void maxima_moments(double sigma, double n_cycles, double& mean, double& std);
+
+/// Statistics from the moments of the dynamic part (eq. 6.3-6.5, 8.7). m0 = 0 gives zeros.
+QuantityStatistics quantity_statistics(const statistics::SpectralMoments& moments, double mean,
+                                       const StatisticsOptions& options = {});
+
+/// Moments of row q of spectra over omega (trapezoidal, no allocation).
+statistics::SpectralMoments row_moments(const Eigen::VectorXd& omega_rad_s, const Eigen::MatrixXd& spectra,
+                                        Eigen::Index row);
+
+// --- second order (slow drift) ---------------------------------------------------------------------
+
+/// Which slow-drift force spectrum (docs/response.md §5).
+enum class SlowDriftMethod {
+  automatic,  ///< full QTF when the database has a difference QTF covering every wave heading, else Newman
+  newman,     ///< Newman's approximation T(w1, w2) = D((w1 + w2)/2) from the mean drift coefficients
+  full_qtf,   ///< the difference QTF (ModelError when the database has none for the sea's headings)
+};
+
+struct DriftOptions {
+  double omega_step_rad_s = 0.002;  ///< uniform step of the difference-frequency integral [rad/s]
+  double energy_tail = 1e-5;        ///< integrate over the sea's energy quantiles [tail, 1 - tail]
+  int low_frequency_points = 160;   ///< base points of the LF response grid
+  /// Extra critical-damping ratio [-] added to surge, sway, yaw in the LF solve only (wave-drift
+  /// and viscous hull damping are not in a linear database). 0 = database + design only.
+  double extra_damping_ratio = 0.0;
+  SlowDriftMethod slow_drift_method = SlowDriftMethod::automatic;
+};
+
+/// Mean drift coefficients at the CoG for (surge, sway, yaw) per unit amplitude squared
+/// [N/m^2, N m/m^2] at w and heading beta (real part; .8 preferred, else .9 global axes, else
+/// .7, else the difference-QTF diagonal T(w, w)). False when the database has none of these.
+bool has_drift(const HydroDatabase& db);
+
+/// True when the database's difference QTF can give the slow-drift spectrum of `sea` (it exists
+/// and its equal-heading pairs, with port/starboard reflection for a symmetric hull, cover every
+/// directional component); otherwise `why_not` (if given) says why.
+bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState& sea, std::string* why_not = nullptr);
+
+/// Mean drift force and moment about the CoG [N, N m] (6-vector, heave/roll/pitch zero) of the sea:
+/// F = sum_k 2 int S_k(w) D(w, beta_k) dw.
+Vec6 mean_drift_force(const HydroDatabase& db, const Vec3& cog_from_origin_m,
+                      const waves::DirectionalSeaState& sea, const DriftOptions& options = {});
+
+/// Slow-drift force cross-spectra (one-sided, per directional component without cross-directional
+/// interaction) for p, r in (surge, sway, yaw about the CoG) [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]:
+/// full QTF S_pr(mu) = 8 int S(w) S(w + mu) T_p(w + mu, w) conj(T_r(w + mu, w)) dw (Hermitian:
+/// co-spectrum `s` + i quadrature), or Newman S_pr = 8 int S S D_p(w + mu/2) D_r(w + mu/2) dw (real).
+/// The factor 8 follows from |A|^2 = 2 S dw and the amplitude convention of
+/// QuadraticTransferFunction (derivation: src/response/response_drift.cpp, docs/response.md §5). Sampled on
+/// mu = j * step, j = 0..n-1.
+struct DriftForceSpectrum {
+  double mu_step_rad_s = 0;
+  /// s[j](p, r) = Re S_pr for p, r in {0: surge, 1: sway, 2: yaw} (symmetric)
+  std::vector<Eigen::Matrix3d> s;
+  /// quadrature[j](p, r) = Im S_pr (antisymmetric); empty for Newman (real T)
+  std::vector<Eigen::Matrix3d> quadrature;
+  SlowDriftMethod method = SlowDriftMethod::newman;  ///< which form was used (never automatic)
+  std::vector<std::string> notes;
+  /// Linear interpolation of the co-spectrum at mu (0 beyond the last sample).
+  Eigen::Matrix3d at(double mu_rad_s) const;
+  /// Linear interpolation of the quadrature spectrum at mu (0 when empty or beyond the samples).
+  Eigen::Matrix3d quadrature_at(double mu_rad_s) const;
+};
+DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& cog_from_origin_m,
+                                        const waves::DirectionalSeaState& sea,
+                                        const DriftOptions& options = {});
+
+/// Low-frequency response spectra of the quantities [unit^2 s/rad] on mu_rad_s.
+struct LowFrequencyResponse {
+  Eigen::VectorXd mu_rad_s;
+  Eigen::MatrixXd spectra;  ///< n_q x n_mu
+  std::vector<std::string> notes;
+};
+LowFrequencyResponse low_frequency_response(const HydroDatabase& db, const MotionSystem& system,
+                                            const DriftForceSpectrum& force, const Eigen::MatrixXd& quantity_rows,
+                                            const NaturalModes& modes, double mu_max_rad_s,
+                                            const DriftOptions& options = {});
+
+// --- the whole analysis ------------------------------------------------------------------------------
+
+struct ResponseOptions {
+  SystemOptions system;
+  TransferOptions transfer;
+  StatisticsOptions statistics;
+  DriftOptions drift;
+  bool low_frequency = true;                 ///< slow drift when the database has drift coefficients
+  bool mean_drift_in_statics = true;         ///< add the mean drift to the static equilibrium
+  waves::FrequencyGridOptions grid;          ///< range filled from the database
+  double min_energy_fraction = 0.95;         ///< error below this fraction inside the database range
+  double clip_warning_fraction = 0.999;      ///< warn below this fraction
+  std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
+  /// Combination used for the combined maxima (both are reported).
+  statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
+};
+
+struct QuantityResult {
+  Quantity quantity;
+  QuantityStatistics wave_frequency;   ///< first order
+  QuantityStatistics low_frequency;    ///< slow drift (zeros without drift)
+  QuantityStatistics combined;         ///< WF + LF spectra summed (root-sum-square form)
+  double dnv_extreme = 0;              ///< max(MPM_wf + 2 s_lf, 2 s_wf + MPM_lf) over the duration
+  double rss_extreme = 0;              ///< sigma_tot sqrt(2 ln(duration/Tz_tot))
+};
+
+struct ResponseResult {
+  Equilibrium equilibrium;
+  MotionSystem system;
+  NaturalModes modes;
+  Vec6 mean_drift = Vec6::Zero();     ///< [N, N m] about the CoG
+  std::vector<QuantityResult> quantities;
+  Eigen::VectorXd omega_rad_s;        ///< WF grid
+  Eigen::MatrixXd wave_spectra;       ///< n_q x n_omega
+  Eigen::VectorXd mu_rad_s;           ///< LF grid (empty without drift)
+  Eigen::MatrixXd low_frequency_spectra;
+  double energy_fraction_in_range = 1.0;
+  std::vector<std::string> warnings;
+};
+
+/// The chain of issue 3: (mean drift ->) static equilibrium at the condition, the linear system,
+/// transfer functions on a grid refined at the spectral peaks and the moored resonances, response
+/// spectra, slow drift, statistics, warnings (database/draft/depth, clipping, slack lines, fenders
+/// losing contact: mean - 3 std across the threshold). `design` must have its line lengths set.
+ResponseResult analyse(const Design& design, const BerthCondition& condition, const HydroDatabase& db,
+                       const waves::DirectionalSeaState& sea, const ResponseOptions& options = {});
+
+// --- database selection ---------------------------------------------------------------------------------
+
+struct DatabaseChoice {
+  HydroDatabase database;
+  std::string description;   ///< which file(s), draft, depth, interpolation weight
+  std::vector<std::string> warnings;
+};
+
+/// Reads STEM, or picks from a directory of databases with JSON sidecars (stem.json) by draft and
+/// depth: the two databases of the nearest depth that bracket the draft are interpolated linearly
+/// in draft when their grids agree, else the nearest is used. InputError for an empty directory or
+/// a path that is neither.
+DatabaseChoice choose_database(const std::string& stem_or_directory, double draft_m, double water_depth_m);
+
+}  // namespace moorspec::response

@@ -1,0 +1,154 @@
+#include "moorspec/mooring/mooring.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace moorspec {
+
+MonotoneCurve::MonotoneCurve(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+  const std::size_t n = x_.size();
+  if (n < 2 || y_.size() != n) throw std::invalid_argument("a curve needs at least two (x, y) points of equal count");
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("curve abscissae must be strictly increasing");
+    if (y_[i] < y_[i - 1]) throw std::invalid_argument("curve ordinates must be non-decreasing");
+  }
+  // Fritsch-Carlson tangents (SIAM J. Numer. Anal. 17, 1980): monotone and C1.
+  std::vector<double> d(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) d[i] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+  m_.assign(n, 0.0);
+  m_[0] = d[0];
+  m_[n - 1] = d[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i) m_[i] = (d[i - 1] * d[i] <= 0) ? 0.0 : 0.5 * (d[i - 1] + d[i]);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (d[i] == 0) {
+      m_[i] = m_[i + 1] = 0;
+      continue;
+    }
+    const double a = m_[i] / d[i], b = m_[i + 1] / d[i];
+    const double s = a * a + b * b;
+    if (s > 9) {
+      const double t = 3 / std::sqrt(s);
+      m_[i] = t * a * d[i];
+      m_[i + 1] = t * b * d[i];
+    }
+  }
+}
+
+double MonotoneCurve::value(double x) const {
+  if (x >= x_.back()) return y_.back() + m_.back() * (x - x_.back());
+  if (x <= x_.front()) return y_.front() + m_.front() * (x - x_.front());
+  const std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1;
+  const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * y_[i] + (t3 - 2 * t2 + t) * h * m_[i] + (-2 * t3 + 3 * t2) * y_[i + 1] +
+         (t3 - t2) * h * m_[i + 1];
+}
+
+double MonotoneCurve::slope(double x) const {
+  if (x >= x_.back()) return m_.back();
+  if (x <= x_.front()) return m_.front();
+  const std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin() - 1;
+  const double h = x_[i + 1] - x_[i], t = (x - x_[i]) / h;
+  const double t2 = t * t;
+  return ((6 * t2 - 6 * t) * y_[i] + (3 * t2 - 4 * t + 1) * h * m_[i] + (-6 * t2 + 6 * t) * y_[i + 1] +
+          (3 * t2 - 2 * t) * h * m_[i + 1]) /
+         h;
+}
+
+double MonotoneCurve::inverse(double y) const {
+  // Bracket, then safeguarded Newton.
+  double lo = x_.front(), hi = x_.back();
+  if (y <= y_.front()) return x_.front();
+  while (value(hi) < y) hi = lo + 2 * (hi - lo);
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    const double f = value(x) - y;
+    if (std::abs(f) <= 1e-13 * (1 + std::abs(y))) break;
+    if (f > 0) hi = x; else lo = x;
+    const double s = slope(x);
+    double xn = s > 0 ? x - f / s : 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    x = xn;
+  }
+  return x;
+}
+
+double LineType::strain(double tension_N) const {
+  return tension_N <= 0 ? 0.0 : strain_of_tension.value(tension_N);
+}
+
+double LineType::compliance(double tension_N) const {
+  return strain_of_tension.slope(std::max(tension_N, 0.0));
+}
+
+double MooringLine::unstretched_length_m() const {
+  double l = 0;
+  for (const auto& s : segments) l += s.unstretched_length_m;
+  return l;
+}
+
+double MooringLine::stretched_length(double tension_N) const {
+  double l = 0;
+  for (const auto& s : segments) l += s.unstretched_length_m * (1.0 + s.type->strain(tension_N));
+  return l;
+}
+
+double MooringLine::tension(double distance_m, double* dtension_ddistance) const {
+  const double l0 = unstretched_length_m();
+  if (distance_m <= l0) {
+    // Slack: a straight line model carries no compression. Report a zero tangent.
+    if (dtension_ddistance) *dtension_ddistance = 0.0;
+    return 0.0;
+  }
+  // Solve stretched_length(T) = distance by Newton; stretched_length is monotone and convex-ish.
+  double compliance_total = 0;
+  for (const auto& s : segments) compliance_total += s.unstretched_length_m * s.type->compliance(0.0);
+  double t = (distance_m - l0) / compliance_total;  // linear first guess
+  double lo = 0, hi = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < 100; ++it) {
+    const double f = stretched_length(t) - distance_m;
+    double c = 0;
+    for (const auto& s : segments) c += s.unstretched_length_m * s.type->compliance(t);
+    if (f > 0) hi = t; else lo = t;
+    if (std::abs(f) < 1e-12 * distance_m) break;
+    double tn = t - f / c;
+    if (!(tn > lo && tn < hi)) tn = std::isfinite(hi) ? 0.5 * (lo + hi) : 2 * t + 1;
+    t = tn;
+  }
+  if (dtension_ddistance) {
+    double c = 0;
+    for (const auto& s : segments) c += s.unstretched_length_m * s.type->compliance(t);
+    *dtension_ddistance = 1.0 / c;
+  }
+  return t;
+}
+
+double MooringLine::mbl_N() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& s : segments) m = std::min(m, s.type->mbl_N);
+  return m;
+}
+
+LineSegment* MooringLine::free_segment() {
+  for (auto& s : segments)
+    if (s.length_from_pretension) return &s;
+  return nullptr;
+}
+
+const LineSegment* MooringLine::free_segment() const {
+  for (const auto& s : segments)
+    if (s.length_from_pretension) return &s;
+  return nullptr;
+}
+
+double Fender::reaction(double deflection_m, double* stiffness_N_m) const {
+  if (deflection_m <= 0) {
+    if (stiffness_N_m) *stiffness_N_m = 0.0;
+    return 0.0;
+  }
+  if (stiffness_N_m) *stiffness_N_m = units * type->reaction_of_deflection.slope(deflection_m);
+  return units * type->reaction_of_deflection.value(deflection_m);
+}
+
+}  // namespace moorspec

@@ -1,0 +1,5 @@
+#include "source_dir.hpp"
+
+namespace moorspec {
+const char* configured_source_dir() { return MOORSPEC_SOURCE_DIR; }
+}  // namespace moorspec

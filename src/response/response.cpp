@@ -1,0 +1,613 @@
+// Spectral response solver: the linear system about the CoG, transfer functions (one LU per
+// frequency, all headings as right-hand sides), response spectra summed over directional
+// components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
+// verification: docs/response.md.
+#include "moorspec/response/response.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace moorspec::response {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * units::pi;
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+std::string db_label(const HydroDatabase& db) { return db.source.empty() ? "hydro database" : db.source; }
+
+double wrap_2pi(double beta) {
+  double b = std::fmod(beta, kTwoPi);
+  if (b < 0) b += kTwoPi;
+  if (b >= kTwoPi) b -= kTwoPi;
+  return b;
+}
+
+double relative_difference(double a, double b) {
+  const double s = std::max(std::abs(a), std::abs(b));
+  return s > 0 ? std::abs(a - b) / s : 0.0;
+}
+
+Mat6 congruent(const Mat6& T, const Mat6& m) { return T.transpose() * m * T; }
+
+}  // namespace
+
+// --- transport ---------------------------------------------------------------------------------
+
+Mat6 rigid_body_transport(const Vec3& r) {
+  Mat6 t = Mat6::Identity();
+  t.block<3, 3>(0, 3) = skew(r);  // u_O = u_G + theta x (O - G) = u_G + r x theta
+  return t;
+}
+
+Eigen::Matrix<double, 3, 6> point_translation_rows(const Vec3& p) {
+  Eigen::Matrix<double, 3, 6> rows;
+  rows.leftCols<3>() = Mat3::Identity();
+  rows.rightCols<3>() = -skew(p);  // theta x p = -p x theta
+  return rows;
+}
+
+// --- the linear system -------------------------------------------------------------------------
+
+namespace {
+
+Vec3 design_cog_from_origin(const LoadingCondition& c, const SystemOptions& o) {
+  return Vec3(c.lcg_m, 0.0, c.kg_m - c.draft_m) - o.database_origin_from_midship_waterline_m;
+}
+
+double database_displacement_kg(const HydroDatabase& db) {
+  if (db.mass_matrix) return (*db.mass_matrix)(0, 0);
+  if (db.displaced_volume_m3) return db.rho_kg_m3 * *db.displaced_volume_m3;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, const HydroDatabase& db,
+                                const SystemOptions& options) {
+  MotionSystem s;
+  const LoadingCondition& c = eq.loading;
+  s.cog_from_database_origin_m = design_cog_from_origin(c, options);
+  s.transport = rigid_body_transport(s.cog_from_database_origin_m);
+  const Mat6& T = s.transport;
+
+  // Mass: design loading condition (diagonal about the CoG) or the database's (transported).
+  const double m_db = database_displacement_kg(db);
+  if (options.mass_from_database) {
+    if (!db.mass_matrix) throw ModelError(db_label(db) + ": mass_from_database needs a mass matrix (.frc)");
+    s.mass = congruent(T, *db.mass_matrix);
+  } else {
+    s.mass = eq.mass;
+  }
+  if (std::isfinite(m_db) && relative_difference(m_db, c.displacement_kg) > options.mass_tolerance)
+    s.warnings.push_back("database displacement " + num(m_db / 1000.0, 6) + " t differs from the design's " +
+                         num(c.displacement_kg / 1000.0, 6) + " t at " + num(eq.condition.loading_pct, 3) +
+                         " % loading by " + num(100 * relative_difference(m_db, c.displacement_kg), 3) +
+                         " %; mass from the " + (options.mass_from_database ? "database" : "design"));
+  if (db.centre_of_gravity_m) {
+    const double d = (*db.centre_of_gravity_m - s.cog_from_database_origin_m).norm();
+    if (d > options.cog_tolerance_m)
+      s.warnings.push_back("database CoG (" + num((*db.centre_of_gravity_m)[0]) + ", " +
+                           num((*db.centre_of_gravity_m)[1]) + ", " + num((*db.centre_of_gravity_m)[2]) +
+                           ") m differs from the design's (" + num(s.cog_from_database_origin_m[0]) + ", 0, " +
+                           num(s.cog_from_database_origin_m[2]) + ") m by " + num(d, 3) +
+                           " m; A, B, X transported to the design's CoG");
+  }
+
+  // Hydrostatics.
+  const Mat6 c_design = eq.hydrostatic_stiffness;
+  Mat6 c_db = Mat6::Zero();
+  if (db.has_hydrostatics) c_db = congruent(T, db.hydrostatic_stiffness);
+  if (options.hydrostatics == HydrostaticsSource::database) {
+    if (!db.has_hydrostatics) throw ModelError(db_label(db) + ": hydrostatics from the database needs a .hst");
+    s.hydrostatic_stiffness = c_db;
+    s.hydrostatics_source = "database (.hst, transported to the CoG)";
+  } else {
+    s.hydrostatic_stiffness = c_design;
+    s.hydrostatics_source = "design loading condition (statics)";
+  }
+  if (db.has_hydrostatics) {
+    const char* names[3] = {"C33", "C44", "C55"};
+    for (int i = 2; i < 5; ++i) {
+      const double d = relative_difference(c_db(i, i), c_design(i, i));
+      if (d > options.hydrostatics_tolerance)
+        s.warnings.push_back(std::string("hydrostatics: database ") + names[i - 2] + " = " + num(c_db(i, i), 4) +
+                             " vs design " + num(c_design(i, i), 4) + " (SI, about the CoG) differ by " +
+                             num(100 * d, 3) + " %; using the " +
+                             (options.hydrostatics == HydrostaticsSource::database ? "database" : "design"));
+    }
+  }
+
+  s.mooring_stiffness = eq.mooring_stiffness;
+  s.linear_damping = Mat6(design.viscous_damping.asDiagonal());
+  if (options.include_database_external_damping && db.external_damping)
+    s.linear_damping += congruent(T, *db.external_damping);
+  if (options.include_database_external_stiffness && db.external_stiffness)
+    s.hydrostatic_stiffness += congruent(T, *db.external_stiffness);
+  return s;
+}
+
+MotionSystem database_motion_system(const HydroDatabase& db, const Mat6& mooring) {
+  if (!db.mass_matrix) throw ModelError(db_label(db) + ": no mass matrix (.frc)");
+  if (!db.centre_of_gravity_m) throw ModelError(db_label(db) + ": no centre of gravity (.frc/sidecar)");
+  MotionSystem s;
+  s.cog_from_database_origin_m = *db.centre_of_gravity_m;
+  s.transport = rigid_body_transport(s.cog_from_database_origin_m);
+  s.mass = congruent(s.transport, *db.mass_matrix);
+  s.hydrostatic_stiffness = congruent(s.transport, db.hydrostatic_stiffness);
+  if (db.external_stiffness) s.hydrostatic_stiffness += congruent(s.transport, *db.external_stiffness);
+  if (db.external_damping) s.linear_damping = congruent(s.transport, *db.external_damping);
+  s.mooring_stiffness = mooring;
+  s.hydrostatics_source = "database (.hst, transported to the CoG)";
+  return s;
+}
+
+void radiation_at_cog(const HydroDatabase& db, const Mat6& T, double w, Mat6& a, Mat6& b) {
+  const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
+  if (w >= lo && w <= hi) {
+    const FrequencyBracket fb = db.bracket(w);
+    const double t = fb.weight_upper;
+    a = (1 - t) * db.added_mass[fb.lower] + t * db.added_mass[fb.upper];
+    b = (1 - t) * db.radiation_damping[fb.lower] + t * db.radiation_damping[fb.upper];
+  } else if (w < lo) {
+    const double t = std::max(0.0, w / lo);
+    const Mat6& a_lo = db.added_mass.front();
+    if (db.added_mass_zero_frequency) {
+      a = (1 - t) * *db.added_mass_zero_frequency + t * a_lo;
+      if (!db.zero_frequency_is_true_limit)  // heave, roll, pitch rows are not the limit: hold
+        for (int i : {2, 3, 4})
+          for (int j = 0; j < 6; ++j) a(i, j) = a(j, i) = a_lo(i, j);
+    } else {
+      a = a_lo;
+    }
+    b = t * db.radiation_damping.front();  // B -> 0 as w -> 0
+  } else {
+    const Mat6& a_hi = db.added_mass.back();
+    if (db.added_mass_infinite_frequency) {
+      const double t = hi / w;
+      a = t * a_hi + (1 - t) * *db.added_mass_infinite_frequency;
+    } else {
+      a = a_hi;
+    }
+    b = db.radiation_damping.back();
+  }
+  a = congruent(T, a);
+  b = congruent(T, b);
+}
+
+NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& s) {
+  NaturalModes out;
+  const Mat6 k = s.stiffness();
+  // Start from the lowest tabulated frequency's added mass, then per mode a fixed point on A(2 pi/T_i).
+  Mat6 a, b;
+  radiation_at_cog(db, s.transport, db.omega_rad_s.front(), a, b);
+  Vec6 periods = natural_periods_s(s.mass + a, k, &out.notes);
+  for (int it = 0; it < 30; ++it) {
+    Vec6 next = periods;
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite(periods[i]) || periods[i] <= 0) continue;
+      radiation_at_cog(db, s.transport, kTwoPi / periods[i], a, b);
+      const Vec6 p = natural_periods_s(s.mass + a, k);
+      next[i] = p[i];
+    }
+    const double change = ((next - periods).cwiseAbs().array() / periods.cwiseAbs().array().max(1e-9))
+                              .unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; })
+                              .maxCoeff();
+    periods = next;
+    if (change < 1e-6) break;
+  }
+  out.period_s = periods;
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(periods[i]) || periods[i] <= 0) continue;
+    const double w = kTwoPi / periods[i];
+    radiation_at_cog(db, s.transport, w, a, b);
+    const double inertia = s.mass(i, i) + a(i, i);
+    out.damping_ratio[i] = (b(i, i) + s.linear_damping(i, i)) / (2.0 * w * inertia);
+  }
+  return out;
+}
+
+// --- quantities --------------------------------------------------------------------------------
+
+NamedPoint manifold_point(const Design& design, const LoadingCondition& c) {
+  // Manifold on the centreline at main-deck level (depth above keel), forward of midship.
+  return {"manifold", Vec3(design.ship.manifold_from_midship_m - c.lcg_m, 0.0, design.ship.depth_m - c.kg_m)};
+}
+
+std::vector<Quantity> standard_quantities(const Design& design, const Equilibrium& eq,
+                                          const std::vector<NamedPoint>& points) {
+  std::vector<Quantity> q;
+  for (int i = 0; i < 6; ++i) {
+    Quantity m;
+    m.kind = QuantityKind::motion;
+    m.name = kModeNames[i];
+    m.unit = i < 3 ? "m" : "rad";
+    m.row(i) = 1.0;
+    m.mean = eq.displacement[i];
+    m.index = i;
+    q.push_back(m);
+  }
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const auto rows = point_translation_rows(points[p].from_cog_m);
+    const char* axis[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+      Quantity m;
+      m.kind = QuantityKind::point;
+      m.name = points[p].name + "." + axis[k];
+      m.unit = "m";
+      m.row = rows.row(k);
+      m.mean = 0.0;
+      m.index = static_cast<int>(p);
+      q.push_back(m);
+    }
+  }
+  for (std::size_t i = 0; i < eq.lines.size(); ++i) {
+    Quantity m;
+    m.kind = QuantityKind::line;
+    m.name = "line " + std::to_string(eq.lines[i].id);
+    m.unit = "N";
+    m.row = eq.lines[i].tension_jacobian.transpose();
+    m.mean = eq.lines[i].tension_N;
+    m.index = static_cast<int>(i);
+    m.mbl_N = i < design.lines.size() ? design.lines[i].mbl_N() : 0.0;
+    q.push_back(m);
+  }
+  for (std::size_t i = 0; i < eq.fenders.size(); ++i) {
+    Quantity m;
+    m.kind = QuantityKind::fender;
+    m.name = "fender " + eq.fenders[i].id;
+    m.unit = "N";
+    m.row = eq.fenders[i].in_contact ? Eigen::Matrix<double, 1, 6>(eq.fenders[i].force_jacobian.transpose())
+                                     : Eigen::Matrix<double, 1, 6>::Zero();
+    m.mean = eq.fenders[i].force_N;
+    m.index = static_cast<int>(i);
+    q.push_back(m);
+  }
+  return q;
+}
+
+Eigen::MatrixXd quantity_rows(const std::vector<Quantity>& quantities) {
+  Eigen::MatrixXd l(static_cast<Eigen::Index>(quantities.size()), 6);
+  for (std::size_t i = 0; i < quantities.size(); ++i) l.row(static_cast<Eigen::Index>(i)) = quantities[i].row;
+  return l;
+}
+
+// --- transfer functions ------------------------------------------------------------------------
+
+HydroDatabase prepare_headings(const HydroDatabase& db) {
+  if (db.heading_count() == 0) throw ModelError(db_label(db) + ": no headings");
+  if (!db.headings_cover_circle() && db.port_starboard_symmetric) return complete_headings_by_symmetry(db);
+  return db;
+}
+
+FrequencyBracket TransferTable::heading_bracket(double beta) const {
+  const std::size_t n = heading_rad.size();
+  if (n == 0) throw ModelError("transfer table has no headings");
+  const double b = wrap_2pi(beta);
+  constexpr double tol = 1e-7;
+  auto angle_gap = [](double a, double c) {
+    double d = std::abs(a - c);
+    return std::min(d, kTwoPi - d);
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    if (angle_gap(b, heading_rad[k]) < tol) return {k, k, 0.0};
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (b > heading_rad[k] && b < heading_rad[k + 1])
+      return {k, k + 1, (b - heading_rad[k]) / (heading_rad[k + 1] - heading_rad[k])};
+  if (periodic && n > 1) {
+    const double lo = heading_rad.back(), hi = heading_rad.front() + kTwoPi;
+    const double bb = b < heading_rad.front() ? b + kTwoPi : b;
+    return {n - 1, 0, (bb - lo) / (hi - lo)};
+  }
+  throw ModelError("wave heading " + num(units::to_deg(b), 5) + " deg is not covered by the database headings " +
+                   num(units::to_deg(heading_rad.front()), 5) + ".." + num(units::to_deg(heading_rad.back()), 5) +
+                   " deg (missing headings; the hull is not declared port/starboard symmetric)");
+}
+
+TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s, const Eigen::VectorXd& omega,
+                               const Eigen::MatrixXd& rows, const TransferOptions& options) {
+  if (rows.cols() != 6) throw ModelError("compute_transfer: quantity rows must have 6 columns");
+  if (db_in.excitation.empty()) throw ModelError(db_label(db_in) + ": no excitation (.3) for the response");
+  const HydroDatabase db = prepare_headings(db_in);
+  TransferTable t;
+  t.omega_rad_s = omega;
+  t.heading_rad = db.heading_rad;
+  t.periodic = db.headings_cover_circle();
+  const std::size_t nh = db.heading_count();
+  const Eigen::Index nf = omega.size(), nq = rows.rows();
+  const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
+  for (Eigen::Index f = 0; f < nf; ++f)
+    if (!(omega[f] >= lo && omega[f] <= hi))
+      throw ModelError("response frequency " + num(omega[f], 6) + " rad/s (period " + num(kTwoPi / omega[f], 5) +
+                       " s) is outside the database range " + num(lo, 6) + ".." + num(hi, 6) + " rad/s of " +
+                       db_label(db));
+  t.motion.assign(static_cast<std::size_t>(nf) * nh, Vec6c::Zero());
+  t.output.resize(nq, nf * static_cast<Eigen::Index>(nh));
+
+  // Buffers reused across frequencies: nothing below allocates per frequency.
+  const Mat6& T = s.transport;
+  const Mat6 Tt = T.transpose();
+  const Mat6 k = s.stiffness();
+  const Eigen::MatrixXcd lc = rows.cast<Complex>();
+  std::vector<Vec6c> x(nh);
+  Eigen::Matrix<Complex, 6, Eigen::Dynamic> rhs(6, static_cast<Eigen::Index>(nh)), sol(6, static_cast<Eigen::Index>(nh));
+  Eigen::PartialPivLU<Mat6c> lu(6);
+  Mat6 a, b;
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    const double w = omega[f];
+    radiation_at_cog(db, T, w, a, b);
+    const Mat6 re = -w * w * (s.mass + a) + k;
+    const Mat6 im = w * (b + s.linear_damping);
+    // Symmetric diagonal scaling D Z D (translations vs rotations differ by ~1e4 in magnitude) so
+    // the pivoting and the condition estimate see a balanced matrix.
+    Vec6 d;
+    for (int i = 0; i < 6; ++i) {
+      const double m = std::max(std::hypot(re(i, i), im(i, i)),
+                                1e-300 + std::max(re.row(i).cwiseAbs().maxCoeff(), im.row(i).cwiseAbs().maxCoeff()));
+      d[i] = 1.0 / std::sqrt(m);
+    }
+    Mat6c z;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) z(i, j) = Complex(re(i, j), im(i, j)) * (d[i] * d[j]);
+    lu.compute(z);
+    const double rc = lu.rcond();
+    if (!(rc >= options.min_rcond) || !z.allFinite())
+      throw ModelError("equation of motion is singular at " + num(w, 6) + " rad/s (period " + num(kTwoPi / w, 5) +
+                       " s): reciprocal condition " + num(rc, 3) +
+                       " (a mode without inertia, stiffness and damping?)");
+    db.excitation_all_headings(w, std::span<Vec6c>(x), options.interpolation);
+    for (std::size_t h = 0; h < nh; ++h) rhs.col(static_cast<Eigen::Index>(h)) = d.cast<Complex>().cwiseProduct(Tt * x[h]);
+    sol.noalias() = lu.solve(rhs);
+    for (std::size_t h = 0; h < nh; ++h) {
+      const Vec6c xi = d.cast<Complex>().cwiseProduct(sol.col(static_cast<Eigen::Index>(h)));
+      t.motion[static_cast<std::size_t>(f) * nh + h] = xi;
+      sol.col(static_cast<Eigen::Index>(h)) = xi;
+    }
+    if (nq > 0) t.output.middleCols(f * static_cast<Eigen::Index>(nh), static_cast<Eigen::Index>(nh)).noalias() = lc * sol;
+  }
+  return t;
+}
+
+// --- spectra and statistics --------------------------------------------------------------------
+
+void response_spectra(const TransferTable& t, const waves::DirectionalSeaState& sea, SpectrumWorkspace& ws) {
+  const Eigen::Index nf = t.omega_rad_s.size(), nq = t.output.rows();
+  const Eigen::Index nk = static_cast<Eigen::Index>(sea.components.size());
+  const Eigen::Index nh = static_cast<Eigen::Index>(t.heading_count());
+  ws.density.resize(nf, nk);
+  ws.spectra.setZero(nq, nf);
+  for (Eigen::Index k = 0; k < nk; ++k) {
+    const auto& c = sea.components[static_cast<std::size_t>(k)];
+    for (Eigen::Index f = 0; f < nf; ++f) ws.density(f, k) = c.spectrum->density_m2s_rad(t.omega_rad_s[f]);
+  }
+  for (Eigen::Index k = 0; k < nk; ++k) {
+    const FrequencyBracket hb = t.heading_bracket(sea.components[static_cast<std::size_t>(k)].heading_rad);
+    const double wu = hb.weight_upper, wl = 1.0 - wu;
+    for (Eigen::Index f = 0; f < nf; ++f) {
+      const double sk = ws.density(f, k);
+      if (sk == 0.0) continue;
+      const Complex* hl = t.output.col(f * nh + static_cast<Eigen::Index>(hb.lower)).data();
+      const Complex* hu = t.output.col(f * nh + static_cast<Eigen::Index>(hb.upper)).data();
+      double* out = ws.spectra.col(f).data();
+      for (Eigen::Index q = 0; q < nq; ++q) out[q] += sk * std::norm(wl * hl[q] + wu * hu[q]);
+    }
+  }
+}
+
+statistics::SpectralMoments row_moments(const Eigen::VectorXd& w, const Eigen::MatrixXd& s, Eigen::Index q) {
+  statistics::SpectralMoments m;
+  for (Eigen::Index f = 0; f + 1 < w.size(); ++f) {
+    const double w0 = w[f], w1 = w[f + 1], h = 0.5 * (w1 - w0);
+    const double s0 = s(q, f), s1 = s(q, f + 1);
+    m.m0 += h * (s0 + s1);
+    m.m1 += h * (w0 * s0 + w1 * s1);
+    m.m2 += h * (w0 * w0 * s0 + w1 * w1 * s1);
+    m.m4 += h * (w0 * w0 * w0 * w0 * s0 + w1 * w1 * w1 * w1 * s1);
+  }
+  return m;
+}
+
+namespace {
+
+// Moments of the eq. 6.3 maxima distribution scale with sigma and depend only on N:
+// E[a] = sigma g1(ln N), E[a^2] = sigma^2 g2(ln N). Tabulated once from the exact integrals of
+// statistics::RayleighMaximaDistribution (unit sigma) on ln N in [ln 2, ln 1e9] and interpolated
+// linearly (step 0.02 in ln N: relative error < 1e-5, tests/response/test_response_drift.cpp), so a batch of
+// sea states does not repeat adaptive quadratures.
+struct MaximaTable {
+  static constexpr double x0 = 0.69314718055994531, x1 = 20.723265836946411;  // ln 2, ln 1e9
+  static constexpr int n = 1002;
+  std::vector<double> g1, g2;
+  MaximaTable() : g1(n), g2(n) {
+    for (int i = 0; i < n; ++i) {
+      const double x = x0 + (x1 - x0) * i / (n - 1);
+      const statistics::RayleighMaximaDistribution d(1.0, std::exp(x));
+      g1[i] = d.mean_exact();
+      g2[i] = d.rms_exact() * d.rms_exact();
+    }
+  }
+  void at(double n_cycles, double& m1, double& m2) const {
+    const double x = std::clamp(std::log(n_cycles), x0, x1);
+    const double u = (x - x0) / (x1 - x0) * (n - 1);
+    const int i = std::min(n - 2, static_cast<int>(u));
+    const double t = u - i;
+    m1 = (1 - t) * g1[i] + t * g1[i + 1];
+    m2 = (1 - t) * g2[i] + t * g2[i + 1];
+  }
+};
+
+const MaximaTable& maxima_table() {
+  static const MaximaTable table;
+  return table;
+}
+
+}  // namespace
+
+void maxima_moments(double sigma, double n_cycles, double& mean, double& std) {
+  double g1 = 0, g2 = 0;
+  maxima_table().at(std::max(2.0, n_cycles), g1, g2);
+  mean = sigma * g1;
+  std = sigma * std::sqrt(std::max(0.0, g2 - g1 * g1));
+}
+
+QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, double mean,
+                                       const StatisticsOptions& o) {
+  QuantityStatistics q;
+  q.mean = mean;
+  q.moments = m;
+  if (!(m.m0 > 0.0)) return q;
+  q.std = std::sqrt(m.m0);
+  q.significant = 2.0 * q.std;  // eq. 8.7
+  q.tz_s = m.m2 > 0 ? kTwoPi * std::sqrt(m.m0 / m.m2) : std::numeric_limits<double>::infinity();
+  q.bandwidth_epsilon = m.m4 > 0 ? std::sqrt(std::max(0.0, 1.0 - m.m2 * m.m2 / (m.m0 * m.m4))) : 1.0;
+  // eq. 6.3 is an asymptotic form for many cycles; below 2 cycles per interval hold N = 2.
+  q.cycles_per_interval = std::isfinite(q.tz_s) ? o.interval_s / q.tz_s : 0.0;
+  const double n = std::max(2.0, q.cycles_per_interval);
+  const double intervals = o.duration_s / o.interval_s;
+  // eq. 6.3: F(a) = exp(-N exp(-a^2 / (2 sigma^2))); mode sigma sqrt(2 ln N) (eq. 8.11).
+  q.most_probable_max = q.std * std::sqrt(2.0 * std::log(n));
+  maxima_moments(q.std, n, q.mean_max_interval, q.std_max_interval);
+  if (q.bandwidth_epsilon <= o.narrow_band_epsilon) {
+    // eq. 6.4 (consistent form): a^2/(2 sigma^2) is Gumbel(ln N, 1) (eq. 8.11), so the interval
+    // maxima squared have mean 2 sigma^2 (ln N + gamma_E) and std 2 sigma^2 pi/sqrt(6).
+    const double s2 = 2.0 * q.std * q.std;
+    q.max_duration = statistics::expected_max_eq_6_4(s2 * (std::log(n) + statistics::kEulerGamma),
+                                                     s2 * units::pi / std::sqrt(6.0), intervals);
+    q.form = MaximumForm::eq_6_4_narrow_band;
+  } else {
+    q.max_duration = statistics::expected_max_eq_6_5(q.mean_max_interval, q.std_max_interval, intervals);  // eq. 6.5
+    q.form = MaximumForm::eq_6_5_gumbel;
+  }
+  double std_total = 0;  // the max over m intervals of N cycles follows eq. 6.3 with m N cycles
+  maxima_moments(q.std, n * intervals, q.max_duration_exact, std_total);
+  const double n_total = std::max(1.0, o.duration_s / q.tz_s);
+  q.mpm_duration = statistics::most_probable_maximum(q.std, n_total);
+  return q;
+}
+
+// --- the whole analysis -------------------------------------------------------------------------
+
+ResponseResult analyse(const Design& design, const BerthCondition& condition_in, const HydroDatabase& db,
+                       const waves::DirectionalSeaState& sea, const ResponseOptions& o) {
+  db.validate();
+  ResponseResult r;
+  if (sea.components.empty()) throw ModelError("sea state has no components");
+  const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
+
+  // Energy inside the database range (bad input: a spectrum with no energy in range).
+  r.energy_fraction_in_range = waves::energy_fraction_in_range(sea, lo, hi);
+  waves::require_energy_in_range(sea, lo, hi, o.min_energy_fraction);
+  if (r.energy_fraction_in_range < o.clip_warning_fraction)
+    r.warnings.push_back("frequency range clipped to the database's " + num(lo, 4) + ".." + num(hi, 4) + " rad/s (" +
+                         num(kTwoPi / hi, 4) + ".." + num(kTwoPi / lo, 5) + " s): " +
+                         num(100.0 * r.energy_fraction_in_range, 5) + " % of the wave energy is inside");
+
+  // Mean drift (second order) as a constant external load on the statics.
+  const LoadingCondition loading = design.ship.at_loading(condition_in.loading_pct);
+  const Vec3 cog_db = design_cog_from_origin(loading, o.system);
+  BerthCondition condition = condition_in;
+  const bool drift = o.low_frequency && has_drift(db);
+  if (has_drift(db)) r.mean_drift = mean_drift_force(db, cog_db, sea, o.drift);
+  if (drift && o.mean_drift_in_statics) condition.external_force += r.mean_drift;
+  if (!has_drift(db))
+    r.warnings.push_back("no mean drift coefficients (.8/.9) in " + db_label(db) +
+                         ": low-frequency (slow-drift) response omitted");
+
+  const MooringModel model(design, condition);
+  r.equilibrium = solve_equilibrium(model);
+  for (const auto& w : r.equilibrium.warnings) r.warnings.push_back("statics: " + w);
+
+  r.system = make_motion_system(design, r.equilibrium, db, o.system);
+  for (const auto& w : r.system.warnings) r.warnings.push_back(w);
+  r.modes = natural_modes(db, r.system);
+
+  // Integration grid: the sea's energetic range and peaks, plus the moored resonances.
+  waves::FrequencyGridOptions g = o.grid;
+  g.omega_min_rad_s = lo;
+  g.omega_max_rad_s = hi;
+  g.resonance_frequencies_rad_s.clear();
+  g.resonance_damping_ratios.clear();
+  for (int i = 0; i < 6; ++i) {
+    const double tp = r.modes.period_s[i];
+    if (!std::isfinite(tp) || tp <= 0) continue;
+    const double wn = kTwoPi / tp;
+    if (wn < lo || wn > hi) continue;
+    g.resonance_frequencies_rad_s.push_back(wn);
+    g.resonance_damping_ratios.push_back(std::clamp(r.modes.damping_ratio[i], 0.002, 0.5));
+  }
+  r.omega_rad_s = waves::integration_frequencies(sea, g);
+
+  std::vector<NamedPoint> points = o.points;
+  points.insert(points.begin(), manifold_point(design, r.equilibrium.loading));
+  std::vector<Quantity> quantities = standard_quantities(design, r.equilibrium, points);
+  const Eigen::MatrixXd rows = quantity_rows(quantities);
+
+  const TransferTable table = compute_transfer(db, r.system, r.omega_rad_s, rows, o.transfer);
+  SpectrumWorkspace ws;
+  response_spectra(table, sea, ws);
+  r.wave_spectra = ws.spectra;
+
+  if (drift) {
+    const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
+    for (const auto& n : force.notes) r.warnings.push_back(n);
+    double wp_min = std::numeric_limits<double>::infinity();
+    for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
+    double wn_max = 0;
+    for (int i : {0, 1, 5})
+      if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
+        wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
+    const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
+    const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
+    for (const auto& n : lf.notes) r.warnings.push_back(n);
+    r.mu_rad_s = lf.mu_rad_s;
+    r.low_frequency_spectra = lf.spectra;
+  }
+
+  const statistics::LfWfCombination other = o.combination == statistics::LfWfCombination::root_sum_square
+                                                ? statistics::LfWfCombination::dnv_max_of_pairs
+                                                : statistics::LfWfCombination::root_sum_square;
+  for (std::size_t i = 0; i < quantities.size(); ++i) {
+    const Eigen::Index q = static_cast<Eigen::Index>(i);
+    QuantityResult res;
+    res.quantity = quantities[i];
+    const auto mw = row_moments(r.omega_rad_s, r.wave_spectra, q);
+    statistics::SpectralMoments ml;
+    if (r.mu_rad_s.size() > 1) ml = row_moments(r.mu_rad_s, r.low_frequency_spectra, q);
+    res.wave_frequency = quantity_statistics(mw, quantities[i].mean, o.statistics);
+    res.low_frequency = quantity_statistics(ml, quantities[i].mean, o.statistics);
+    statistics::SpectralMoments mt{mw.m0 + ml.m0, mw.m1 + ml.m1, mw.m2 + ml.m2, mw.m4 + ml.m4};
+    res.combined = quantity_statistics(mt, quantities[i].mean, o.statistics);
+    const auto c1 = statistics::combine_lf_wf(mw, ml, o.statistics.duration_s, o.combination);
+    const auto c2 = statistics::combine_lf_wf(mw, ml, o.statistics.duration_s, other);
+    res.rss_extreme = o.combination == statistics::LfWfCombination::root_sum_square ? c1.extreme : c2.extreme;
+    res.dnv_extreme = o.combination == statistics::LfWfCombination::root_sum_square ? c2.extreme : c1.extreme;
+    const double lower = res.quantity.mean - 3.0 * res.combined.std;
+    if (res.quantity.kind == QuantityKind::line && res.combined.std > 0 && lower < 0.0)
+      r.warnings.push_back(res.quantity.name + " goes slack dynamically: mean " + num(res.quantity.mean / 1e3, 4) +
+                           " kN - 3 std " + num(3 * res.combined.std / 1e3, 4) +
+                           " kN < 0 (linearisation suspect, notes §6)");
+    if (res.quantity.kind == QuantityKind::fender && res.combined.std > 0 && lower < 0.0)
+      r.warnings.push_back(res.quantity.name + " loses contact dynamically: mean " +
+                           num(res.quantity.mean / 1e3, 4) + " kN - 3 std " + num(3 * res.combined.std / 1e3, 4) +
+                           " kN < 0 (linearisation suspect)");
+    r.quantities.push_back(std::move(res));
+  }
+  for (int i = 0; i < 6; ++i)
+    if (std::isfinite(r.modes.period_s[i]) && r.modes.damping_ratio[i] < 0.01 && (i == 0 || i == 1 || i == 5))
+      r.warnings.push_back(std::string("moored ") + kModeNames[i] + " mode (T = " + num(r.modes.period_s[i], 4) +
+                           " s) has only " + num(100 * r.modes.damping_ratio[i], 3) +
+                           " % critical damping (radiation + design viscous); its resonant response is "
+                           "inversely proportional to the damping (set viscous_damping or the LF damping ratio)");
+  for (const auto& n : r.modes.notes) r.warnings.push_back("natural periods: " + n);
+  return r;
+}
+
+}  // namespace moorspec::response

@@ -1,0 +1,219 @@
+// Statics: analytic tangent vs central finite differences, condensation, equilibrium, pretension
+// inverse problem, hydrostatics, natural periods, and the Withnell Bay reconstruction vs Table B.1.
+#include <catch2/catch.hpp>
+
+#include "moorspec/mooring/statics.hpp"
+#include "small_design.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+
+namespace {
+
+Design small_design_with_lengths() {
+  Design d = design_from_json(test::small_design_json(), "small.json");
+  set_lengths_from_pretension(d);
+  return d;
+}
+
+// Central differences of the generalised forces (K = -dF/du).
+Eigen::MatrixXd fd_tangent(const MooringModel& m, const Eigen::VectorXd& u, bool hydro) {
+  const int n = m.dof_count();
+  Eigen::MatrixXd K(n, n);
+  for (int j = 0; j < n; ++j) {
+    const double h = (j >= 3 && j < 6) ? 1e-7 : 1e-5;
+    Eigen::VectorXd up = u, um = u;
+    up[j] += h;
+    um[j] -= h;
+    K.col(j) = -(m.forces(up, nullptr, hydro) - m.forces(um, nullptr, hydro)) / (2 * h);
+  }
+  return K;
+}
+
+void check_tangent(const MooringModel& model, const Eigen::VectorXd& u) {
+  Eigen::SparseMatrix<double> K;
+  model.forces(u, &K, true);
+  const Eigen::MatrixXd Ka = Eigen::MatrixXd(K);
+  const Eigen::MatrixXd Kf = fd_tangent(model, u, true);
+  // Compare column by column relative to the column scale.
+  for (int j = 0; j < Ka.cols(); ++j) {
+    const double scale = std::max(Kf.col(j).cwiseAbs().maxCoeff(), 1.0);
+    INFO("column " << j);
+    CHECK((Ka.col(j) - Kf.col(j)).cwiseAbs().maxCoeff() / scale < 1e-5);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("analytic tangent stiffness matches central differences (small berth, rotated state)", "[statics]") {
+  const Design d = small_design_with_lengths();
+  const MooringModel model(d, BerthCondition{0.3, 60.0, Vec6::Zero()});
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.dof_count());
+  // A general state with rotations, fenders in contact and dolphins deflected.
+  u << 0.12, -0.15, 0.05, 0.004, -0.003, 0.002, 0.01, -0.02, -0.015, 0.01, 0.003, -0.002, -0.001, 0.004;
+  check_tangent(model, u);
+}
+
+TEST_CASE("analytic tangent matches central differences on the Withnell Bay design at equilibrium", "[statics]") {
+  Design d = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(d);
+  const MooringModel model(d, BerthCondition{1.0, 30.0, Vec6::Zero()});
+  const Equilibrium eq = solve_equilibrium(model);
+  check_tangent(model, eq.state);
+  // The geometric (tension) terms make the rotational block non-symmetric only through the
+  // moment of the line forces; the translational block must be symmetric.
+  CHECK((eq.mooring_stiffness.topLeftCorner<3, 3>() - eq.mooring_stiffness.topLeftCorner<3, 3>().transpose()).norm() <
+        1e-6 * eq.mooring_stiffness.topLeftCorner<3, 3>().norm());
+}
+
+TEST_CASE("condensed 6x6 mooring stiffness equals the derivative with re-equilibrated dolphins", "[statics]") {
+  const Design d = small_design_with_lengths();
+  const MooringModel model(d, BerthCondition{0.0, 50.0, Vec6::Zero()});
+  const Equilibrium eq = solve_equilibrium(model);
+  // Finite differences: displace the ship, let the dolphins find their own equilibrium (Newton on the
+  // dolphin DOFs only), difference the ship forces.
+  const int n = model.dof_count();
+  auto ship_force_with_relaxed_dolphins = [&](Eigen::VectorXd u) {
+    for (int it = 0; it < 50; ++it) {
+      Eigen::SparseMatrix<double> K;
+      const Eigen::VectorXd F = model.forces(u, &K, false);
+      const Eigen::MatrixXd Kd = Eigen::MatrixXd(K).bottomRightCorner(n - 6, n - 6);
+      const Eigen::VectorXd du = Kd.ldlt().solve(F.tail(n - 6));
+      u.tail(n - 6) += du;
+      if (du.norm() < 1e-13) break;
+    }
+    return Vec6(model.forces(u, nullptr, false).head<6>());
+  };
+  Mat6 Kfd;
+  for (int j = 0; j < 6; ++j) {
+    const double h = j >= 3 ? 1e-6 : 1e-4;
+    Eigen::VectorXd up = eq.state, um = eq.state;
+    up[j] += h;
+    um[j] -= h;
+    Kfd.col(j) = -(ship_force_with_relaxed_dolphins(up) - ship_force_with_relaxed_dolphins(um)) / (2 * h);
+  }
+  for (int j = 0; j < 6; ++j) {
+    INFO("column " << j);
+    CHECK((eq.mooring_stiffness.col(j) - Kfd.col(j)).cwiseAbs().maxCoeff() < 1e-4 * Kfd.col(j).cwiseAbs().maxCoeff() + 1.0);
+  }
+}
+
+TEST_CASE("line tension Jacobians predict tension changes for small ship motions", "[statics]") {
+  const Design d = small_design_with_lengths();
+  const MooringModel model(d, BerthCondition{0.0, 50.0, Vec6::Zero()});
+  const Equilibrium eq = solve_equilibrium(model);
+  Vec6 dq;
+  dq << 0.01, -0.005, 0.002, 0.0003, -0.0002, 0.0004;
+  // Perturbed state with the dolphins re-equilibrated through the linear dolphin response.
+  Eigen::SparseMatrix<double> K;
+  model.forces(eq.state, &K, false);
+  Eigen::MatrixXd T;
+  condense_dolphins(K, &T);
+  Eigen::VectorXd u = eq.state;
+  u.head<6>() += dq;
+  u.tail(u.size() - 6) += T * dq;
+  const auto states = model.line_states(u);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const double predicted = eq.lines[i].tension_N + eq.lines[i].tension_jacobian.dot(dq);
+    CHECK(states[i].tension_N == Approx(predicted).epsilon(2e-3));
+  }
+}
+
+TEST_CASE("pretension inverse problem reaches its targets and equilibrium balances", "[statics]") {
+  Design d = design_from_json(test::small_design_json(), "small.json");
+  const PretensionResult r = set_lengths_from_pretension(d);
+  CHECK(r.max_error_N < 1.0);
+  const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}));
+  for (std::size_t i = 0; i < d.lines.size(); ++i) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(2.0));
+  // Force balance: sum of line, fender, hydrostatic forces ~ 0.
+  const Eigen::VectorXd F = MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}).forces(eq.state);
+  CHECK(F.head<3>().cwiseAbs().maxCoeff() < 1.0);
+  CHECK(F.segment<3>(3).cwiseAbs().maxCoeff() < 100.0);
+  for (const auto& f : eq.fenders) CHECK(f.in_contact);
+}
+
+TEST_CASE("constant external force: equilibrium displacement matches the linear stiffness for small loads", "[statics]") {
+  const Design d = small_design_with_lengths();
+  const MooringModel m0(d, BerthCondition{0.0, 50.0, Vec6::Zero()});
+  const Equilibrium eq0 = solve_equilibrium(m0);
+  Vec6 load = Vec6::Zero();
+  load[0] = 5e3;   // 5 kN surge
+  load[5] = 2e5;   // 200 kN m yaw
+  const Equilibrium eq1 = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, load}));
+  const Vec6 predicted = (eq0.mooring_stiffness + eq0.hydrostatic_stiffness).fullPivLu().solve(load);
+  const Vec6 actual = eq1.displacement - eq0.displacement;
+  CHECK(actual[0] == Approx(predicted[0]).epsilon(0.05));
+  CHECK(actual[5] == Approx(predicted[5]).epsilon(0.05));
+}
+
+TEST_CASE("hydrostatic stiffness: g included, C55 from GML, coupling sign", "[statics][hydrostatics]") {
+  LoadingCondition c;
+  c.displacement_kg = 1.025e8;
+  c.waterplane_area_m2 = 9000;
+  c.gm_m = 3.0;
+  c.gml_m = 400;
+  c.lcg_m = 1.0;
+  c.lcf_m = -4.0;
+  c.kyy_m = 62;
+  const Mat6 C = hydrostatic_stiffness(c, 1025.0, 9.80665);
+  CHECK(C(2, 2) == Approx(1025 * 9.80665 * 9000));
+  CHECK(C(3, 3) == Approx(1025 * 9.80665 * 1e5 * 3.0));
+  CHECK(C(4, 4) == Approx(1025 * 9.80665 * 1e5 * 400));
+  CHECK(C(2, 4) == Approx(1025 * 9.80665 * 9000 * 5.0));  // LCF 5 m aft of the CoG
+  const Mat6 B3 = hydrostatic_stiffness_report_b3(c, 1025.0);
+  // The report's B.3 misses g (factor 9.81 on C33) and replaces GML by kyy^2 A / V.
+  CHECK(C(2, 2) / B3(2, 2) == Approx(9.80665));
+  CHECK(B3(4, 4) == Approx(62.0 * 62.0 * 1025 * 9000));
+}
+
+TEST_CASE("natural periods: single-degree-of-freedom limit", "[statics]") {
+  Mat6 M = Mat6::Identity() * 1e6, K = Mat6::Zero();
+  K(0, 0) = 4e5;   // surge
+  K(5, 5) = 1e11;  // yaw with I = 1e6... scaled below
+  M(5, 5) = 6.85e11;
+  const Vec6 T = natural_periods_s(M, K);
+  CHECK(T[0] == Approx(2 * units::pi * std::sqrt(1e6 / 4e5)));
+  CHECK(T[5] == Approx(2 * units::pi / 0.382).epsilon(0.01));  // report eq. 8.8: 16.4 s
+  CHECK(std::isinf(T[1]));
+}
+
+TEST_CASE("Withnell Bay reconstruction reproduces the report's stiffness figures and Table B.1", "[statics][withnell]") {
+  Design d = load_design(test::source_path("designs/withnell-bay/design.json"));
+  const PretensionResult pre = set_lengths_from_pretension(d);
+  CHECK(pre.max_error_N < 1.0);
+  const TideReferenceTable b1 = load_tide_reference(test::source_path("designs/withnell-bay/report-table-b1.json"));
+  const TideComparison cmp = compare_tide_table(d, b1);
+  // Documented in docs/withnell-bay.md; these bounds guard the calibration from regressions.
+  CHECK(cmp.rms_error_t < 2.0);
+  // Every leg changes in the same sense as the report (tension up at high water and in ballast).
+  for (std::size_t r = 0; r < cmp.model.size(); ++r)
+    for (std::size_t i = 0; i < cmp.model[r].delta_tension_N.size(); ++i)
+      CHECK(cmp.model[r].delta_tension_N[i] * cmp.reference[r].delta_tension_N[i] > 0);
+  // 8.2.2: k66 ~ 100 GN m/rad; 8.3: breast-line lateral stiffness ~47 t/m; App. B: lines ~40 t/m,
+  // fenders ~270 t/m.
+  const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}));
+  CHECK(eq.mooring_stiffness(5, 5) == Approx(1e11).epsilon(0.15));
+  double mean_k = 0;
+  for (const auto& l : eq.lines) mean_k += l.axial_stiffness_N_m / eq.lines.size();
+  CHECK(units::N_to_tonnef(mean_k) == Approx(40.0).epsilon(0.3));
+  for (const auto& f : eq.fenders) CHECK(units::N_to_tonnef(f.stiffness_N_m) == Approx(270.0).epsilon(0.25));
+}
+
+TEST_CASE("GML from the waterplane's longitudinal inertia, or estimated", "[statics][design]") {
+  auto j = test::small_design_json();
+  // Box ship: I_L = B L^3 / 12 about the LCF, KB = T/2.
+  j["ship"]["laden"]["waterplane_area_m2"] = 200.0 * 32.0;
+  j["ship"]["laden"]["waterplane_il_m4"] = 32.0 * 200.0 * 200.0 * 200.0 / 12.0;
+  j["ship"]["laden"]["kb_m"] = 10.5 / 2;
+  const Design d = design_from_json(j, "box.json");
+  const double volume = 60000e3 / 1025.0;
+  CHECK(d.ship.laden.gml_m == Approx(10.5 / 2 + 32.0 * 8e6 / 12.0 / volume - 11.0));
+  // Without I_L, the Cwp estimate is within ~10 % of the box value for Cwp = 1.
+  auto k = test::small_design_json();
+  k["ship"]["laden"]["waterplane_area_m2"] = 200.0 * 32.0;
+  k["ship"]["block_coefficient"] = 1.0;
+  const Design e = design_from_json(k, "box2.json");
+  CHECK(e.ship.laden.gml_m == Approx(d.ship.laden.gml_m).epsilon(0.12));
+  j["ship"]["laden"]["gml_m"] = 300.0;
+  CHECK_THROWS_AS(design_from_json(j, "both.json"), InputError);
+}

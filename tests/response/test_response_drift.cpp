@@ -1,0 +1,153 @@
+// Slow drift (Newman's approximation) and the maxima table; the response CLI end to end.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "moorspec/response/response.hpp"
+#include "moorspec/hydro/wamit.hpp"
+#include "run_cli.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::response;
+
+namespace {
+constexpr double kPi = units::pi;
+
+HydroDatabase drift_database(double d0) {
+  // D_surge(w) = d0 w^2 (a smooth rising drift coefficient), heading-independent.
+  HydroDatabase db;
+  db.source = "synthetic drift";
+  for (int i = 0; i < 80; ++i) db.omega_rad_s.push_back(0.1 + 0.03 * i);
+  db.heading_rad = {0.0, kPi};
+  db.port_starboard_symmetric = true;
+  const std::size_t n = db.omega_rad_s.size() * 2;
+  db.added_mass.assign(db.omega_rad_s.size(), Mat6::Zero());
+  db.radiation_damping.assign(db.omega_rad_s.size(), Mat6::Zero());
+  db.excitation.values.assign(n, Vec6c::Zero());
+  db.mean_drift_pressure.values.assign(n, Vec6c::Zero());
+  db.mean_drift_pressure.mode_present.fill(true);
+  for (std::size_t f = 0; f < db.omega_rad_s.size(); ++f)
+    for (std::size_t h = 0; h < 2; ++h) db.mean_drift_pressure.values[f * 2 + h][0] = d0 * std::pow(db.omega_rad_s[f], 2);
+  return db;
+}
+}  // namespace
+
+TEST_CASE("Newman slow-drift spectrum: mean and variance against a synthesised force record", "[response][drift]") {
+  const double d0 = 1.0e5;  // N/m^2 per (rad/s)^2
+  const HydroDatabase db = drift_database(d0);
+  waves::WaveSystem sys;
+  // Band-limited (tabulated, zero outside 0.4..1.2 rad/s) so the record below covers all the energy.
+  sys.spectrum = std::make_shared<waves::TabulatedSpectrum>(std::vector<double>{0.4, 0.6, 0.8, 1.2},
+                                                            std::vector<double>{0.0, 0.3, 0.1, 0.0},
+                                                            waves::FrequencyUnit::rad_per_s, "band");
+  sys.direction_rad = kPi;
+  const auto sea = waves::make_sea_state({sys});
+  const Vec3 r = Vec3::Zero();
+  const Vec6 mean = mean_drift_force(db, r, sea);
+  const DriftForceSpectrum sf = drift_force_spectrum(db, r, sea);
+  double var = 0;
+  for (std::size_t j = 0; j + 1 < sf.s.size(); ++j) var += 0.5 * (sf.s[j](0, 0) + sf.s[j + 1](0, 0)) * sf.mu_step_rad_s;
+
+  // Time-domain reference: components a_i cos(w_i t + phi_i); Newman force
+  // F(t) = [sum_i a_i sqrt(D_i) cos(w_i t + phi_i)]^2 + [same with sin]^2 low-pass... written
+  // exactly as the double sum sum_ij a_i a_j D((w_i + w_j)/2) cos((w_i - w_j) t + phi_i - phi_j).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 2 * kPi);
+  const int nw = 150;
+  const double w0 = 0.4, w1 = 1.2, dw = (w1 - w0) / nw;
+  std::vector<double> a(nw), w(nw);
+  for (int i = 0; i < nw; ++i) {
+    w[i] = w0 + (i + 0.5) * dw;
+    a[i] = std::sqrt(2 * sea.density_m2s_rad(w[i]) * dw);
+  }
+  // Ensemble over phases at t = 0 (stationary: any t): mean and variance of F.
+  double sum = 0, sum2 = 0, sum4 = 0;
+  double deterministic_mean = 0;  // the i = j terms: sum a_i^2 D_i = 2 sum S D dw
+  for (int i = 0; i < nw; ++i) deterministic_mean += a[i] * a[i] * d0 * w[i] * w[i];
+  const int samples = 3000;
+  std::vector<double> ph(nw);
+  for (int s = 0; s < samples; ++s) {
+    for (auto& p : ph) p = u(rng);
+    double f = 0;
+    for (int i = 0; i < nw; ++i)
+      for (int j = 0; j < nw; ++j)
+        if (j != i) f += a[i] * a[j] * d0 * std::pow(0.5 * (w[i] + w[j]), 2) * std::cos(ph[i] - ph[j]);
+    sum += f;
+    sum2 += f * f;
+    sum4 += f * f * f * f;
+  }
+  const double mc_mean = deterministic_mean, mc_var = sum2 / samples;  // fluctuating part has zero mean
+  const double var_se = std::sqrt((sum4 / samples - mc_var * mc_var) / samples);
+  INFO("mean drift " << mean[0] << " vs record " << mc_mean << "; variance " << var << " vs record " << mc_var);
+  INFO("record variance standard error " << var_se << ", fluctuating-part mean " << sum / samples);
+  CHECK(mean[0] == Approx(mc_mean).epsilon(5e-3));
+  CHECK(std::abs(var - mc_var) < 3.5 * var_se);  // the factor 8: a factor 2 error is ~ 10 standard errors
+  // Exact mean: 2 int S D dw.
+  double exact_mean = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = 0.05 + 3.0 * (i + 0.5) / 20000;
+    exact_mean += 2 * sea.density_m2s_rad(x) * d0 * x * x * 3.0 / 20000;
+  }
+  CHECK(mean[0] == Approx(exact_mean).epsilon(2e-3));
+}
+
+TEST_CASE("eq. 6.3 maxima table matches the exact integrals", "[response][statistics]") {
+  for (double n : {2.5, 10.0, 47.0, 350.0, 1e4, 3e5}) {
+    const statistics::RayleighMaximaDistribution d(1.7, n);
+    double mean = 0, std = 0;
+    maxima_moments(1.7, n, mean, std);
+    CHECK(mean == Approx(d.mean_exact()).epsilon(1e-5));
+    CHECK(std == Approx(d.std_exact()).epsilon(1e-4));
+  }
+}
+
+TEST_CASE("moorspec response CLI: Withnell design with the tanker database", "[response][cli]") {
+  const std::string base = test::source_path("designs/withnell-bay/design.json") + " --hydro " +
+                           test::shared_data("wamit/mss-tanker/tanker");
+  std::string out, err;
+  const int rc = test::run_cli("response " + base + " --hs 0.3 --tp 14 --gamma 5 --direction 189 --spreading cos2s:20:9 --json",
+                               &out, &err);
+  INFO(err);
+  REQUIRE(rc == 0);
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["lines"].size() == 16);
+  CHECK(j["motions"]["yaw"]["unit"] == "deg");
+  CHECK(j["motions"]["surge"]["std"].get<double>() > 0);
+  for (const auto& l : j["lines"]) {
+    CHECK(std::isfinite(l["max_3h_t"].get<double>()));
+    CHECK(l["mean_max_10min_t"].get<double>() < l["max_3h_t"].get<double>());
+    CHECK(l.contains("utilisation_pct_mbl"));
+  }
+  CHECK(!j.contains("spectra"));
+  bool depth_warning = false;
+  for (const auto& w : j["warnings"]) depth_warning |= w.get<std::string>().find("hydro database used") != std::string::npos;
+  CHECK(depth_warning);
+
+  SECTION("water level and loading change the answer") {
+    std::string out2;
+    REQUIRE(test::run_cli("response " + base + " --hs 0.3 --tp 14 --gamma 5 --direction 189 --loading 100 --water-level 2 --json",
+                          &out2) == 0);
+    const auto j2 = nlohmann::json::parse(out2);
+    CHECK(j2["lines"][0]["std_kN"].get<double>() != Approx(j["lines"][0]["std_kN"].get<double>()).epsilon(1e-3));
+  }
+  SECTION("bad input exits 2 with one line") {
+    CHECK(test::run_cli("response " + base + " --json", nullptr, &err) == 2);
+    CHECK(err.find("--sea") != std::string::npos);
+    CHECK(test::run_cli("response " + base + " --hs 0.3 --tp 0.8 --direction 180 --json", nullptr, &err) == 2);
+    const std::string empty = "/tmp/moorspec_empty_hydro_dir";
+    std::filesystem::create_directories(empty);
+    CHECK(test::run_cli("response " + test::source_path("designs/withnell-bay/design.json") + " --hydro " + empty +
+                            " --hs 0.3 --tp 14 --direction 180",
+                        nullptr, &err) == 2);
+    CHECK(err.find("no hydro databases") != std::string::npos);
+  }
+  SECTION("rao command") {
+    std::string o;
+    REQUIRE(test::run_cli("rao " + base + " --heading 180 --heading 200 --json", &o) == 0);
+    const auto r = nlohmann::json::parse(o);
+    CHECK(r["headings"].size() == 2);
+    CHECK(r["headings"][0]["line 1"]["amplitude"].size() == r["omega_rad_s"].size());
+  }
+}
