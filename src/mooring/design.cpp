@@ -85,9 +85,14 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
 }
 
 std::unique_ptr<LineType> read_line_type(const JsonView& v, const std::string& name) {
-  v.allow_only({"mbl_kN", "mbl_t", "strain_pct", "load_pct_mbl", "description"});
+  v.allow_only({"mbl_kN", "mbl_t", "strain_pct", "load_pct_mbl", "description", "material"});
   auto t = std::make_unique<LineType>();
   t->name = name;
+  if (v.has("material")) {
+    const std::string word = v.string("material");
+    if (!parse_line_material(word, &t->material))
+      v.fail_at("material", "must be \"steel_wire\", \"synthetic\" or \"unspecified\" (got \"" + word + "\")");
+  }
   t->mbl_N = force_kN_or_t(v, "mbl", 1.0, 1e9);
   const auto strain = v.number_list("strain_pct", 2, "%", 0.0, 100.0);
   const auto load = v.number_list("load_pct_mbl", 2, "% MBL", 0.0, 200.0);

@@ -130,6 +130,18 @@ double MooringLine::mbl_N() const {
   return m;
 }
 
+double MooringLine::working_load_limit_N(const LineSegment** governing) const {
+  double wll = std::numeric_limits<double>::infinity();
+  for (const auto& s : segments) {
+    const double w = working_load_limit(s.type->material).fraction_of_mbl * s.type->mbl_N;
+    if (w < wll) {
+      wll = w;
+      if (governing) *governing = &s;
+    }
+  }
+  return wll;
+}
+
 LineSegment* MooringLine::free_segment() {
   for (auto& s : segments)
     if (s.length_from_pretension) return &s;

@@ -265,6 +265,7 @@ std::vector<LineState> MooringModel::line_states(const Eigen::VectorXd& u) const
     s.horizontal_angle_deg = units::to_deg(std::atan2(e_ship.y(), e_ship.x()));
     s.vertical_angle_deg = units::to_deg(std::asin(std::clamp(-dvec.z() / s.distance_m, -1.0, 1.0)));
     s.utilisation_pct_mbl = 100.0 * s.tension_N / line.mbl_N();
+    s.utilisation_pct_wll = 100.0 * s.tension_N / line.working_load_limit_N();
     out.push_back(s);
   }
   return out;
@@ -464,9 +465,16 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
     g.tail<3>() = (R * r).cross(e);
     eq.mooring_stiffness_b4 += s.axial_stiffness_N_m * g * g.transpose();
     if (s.slack) eq.warnings.push_back("line " + std::to_string(s.id) + " (" + s.group + ") is slack");
-    if (s.utilisation_pct_mbl > 55.0)
+    // Working load limit per material of the governing segment (MEG4: 55 % steel wire, 50 % synthetic).
+    const LineSegment* governing = nullptr;
+    line.working_load_limit_N(&governing);
+    if (governing && s.utilisation_pct_wll > 100.0) {
+      const WorkingLoadLimit wll = working_load_limit(governing->type->material);
       eq.warnings.push_back("line " + std::to_string(s.id) + " at " + fmt(s.utilisation_pct_mbl, 1) +
-                            " % MBL exceeds the OCIMF steel-wire working limit of 55 % MBL");
+                            " % MBL exceeds the working load limit of its " + governing->type->name + " (" +
+                            wll.material + ") segment, " + fmt(100.0 * wll.fraction_of_mbl, 0) +
+                            " % MBL (" + wll.source + ")");
+    }
   }
   const double sigma = model.design().berth.side == "port" ? 1.0 : -1.0;
   for (std::size_t k = 0; k < eq.fenders.size(); ++k) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/mooring/working_load_limit.hpp"
 
 namespace moorspec {
 
@@ -41,6 +42,7 @@ class MonotoneCurve {
 struct LineType {
   std::string name;
   double mbl_N = 0.0;          // minimum breaking load
+  LineMaterial material = LineMaterial::unspecified;  // sets the working load limit (MEG4)
   MonotoneCurve strain_of_tension;  // x: tension [N], y: strain [-]
 
   double strain(double tension_N) const;
@@ -74,6 +76,9 @@ struct MooringLine {
   double stretched_length(double tension_N) const;
   /// Smallest MBL of its segments [N].
   double mbl_N() const;
+  /// Working load limit [N]: the smallest WLL fraction x MBL over its segments (MEG4: 55 % for
+  /// steel wire, 50 % for synthetic ropes and tails). `governing` (optional) receives that segment.
+  double working_load_limit_N(const LineSegment** governing = nullptr) const;
   /// The segment whose length the pretension sets (or nullptr).
   LineSegment* free_segment();
   const LineSegment* free_segment() const;

@@ -46,6 +46,7 @@ struct LineState {
   double horizontal_angle_deg = 0.0; // angle of the line's plan projection with the ship's x axis
   double vertical_angle_deg = 0.0;   // angle below the horizontal from fairlead to hook
   double utilisation_pct_mbl = 0.0;
+  double utilisation_pct_wll = 0.0;  // tension / working load limit of the governing segment (MEG4)
   bool slack = false;
   Vec3 fairlead_m = Vec3::Zero(), hook_m = Vec3::Zero();  // earth frame
   /// dT/du_ship [N/m, N/rad] with the dolphins condensed (their quasi-static deflection included).
