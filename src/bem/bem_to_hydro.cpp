@@ -61,7 +61,9 @@ HydroDatabase make_hydro_database(std::span<const FrequencyResult> results, cons
       db.excitation_haskind.values.push_back(r.excitation_haskind[b]);
     }
   }
-  db.notes.push_back("constant-panel source method, no irregular-frequency removal");
+  db.notes.push_back(options.irregular_frequency_lid
+                         ? "constant-panel source method, irregular frequencies removed by a waterplane lid"
+                         : "constant-panel source method, no irregular-frequency removal");
   db.validate();
   return db;
 }

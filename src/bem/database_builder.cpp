@@ -442,6 +442,7 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   bo.rho_kg_m3 = options.rho_kg_m3;
   bo.gravity_m_s2 = options.gravity_m_s2;
   bo.port_starboard_symmetric = mesh.symmetric_y;
+  bo.irregular_frequency_lid = options.irregular_frequency_lid;
   HydroDatabase db = make_hydro_database(solved, bo);
   db.water_depth_m = depth;
   db.zero_frequency_is_true_limit = std::isinf(depth);
@@ -596,7 +597,11 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
         << result.stored_panels << " stored panels (" << result.full_panels << " full body), largest edge "
         << g4(result.largest_panel_m) << " m; " << nf << " periods " << g4(periods.back()) << "-" << g4(periods.front())
         << " s, " << options.headings_rad.size() << " headings; " << low
-        << "; constant-panel source method, no irregular-frequency removal (box estimate of the first: "
+        << "; constant-panel source method, "
+        << (options.irregular_frequency_lid ? "irregular frequencies removed by a waterplane lid of " +
+                                                  std::to_string(result.lid_panels) + " panels"
+                                            : std::string("no irregular-frequency removal"))
+        << " (box estimate of the first irregular period: "
         << (result.irregular_periods_s.empty() ? std::string("none in range") : g4(result.irregular_periods_s.front()) + " s")
         << "); wall time " << g4(result.wall_time_s) << " s; details and invariant checks in the .build.json record";
   sc.notes = notes.str();

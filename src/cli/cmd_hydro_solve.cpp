@@ -113,7 +113,9 @@ void run(const SolveArgs& a) {
   for (int j = 0; j < 6; ++j) std::cout << " " << fixed(100 * inv.haskind_max_relative_difference_regular[j], 2);
   std::cout << "\n";
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
-  std::cout << "  written " << a.out_stem << ".{1,2,3,hst,frc,json,build.json}\n";
+  std::cout << "  written";
+  for (const auto& f : result_json(r, a.out_stem)["files"]) std::cout << " " << f.get<std::string>();
+  std::cout << "\n";
 }
 
 CommandRegistration reg([](CLI::App& app) {
@@ -135,7 +137,8 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--lid", a->lid, "remove irregular frequencies with a waterplane lid (2-3x the solve time on the default ship meshes)");
   sub->add_flag("--no-drift", a->no_drift, "do not compute the free-floating mean drift (.8)");
   sub->add_option("--roll-damping", a->roll_damping_kNms_rad,
-                  "external roll damping for the drift motions [kN m s/rad] (report: 1598000), written to the .frc");
+                  "external roll damping for the drift motions [kN m s/rad], written to the .frc; ship-specific "
+                  "(the Withnell Bay example uses the report's 1598000 for its 125,000 m^3 carrier), default 0");
   sub->add_flag("--infinite-frequency", a->infinite_frequency, "also write the omega -> inf added-mass row (PER = 0)");
   sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently (one thread each)");
   sub->add_flag("--quiet", a->quiet, "no per-frequency progress on stderr");

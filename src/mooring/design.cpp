@@ -1,6 +1,7 @@
 #include "moorspec/mooring/design.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -10,6 +11,12 @@
 namespace moorspec {
 
 namespace {
+
+std::string fmt_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -305,6 +312,20 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
     for (auto& f : d.jetty.fenders)
       if (!root.at("jetty").at("fenders").at(&f - d.jetty.fenders.data()).has("normal"))
         f.normal = d.berth.side == "starboard" ? Vec3::UnitY() : Vec3(-Vec3::UnitY());
+    // The jetty lies on the berth side of the ship: earth -X2 of the centreline for "starboard"
+    // (ship-frame y to port = earth +X2 at zero yaw), +X2 for "port". A dolphin on the other side
+    // means the jetty was not mirrored with the side.
+    const double toward_jetty = d.berth.side == "port" ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < d.jetty.dolphins.size(); ++i) {
+      const double offset = toward_jetty * (d.jetty.dolphins[i].hook_position_m.y() - d.berth.centreline_X2_m);
+      if (offset < 0)
+        root.at("jetty").at("dolphins").at(i).fail(
+            "dolphin \"" + d.jetty.dolphins[i].id + "\" (X2 = " + fmt_number(d.jetty.dolphins[i].hook_position_m.y()) +
+            " m) lies on the far side of the ship's centreline (X2 = " + fmt_number(d.berth.centreline_X2_m) +
+            " m): with berth.side \"" + d.berth.side + "\" the jetty must lie at " +
+            (toward_jetty > 0 ? "larger" : "smaller") + " X2 than the ship; mirror the jetty's X2 and the fairleads' y_m "
+            "when changing the side");
+    }
   }
 
   // --- fairleads and lines
@@ -342,6 +363,20 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
       line.fairlead_name = e.string("fairlead");
       if (!fairleads.count(line.fairlead_name)) e.fail_at("fairlead", "no fairlead \"" + line.fairlead_name + "\" in /fairleads");
       line.fairlead_from_keel_midship_m = fairleads[line.fairlead_name];
+      {
+        // Fairleads are in the ship frame (y to port). The side alongside the jetty is berth.side:
+        // a fairlead more than a quarter beam on the far side would run its line through the hull,
+        // which a copied starboard-side design with side "port" otherwise reports as an unrelated
+        // length error. Mirror y (y -> -y) when moving a design to the other side.
+        const double y = line.fairlead_from_keel_midship_m.y();
+        const double toward_jetty = d.berth.side == "port" ? 1.0 : -1.0;
+        if (toward_jetty * y < -0.25 * d.ship.beam_m)
+          e.fail_at("fairlead", "fairlead \"" + line.fairlead_name + "\" is on the " +
+                                    (y > 0 ? std::string("port") : std::string("starboard")) + " side (y = " +
+                                    fmt_number(y) + " m, y to port) but berth.side is \"" + d.berth.side +
+                                    "\" (that side faces the jetty): the line would pass through the hull; "
+                                    "mirror the fairleads' y_m for a " + d.berth.side + "-side berth");
+      }
       const std::string dol = e.string("dolphin");
       line.dolphin_index = d.dolphin_index(dol);
       if (line.dolphin_index < 0) e.fail_at("dolphin", "no dolphin with id \"" + dol + "\"");

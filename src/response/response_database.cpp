@@ -148,7 +148,7 @@ DatabaseChoice choose_database(const std::string& path, double draft_m, double d
     if (entries.empty())
       throw InputError(path, "",
                        "no hydro databases in the directory (expected STEM.1 with a STEM.json sidecar); the berth "
-                       "databases come from the BEM (moorspec bem), or pass --hydro STEM");
+                       "databases come from the panel method (moorspec hydro solve, moorspec hydro build-default), or pass --hydro STEM");
     // Nearest depth first, then the drafts around the ship's.
     double best = std::numeric_limits<double>::infinity();
     for (const auto& e : entries) best = std::min(best, depth_distance(e.sidecar.water_depth_m, depth_m));

@@ -14,6 +14,7 @@ struct BemToHydroOptions {
   double rho_kg_m3 = units::rho_seawater_kg_m3;  // must be the density the solver used
   double gravity_m_s2 = units::gravity_m_s2;
   bool port_starboard_symmetric = false;        // the mesh was y-symmetric
+  bool irregular_frequency_lid = false;         // the solver used a waterplane lid (for the notes)
 };
 
 /// Builds a validated HydroDatabase from per-frequency results (any order). Results with
