@@ -1,6 +1,8 @@
 // Simple-body meshes and the parametric LNG-carrier hull (see hull_generator.hpp).
 #include "moorspec/bem/hull_generator.hpp"
 
+#include <optional>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -317,7 +319,12 @@ HullSurfaceHydrostatics ParametricHull::surface_hydrostatics(double T) const {
   return h;
 }
 
-HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions& options) {
+namespace {
+
+// One fit with the end-section shapes as given (keel fullness may be scaled, see below); never
+// throws for unmet targets: `residual` receives (volume error, LCB error / L, C_WP or KM_T error).
+HullFitResult attempt_fit(const HullParticulars& particulars, const HullFitOptions& options,
+                          Eigen::Vector3d* residual_out) {
   // Small fixed-capacity matrices: 3 or 4 unknowns, 3 residuals.
   using Params = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
   using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 4>;
@@ -453,9 +460,66 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
         << hull.particulars().stern.keel_fullness;
   msg << ")";
   result.message = msg.str();
-  if (!ok && (std::abs(r[0]) > 1e-3 || std::abs(r[1]) > 1e-3 || std::abs(r[2]) > 1e-3))
-    throw ModelError("hull '" + p.name + "': the shape family cannot meet the targets: " + result.message);
+  *residual_out = r;
   return result;
+}
+
+bool close_enough(const Eigen::Vector3d& r) {
+  return std::abs(r[0]) <= 1e-3 && std::abs(r[1]) <= 1e-3 && std::abs(r[2]) <= 1e-3;
+}
+
+}  // namespace
+
+HullFitResult fit_hull(const HullParticulars& p, const HullFitOptions& options) {
+  Eigen::Vector3d r;
+  HullFitResult first = attempt_fit(p, options, &r);
+  if (first.converged || close_enough(r)) return first;
+  // C_B / C_WP (the vertical prismatic coefficient) is set mostly by how fast the sections fill out
+  // from keel to waterline. Full-bodied ships (tankers, bulk carriers, C_B 0.78-0.85) with a large
+  // C_WP need fine lower waterlines over more of the draft, i.e. a larger section_exponent, than the
+  // LNG carriers' 0.5: try the exponents 1-4 on both ends before giving up, and say so.
+  const Eigen::Vector3d r_given = r;
+  std::optional<HullFitResult> best;
+  double best_exponent = 0.0, best_change = std::numeric_limits<double>::infinity();
+  for (double exponent : {1.0, 2.0, 3.0, 4.0}) {
+    HullParticulars q = p;
+    q.bow.section_exponent = q.stern.section_exponent = exponent;
+    Eigen::Vector3d rq;
+    HullFitResult fit = attempt_fit(q, options, &rq);
+    if (!(fit.converged || close_enough(rq))) continue;
+    // Keep the exponent that needs the smallest change of the given keel fullness.
+    const double change = std::abs(std::log(fit.hull.particulars().bow.keel_fullness / p.bow.keel_fullness));
+    if (change < best_change) {
+      best_change = change;
+      best_exponent = exponent;
+      best = std::move(fit);
+    }
+  }
+  if (best) {
+    std::ostringstream note;
+    note << best->message << "; section_exponent changed to " << best_exponent << " on both ends (the given bow "
+         << p.bow.section_exponent << ", stern " << p.stern.section_exponent
+         << " could not give C_B / C_WP; set it in the hull file to keep this shape)";
+    best->message = note.str();
+    return *best;
+  }
+  // Name the parameter to change, from the sign of what is missed with the user's shape.
+  std::string advice;
+  if (r_given[0] > 1e-3)
+    advice = "the hull is too full for its waterplane: raise bow/stern section_exponent above 4 (finer "
+             "sections near the keel), lower keel_fullness, or lower target_waterplane_coefficient";
+  else if (r_given[0] < -1e-3)
+    advice = "the hull is too fine for its waterplane: raise keel_fullness toward 1 or lower section_exponent "
+             "(fuller sections near the keel), raise midship_coefficient, or raise target_waterplane_coefficient";
+  else if (std::abs(r_given[1]) > 1e-3)
+    advice = "the LCB target is out of reach: make the " + std::string(r_given[1] > 0 ? "stern" : "bow") +
+             " end fuller (keel_fullness up, section_exponent down) or move target_lcb_m";
+  else
+    advice = p.target_waterplane_coefficient
+                 ? "the waterplane target is out of reach: change target_waterplane_coefficient"
+                 : "the KM_T target is out of reach: change target_km_transverse_m or the midship coefficient";
+  throw ModelError("hull '" + p.name + "': the shape family cannot meet the targets (also with section_exponent "
+                   "1-4): " + first.message + ". " + advice);
 }
 
 Mesh mesh_hull(const ParametricHull& hull, const HullMeshOptions& o) {

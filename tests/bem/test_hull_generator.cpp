@@ -139,3 +139,33 @@ TEST_CASE("hull JSON: precise errors") {
   bad.target_waterplane_coefficient = 0.55;
   CHECK_THROWS_AS(fit_hull(bad), ModelError);
 }
+
+TEST_CASE("full-bodied ships (C_B 0.78-0.85) fit, changing the section exponent with a note", "[hull]") {
+  // A 180 m product tanker: C_B 0.80, C_WP 0.88 (C_B / C_WP = 0.91). The LNG carriers' end shape
+  // (section exponent 0.5) cannot reach it; the fit tries exponents 1-4 and says which it took.
+  for (const double cb : {0.78, 0.80, 0.85}) {
+    const std::string text =
+        R"({"lpp_m": 180, "beam_m": 32.2, "depth_m": 18.5, "design_draft_m": 11, "block_coefficient": )" +
+        std::to_string(cb) +
+        R"(, "midship_coefficient": 0.99, "target_lcb_m": 3.0, "target_waterplane_coefficient": )" +
+        std::to_string(std::min(0.95, cb + 0.08)) +
+        R"(, "bow": {"keel_fullness": 0.7, "section_exponent": 0.5}, "stern": {"keel_fullness": 0.5, "section_exponent": 0.5}})";
+    INFO("C_B " << cb);
+    const HullFitResult fit = fit_hull(parse_hull_particulars(text, "tanker.json"));
+    CHECK(fit.at_design_draft.block_coefficient == Approx(cb).epsilon(1e-4));
+    CHECK(fit.at_design_draft.lcb_m == Approx(3.0).margin(0.01));
+    CHECK(fit.message.find("section_exponent changed") != std::string::npos);
+  }
+}
+
+TEST_CASE("unreachable hull targets name the parameter to change", "[hull][bad-input]") {
+  const std::string head =
+      R"({"lpp_m": 180, "beam_m": 32.2, "depth_m": 18.5, "design_draft_m": 11, "block_coefficient": 0.80,)"
+      R"( "midship_coefficient": 0.99, "target_lcb_m": 3.0, "target_waterplane_coefficient": )";
+  // C_WP 0.99: the hull is too full for its waterplane even with the finest sections.
+  CHECK_THROWS_WITH(fit_hull(parse_hull_particulars(head + "0.99}", "full.json")),
+                    Catch::Contains("too full") && Catch::Contains("lower target_waterplane_coefficient"));
+  // C_WP 0.805: nearly wall-sided sections are needed, fuller than the family allows here.
+  CHECK_THROWS_WITH(fit_hull(parse_hull_particulars(head + "0.805}", "fine.json")),
+                    Catch::Contains("too fine") && Catch::Contains("raise keel_fullness"));
+}
