@@ -8,7 +8,6 @@
 // (deep, mss_tanker_wamit_deep, including the omega -> 0 / inf rows): diagonal A and B, |X1|, |X2|,
 // |X6| at 30/60/90/120/150 deg (and |X1|, |X3|, |X5| at 180 deg).
 #include <sys/resource.h>
-#include "source_dir.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -20,6 +19,7 @@
 #include <string>
 #include <tuple>
 
+#include "source_dir.hpp"
 #include "moorspec/bem/gdf.hpp"
 #include "moorspec/bem/green_deep_water.hpp"
 #include "moorspec/bem/green_finite_depth.hpp"

@@ -3,11 +3,11 @@
 //  2. a scatter table of 10,000 sea states reusing the per-frequency transfer functions.
 // Usage: bench_response [n_sea_states]
 #include <chrono>
-#include "source_dir.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 
+#include "source_dir.hpp"
 #include "moorspec/response/response.hpp"
 #include "moorspec/hydro/wamit.hpp"
 

@@ -2,10 +2,10 @@
 // Withnell Bay berth (16 lines, 6 fenders, 12 dolphins: 30 degrees of freedom).
 //   scripts/bench   or   build/bench_statics [repetitions]
 #include <chrono>
-#include "source_dir.hpp"
 #include <cstdlib>
 #include <iostream>
 
+#include "source_dir.hpp"
 #include "moorspec/mooring/statics.hpp"
 
 using namespace moorspec;

@@ -3,14 +3,14 @@
 // depths, periods, headings and mesh resolution. Writes one WAMIT file set per condition and depth
 // plus hydro/manifest.json.
 #include <chrono>
-#include "source_dir.hpp"
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "source_dir.hpp"
 #include "common.hpp"
-#include "moorspec/bem/database_builder.hpp"
+#include "moorspec/bem/berth_database.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -28,8 +28,6 @@ void run(const BuildDefaultArgs& a) {
   bem::DefaultDatabaseSpec spec = bem::default_database_spec();
   if (a.panels_length > 0) spec.panels_length = a.panels_length;
   if (a.panels_girth > 0) spec.panels_girth = a.panels_girth;
-  std::vector<double> headings_rad;
-  for (double b : spec.headings_deg) headings_rad.push_back(b * units::deg);
   struct Job {
     const bem::DefaultCondition* condition;
     double depth_m;
@@ -55,70 +53,24 @@ void run(const BuildDefaultArgs& a) {
                   << job.depth_m << " m\n";
     return;
   }
-  std::filesystem::create_directories(a.out_dir);
-  const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json manifest;
-  manifest["generated_by"] = "moorspec hydro build-default";
-  manifest["builder"] = bem::kDatabaseBuilderVersion;
-  manifest["panels_length"] = spec.panels_length;
-  manifest["panels_girth"] = spec.panels_girth;
-  manifest["periods_s"] = spec.periods_s;
-  manifest["headings_deg"] = spec.headings_deg;
-  manifest["water_depths_m"] = spec.water_depths_m;
-  manifest["irregular_frequency_lid"] = spec.irregular_frequency_lid;
-  manifest["roll_damping_Nms_rad"] = spec.roll_damping_Nms_rad;
-  nlohmann::json entries = nlohmann::json::array();
-  for (const auto& job : jobs) {
-    const bem::DefaultCondition& c = *job.condition;
-    const std::string hull_path = a.source_dir + "/" + c.hull_file;
-    bem::HullParticulars p;
-    const bem::Mesh mesh = bem::hull_mesh_from_file(hull_path, c.draft_m, spec.panels_length, spec.panels_girth, &p);
-    bem::DatabaseBuildOptions o;
-    o.water_depth_m = job.depth_m;
-    o.periods_s = spec.periods_s;
-    o.headings_rad = headings_rad;
-    o.mass.kg_m = c.kg_m;
-    o.mass.kxx_m = c.kxx_m;
-    o.mass.kyy_m = c.kyy_m;
-    o.mass.kzz_m = c.kzz_m;
-    o.infinite_frequency_limit = spec.infinite_frequency_limit;
-    o.irregular_frequency_lid = spec.irregular_frequency_lid;
-    o.external_damping(3, 3) = spec.roll_damping_Nms_rad;
-    o.parallel_frequencies = a.parallel_frequencies;
-    o.hull_name = p.name;
-    o.hull_source = c.hull_file;
-    o.mesh_description = "parametric hull " + std::to_string(spec.panels_length) + " x " +
-                         std::to_string(spec.panels_girth) + " (" + c.description + ")";
-    if (!a.quiet && !a.json) {
-      std::cerr << job.stem << " ...\n";
-      o.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
-    }
-    const bem::DatabaseBuildResult r = bem::build_database(mesh, o);
-    const std::string stem = a.out_dir + "/" + job.stem;
-    bem::write_built_database(stem, r);
-    const auto& inv = r.invariants;
-    double energy_worst = 0.0, haskind_worst = 0.0;
-    for (int m = 0; m < 6; ++m) {
-      if (m != 3) energy_worst = std::max(energy_worst, inv.energy_identity_max_relative_error_regular[m]);
-      haskind_worst = std::max(haskind_worst, inv.haskind_max_relative_difference_regular[m]);
-    }
-    entries.push_back({{"stem", job.stem}, {"hull", c.hull_file}, {"condition", c.description},
-                       {"draft_m", c.draft_m}, {"water_depth_m", job.depth_m}, {"stored_panels", r.stored_panels},
-                       {"wall_time_s", r.wall_time_s}, {"warnings", r.warnings.size()},
-                       {"energy_identity_worst_excluding_roll_and_irregular_periods", energy_worst},
-                       {"haskind_vs_diffraction_worst_excluding_irregular_periods", haskind_worst}});
-    if (!a.quiet && !a.json)
-      std::cout << job.stem << ": " << fixed(r.wall_time_s, 1) << " s, " << r.warnings.size() << " warnings\n";
+  bem::DatabaseSetOptions o;
+  o.hull_base_dir = a.source_dir;
+  o.only = a.only;
+  o.parallel_frequencies = a.parallel_frequencies;
+  if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  std::vector<bem::BuiltDatabaseEntry> entries;
+  const nlohmann::json manifest = bem::build_database_set(spec, a.out_dir, o, "moorspec hydro build-default", &entries);
+  if (a.json) {
+    print_json(manifest);
+    return;
   }
-  manifest["databases"] = entries;
-  manifest["total_wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (a.only.empty()) {
-    std::ofstream out(a.out_dir + "/manifest.json");
-    if (!out) throw InputError(a.out_dir + "/manifest.json", "", "cannot write file");
-    out << manifest.dump(1) << "\n";
-  }
-  if (a.json) print_json(manifest);
-  else std::cout << "total " << fixed(manifest["total_wall_time_s"].get<double>(), 1) << " s\n";
+  if (!a.quiet)
+    for (const auto& e : entries)
+      std::cout << e.stem << ": "
+                << (e.failure.empty() ? fixed(e.wall_time_s, 1) + " s, " + std::to_string(e.warnings.size()) + " warnings"
+                                      : "FAILED: " + e.failure)
+                << "\n";
+  std::cout << "total " << fixed(manifest["total_wall_time_s"].get<double>(), 1) << " s\n";
 }
 
 CommandRegistration reg([](CLI::App& app) {

@@ -2,8 +2,8 @@
 // tensions) per heading at the database frequencies, Z(w) xi = X with the mooring stiffness of the
 // static equilibrium (docs/response.md).
 #include <iostream>
-#include "source_dir.hpp"
 
+#include "source_dir.hpp"
 #include "common.hpp"
 #include "moorspec/response/response.hpp"
 #include "registry.hpp"

@@ -1,9 +1,9 @@
 // moorspec response DESIGN --hydro STEM|DIR --sea SEA.json: spectral response of the moored ship
 // (motions, manifold, line tensions, fender forces; WF + slow drift; report eq. 6.3-6.5 statistics).
 #include <filesystem>
-#include "source_dir.hpp"
 #include <iostream>
 
+#include "source_dir.hpp"
 #include "common.hpp"
 #include "moorspec/response/response.hpp"
 #include "registry.hpp"

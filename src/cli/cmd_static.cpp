@@ -1,7 +1,7 @@
 // moorspec static DESIGN: non-linear equilibrium, line and fender forces, stiffness, natural periods.
 #include <iostream>
-#include "source_dir.hpp"
 
+#include "source_dir.hpp"
 #include "common.hpp"
 #include "moorspec/response/response.hpp"
 #include "moorspec/mooring/statics.hpp"

@@ -3,9 +3,10 @@
 #pragma once
 
 #include <cstdlib>
-#include "source_dir.hpp"
 #include <filesystem>
 #include <string>
+
+#include "source_dir.hpp"
 
 namespace moorspec::test {
 
