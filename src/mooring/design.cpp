@@ -32,7 +32,8 @@ std::optional<double> optional_force_kN_or_t(const JsonView& v, const std::strin
 LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho) {
   v.allow_only({"displacement_t", "draft_m", "kg_m", "lcg_m", "gm_m", "gml_m", "kxx_m", "kyy_m", "kzz_m",
                 "waterplane_area_m2", "waterplane_il_m4", "kb_m", "lcf_m", "frontal_windage_m2",
-                "lateral_windage_m2"});
+                "lateral_windage_m2", "lateral_windage_centroid_from_bow_m", "windage_perimeter_m",
+                "superstructure_lateral_area_m2", "mast_groups"});
   LoadingCondition c;
   c.displacement_kg = 1000.0 * v.number("displacement_t", "t", 1.0, 1e7);
   c.draft_m = v.number("draft_m", "m", 0.1, 40.0);
@@ -81,6 +82,12 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
   }
   c.frontal_windage_m2 = v.number_or("frontal_windage_m2", 0.0, "m^2", 0.0, 1e5);
   c.lateral_windage_m2 = v.number_or("lateral_windage_m2", 0.0, "m^2", 0.0, 1e6);
+  c.lateral_windage_centroid_from_bow_m =
+      v.number_or("lateral_windage_centroid_from_bow_m", 0.0, "m", 0.0, ship.loa_m);
+  c.windage_perimeter_m = v.number_or("windage_perimeter_m", 0.0, "m", 0.0, 10.0 * ship.loa_m);
+  c.superstructure_lateral_area_m2 =
+      v.number_or("superstructure_lateral_area_m2", 0.0, "m^2", 0.0, std::max(0.0, c.lateral_windage_m2));
+  c.mast_groups = v.number_or("mast_groups", -1.0, "-", 0.0, 20.0);
   return c;
 }
 
@@ -158,6 +165,11 @@ LoadingCondition Ship::at_loading(double pct) const {
   c.lcf_m = lerp(ballast.lcf_m, laden.lcf_m, f);
   c.frontal_windage_m2 = lerp(ballast.frontal_windage_m2, laden.frontal_windage_m2, f);
   c.lateral_windage_m2 = lerp(ballast.lateral_windage_m2, laden.lateral_windage_m2, f);
+  c.lateral_windage_centroid_from_bow_m =
+      lerp(ballast.lateral_windage_centroid_from_bow_m, laden.lateral_windage_centroid_from_bow_m, f);
+  c.windage_perimeter_m = lerp(ballast.windage_perimeter_m, laden.windage_perimeter_m, f);
+  c.superstructure_lateral_area_m2 = lerp(ballast.superstructure_lateral_area_m2, laden.superstructure_lateral_area_m2, f);
+  c.mast_groups = f < 0.5 ? ballast.mast_groups : laden.mast_groups;
   c.estimates = ballast.estimates;
   return c;
 }

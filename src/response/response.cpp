@@ -521,12 +521,19 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     r.warnings.push_back("no mean drift coefficients (.8/.9) in " + db_label(db) +
                          ": low-frequency (slow-drift) response omitted");
 
+  // Wind and current (issue 11): mean loads on the statics too.
+  r.environment = prepare_environment(design, condition_in, o.environment);
+  condition.external_force += r.environment.mean_load;
+  for (const auto& n : r.environment.notes) r.warnings.push_back("environment: " + n);
+
   const MooringModel model(design, condition);
   r.equilibrium = solve_equilibrium(model);
   for (const auto& w : r.equilibrium.warnings) r.warnings.push_back("statics: " + w);
 
   r.system = make_motion_system(design, r.equilibrium, db, o.system);
   for (const auto& w : r.system.warnings) r.warnings.push_back(w);
+  r.system.mooring_stiffness += r.environment.stiffness;  // coefficient-slope yaw stiffness
+  r.system.linear_damping += r.environment.damping;       // current damping (when asked)
   r.modes = natural_modes(db, r.system);
 
   // Integration grid: the sea's energetic range and peaks, plus the moored resonances.
@@ -555,20 +562,38 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   response_spectra(table, sea, ws);
   r.wave_spectra = ws.spectra;
 
+  double wp_min = std::numeric_limits<double>::infinity();
+  for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
+  double wn_max = 0;
+  for (int i : {0, 1, 5})
+    if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
+      wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
+  const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
+  std::size_t lf_count = static_cast<std::size_t>(std::ceil(mu_max / o.drift.omega_step_rad_s)) + 2;
+  double lf_step = o.drift.omega_step_rad_s;
   if (drift) {
     const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
     for (const auto& n : force.notes) r.warnings.push_back(n);
-    double wp_min = std::numeric_limits<double>::infinity();
-    for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
-    double wn_max = 0;
-    for (int i : {0, 1, 5})
-      if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
-        wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
-    const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
     const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
     for (const auto& n : lf.notes) r.warnings.push_back(n);
     r.mu_rad_s = lf.mu_rad_s;
     r.low_frequency_spectra = lf.spectra;
+    lf_step = force.mu_step_rad_s;  // the same samples give the same LF grid
+    lf_count = force.s.size();
+  }
+  if (r.environment.gusts) {  // wind gusts (issue 11), independent of the waves: spectra add
+    const DriftForceSpectrum wind = wind_force_spectrum(r.environment, lf_step, lf_count);
+    for (const auto& n : wind.notes) r.warnings.push_back(n);
+    const LowFrequencyResponse lf = low_frequency_response(db, r.system, wind, rows, r.modes, mu_max, o.drift);
+    if (r.mu_rad_s.size() > 0 && r.mu_rad_s.size() != lf.mu_rad_s.size())
+      throw ModelError("wind low-frequency grid differs from the slow-drift grid");
+    if (r.mu_rad_s.size() == 0) {
+      r.mu_rad_s = lf.mu_rad_s;
+      r.low_frequency_spectra = lf.spectra;
+    } else {
+      r.low_frequency_spectra += lf.spectra;
+    }
+    r.wind_spectra = lf.spectra;
   }
 
   const statistics::LfWfCombination other = o.combination == statistics::LfWfCombination::root_sum_square
@@ -583,6 +608,8 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     if (r.mu_rad_s.size() > 1) ml = row_moments(r.mu_rad_s, r.low_frequency_spectra, q);
     res.wave_frequency = quantity_statistics(mw, quantities[i].mean, o.statistics);
     res.low_frequency = quantity_statistics(ml, quantities[i].mean, o.statistics);
+    if (r.wind_spectra.rows() > 0)
+      res.wind_low_frequency = quantity_statistics(row_moments(r.mu_rad_s, r.wind_spectra, q), quantities[i].mean, o.statistics);
     statistics::SpectralMoments mt{mw.m0 + ml.m0, mw.m1 + ml.m1, mw.m2 + ml.m2, mw.m4 + ml.m4};
     res.combined = quantity_statistics(mt, quantities[i].mean, o.statistics);
     const auto c1 = statistics::combine_lf_wf(mw, ml, o.statistics.duration_s, o.combination);

@@ -281,7 +281,52 @@ WaveSystem read_system(const JsonView& v, bool allow_components_keys, std::size_
 
 }  // namespace
 
+namespace {
+
+// The optional "wind" and "current" objects of a sea-state file (docs/wind-current.md).
+SeaStateWind read_wind(const JsonView& v) {
+  v.expect_object();
+  v.allow_only({"speed_m_s", "direction_deg", "height_m", "spectrum"});
+  SeaStateWind w;
+  w.source = v.file();
+  w.speed_m_s = v.number("speed_m_s", "m/s", 0.0, 99.9);
+  w.direction_deg = v.number("direction_deg", "deg, direction the wind blows to relative to the ship", -360, 360);
+  if (!v.has("height_m"))
+    v.fail("wind speed at an unknown height: give \"height_m\" [m above the water] (coefficients refer to 10 m)");
+  w.height_m = v.number("height_m", "m above the water", 0.1, 300.0);
+  w.spectrum = v.string_or("spectrum", "none");
+  return w;
+}
+
+SeaStateCurrent read_current(const JsonView& v) {
+  v.expect_object();
+  v.allow_only({"speed_m_s", "direction_deg", "linear_damping"});
+  SeaStateCurrent c;
+  c.speed_m_s = v.number("speed_m_s", "m/s", 0.0, 10.0);
+  c.direction_deg = v.number("direction_deg", "deg, direction the current flows to relative to the ship", -360, 360);
+  c.linear_damping = v.boolean_or("linear_damping", false);
+  return c;
+}
+
+DirectionalSeaState read_waves(const JsonView& view);
+
+}  // namespace
+
 DirectionalSeaState read_sea_state(const JsonView& view) {
+  view.expect_object();
+  if (!view.has("wind") && !view.has("current")) return read_waves(view);
+  nlohmann::json rest = view.value();
+  rest.erase("wind");
+  rest.erase("current");
+  DirectionalSeaState sea = read_waves(JsonView(rest, view.file(), view.path()));
+  if (view.has("wind")) sea.wind = read_wind(view.at("wind"));
+  if (view.has("current")) sea.current = read_current(view.at("current"));
+  return sea;
+}
+
+namespace {
+
+DirectionalSeaState read_waves(const JsonView& view) {
   view.expect_object();
   std::vector<WaveSystem> systems;
   std::string name;
@@ -303,6 +348,8 @@ DirectionalSeaState read_sea_state(const JsonView& view) {
     view.fail(e.what());
   }
 }
+
+}  // namespace
 
 DirectionalSeaState read_sea_state_file(const std::string& path) {
   const nlohmann::json document = parse_json_file(path);

@@ -28,6 +28,11 @@ struct LoadingCondition {
   double waterplane_area_m2 = 0.0;
   double lcf_m = 0.0;               // centre of flotation forward of midship
   double frontal_windage_m2 = 0.0, lateral_windage_m2 = 0.0;
+  // Wind-load geometry (Isherwood 1972 estimate, docs/wind-current.md); <= 0 / -1: not given.
+  double lateral_windage_centroid_from_bow_m = 0.0;  // C: centroid of the lateral projection aft of the bow
+  double windage_perimeter_m = 0.0;                  // S: perimeter of the lateral projection without waterline
+  double superstructure_lateral_area_m2 = 0.0;       // A_SS
+  double mast_groups = -1.0;                         // M: distinct groups of masts or king posts
   std::vector<std::string> estimates;  // which values were estimated (and how), for the record
 };
 

@@ -26,10 +26,13 @@
 #include <Eigen/Dense>
 #include <array>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/environment/coefficients.hpp"
+#include "moorspec/environment/loads.hpp"
 #include "moorspec/mooring/design.hpp"
 #include "moorspec/hydro/hydro.hpp"
 #include "moorspec/waves/sea_state.hpp"
@@ -298,9 +301,44 @@ LowFrequencyResponse low_frequency_response(const HydroDatabase& db, const Motio
                                             const NaturalModes& modes, double mu_max_rad_s,
                                             const DriftOptions& options = {});
 
+// --- wind and current (issue 11; src/response/response_environment.cpp, docs/wind-current.md) ------
+
+/// Wind and current of the case. Speeds 0: none (the analysis is then unchanged).
+struct EnvironmentOptions {
+  environment::WindCondition wind;
+  environment::CurrentCondition current;
+  /// User coefficient tables; absent: the built-in estimates (Isherwood 1972 wind, UFC 4-159-03 current).
+  std::optional<environment::CoefficientSet> wind_coefficients, current_coefficients;
+  /// Add K(:, yaw) = -dF/dpsi from the coefficient slopes (the incidence changes as the ship yaws).
+  bool yaw_stiffness_from_coefficient_slope = true;
+};
+
+/// Everything the analysis needs of the environment at one berth condition.
+struct EnvironmentSetup {
+  bool wind = false, current = false, gusts = false;
+  environment::EnvironmentLoadCase load_case;
+  environment::ShipLoadGeometry ship;
+  Vec6 mean_load = Vec6::Zero();   ///< wind + current about the CoG [N, N m]
+  Vec6 wind_load = Vec6::Zero(), current_load = Vec6::Zero();
+  Mat6 stiffness = Mat6::Zero();   ///< coefficient-slope yaw stiffness [N/rad, N m/rad]
+  Mat6 damping = Mat6::Zero();     ///< current linear damping (when asked) [N s/m, N m s/m]
+  double wind_speed_10m_m_s = 0;   ///< U10 [m/s]
+  std::vector<std::string> notes;  ///< coefficient sources, profile conversion
+};
+
+/// Coefficients (tables at the loading, or the estimates), mean loads, slope stiffness, damping.
+/// InputError for bad wind/current values or missing loading conditions in the tables.
+EnvironmentSetup prepare_environment(const Design& design, const BerthCondition& condition,
+                                     const EnvironmentOptions& options);
+
+/// Linearised wind force cross-spectrum S_pr = (2 F_p/U)(2 F_r/U) S_u(mu) on mu = j step,
+/// j = 0..count-1, for (surge, sway, yaw) [N^2 s/rad, ...] (gust.hpp), in the slow-drift layout.
+DriftForceSpectrum wind_force_spectrum(const EnvironmentSetup& env, double step_rad_s, std::size_t count);
+
 // --- the whole analysis ------------------------------------------------------------------------------
 
 struct ResponseOptions {
+  EnvironmentOptions environment;            ///< wind and current (none by default)
   SystemOptions system;
   TransferOptions transfer;
   StatisticsOptions statistics;
@@ -318,7 +356,8 @@ struct ResponseOptions {
 struct QuantityResult {
   Quantity quantity;
   QuantityStatistics wave_frequency;   ///< first order
-  QuantityStatistics low_frequency;    ///< slow drift (zeros without drift)
+  QuantityStatistics low_frequency;    ///< slow drift + wind gusts (zeros without either)
+  QuantityStatistics wind_low_frequency;  ///< the wind-gust part of low_frequency alone
   QuantityStatistics combined;         ///< WF + LF spectra summed (root-sum-square form)
   double dnv_extreme = 0;              ///< max(MPM_wf + 2 s_lf, 2 s_wf + MPM_lf) over the duration
   double rss_extreme = 0;              ///< sigma_tot sqrt(2 ln(duration/Tz_tot))
@@ -333,7 +372,9 @@ struct ResponseResult {
   Eigen::VectorXd omega_rad_s;        ///< WF grid
   Eigen::MatrixXd wave_spectra;       ///< n_q x n_omega
   Eigen::VectorXd mu_rad_s;           ///< LF grid (empty without drift)
-  Eigen::MatrixXd low_frequency_spectra;
+  Eigen::MatrixXd low_frequency_spectra;  ///< slow drift + wind gusts on mu_rad_s
+  Eigen::MatrixXd wind_spectra;           ///< the wind-gust part on mu_rad_s (empty without gusts)
+  EnvironmentSetup environment;
   double energy_fraction_in_range = 1.0;
   std::vector<std::string> warnings;
 };

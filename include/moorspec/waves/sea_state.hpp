@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,25 @@ struct SeaComponent {
   SpectrumPtr spectrum;    ///< weight already applied: use density_m2s_rad directly
 };
 
+/// Wind given with a sea state (docs/wind-current.md); used by environment/response (issue 11).
+struct SeaStateWind {
+  double speed_m_s = 0.0;      ///< mean speed at height_m [m/s]
+  double direction_deg = 0.0;  ///< direction the wind blows to, relative to the ship [deg] (as waves)
+  double height_m = 10.0;      ///< height of the speed above the water [m] (required in files)
+  std::string spectrum = "none";  ///< gust spectrum: none, harris, api, npd
+  std::string source;          ///< file name, for messages
+};
+/// Current given with a sea state (depth-averaged over the draft).
+struct SeaStateCurrent {
+  double speed_m_s = 0.0;      ///< [m/s]
+  double direction_deg = 0.0;  ///< direction it flows to, relative to the ship [deg]
+  bool linear_damping = false; ///< add the drag's velocity derivative as linear damping
+};
+
 /// A discretised sea state.
 struct DirectionalSeaState {
+  std::optional<SeaStateWind> wind;        ///< from the file's "wind" object, if any
+  std::optional<SeaStateCurrent> current;  ///< from the file's "current" object, if any
   std::string name;
   std::vector<WaveSystem> systems;       ///< the input systems (for reports)
   std::vector<SeaComponent> components;  ///< the directional components (for solvers)

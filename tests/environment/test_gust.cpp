@@ -1,0 +1,73 @@
+// Gust spectra: variances by quadrature against their closed forms, unit conversion Hz -> rad/s,
+// the stated API turbulence intensity, and the report's ordering (API gustier than Harris-DNV).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "moorspec/environment/gust.hpp"
+#include "moorspec/environment/loads.hpp"
+
+using namespace moorspec;
+using namespace moorspec::environment;
+
+namespace {
+
+// int_0^inf S(f) df by the trapezoidal rule in log f on [1e-7, 1e6] Hz (independent of variance()).
+double quadrature_variance(const GustSpectrum& g, bool per_rad) {
+  const int n = 300000;
+  const double a = std::log(1e-7), b = std::log(1e6), h = (b - a) / n;
+  double sum = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double f = std::exp(a + k * h);
+    const double w = (k == 0 || k == n) ? 0.5 : 1.0;
+    sum += per_rad ? w * g.density(2 * units::pi * f) * 2 * units::pi * f * h : w * g.density_per_hz(f) * f * h;
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("gust spectra integrate to their closed-form variances", "[environment][gust]") {
+  for (GustSpectrumKind k : {GustSpectrumKind::harris_dnv, GustSpectrumKind::api, GustSpectrumKind::npd}) {
+    GustSpectrum g;
+    g.kind = k;
+    g.mean_speed_10m_m_s = 11.6;
+    const double q = quadrature_variance(g, false);
+    // The f^-5/3 tail beyond 1e6 Hz holds ~1e-5 of the variance (it is 3e-4 beyond 1e3 Hz).
+    CHECK(q == Approx(g.variance()).epsilon(3e-5));
+    // Per rad/s: the same variance.
+    CHECK(quadrature_variance(g, true) == Approx(q).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("API turbulence intensity at 10 m and the report's ordering of the spectra", "[environment][gust]") {
+  GustSpectrum api;
+  api.kind = GustSpectrumKind::api;
+  api.mean_speed_10m_m_s = 11.6;
+  const double i10 = 0.15 * std::pow(10.0 / 20.0, -0.125);
+  CHECK(std::sqrt(api.variance()) == Approx(i10 * 11.6));
+  GustSpectrum harris;
+  harris.kind = GustSpectrumKind::harris_dnv;
+  harris.mean_speed_10m_m_s = 11.6;
+  // Harris-DNV: sigma^2 = 4 kappa U^2 * 1.6694 (kappa 0.002): sigma/U = 0.1156.
+  CHECK(std::sqrt(harris.variance()) / 11.6 == Approx(0.1156).epsilon(1e-3));
+  // Report 7.2: the API spectrum has the stronger gusts (in variance and at the moored periods,
+  // 60-200 s).
+  CHECK(api.variance() > harris.variance());
+  for (double period : {60.0, 100.0, 200.0}) CHECK(api.density(2 * units::pi / period) > harris.density(2 * units::pi / period));
+}
+
+TEST_CASE("wind profile and bad wind input", "[environment][gust][errors]") {
+  WindCondition w;
+  w.speed_m_s = 12.0;
+  w.height_m = 20.0;
+  CHECK(w.speed_at_reference_m_s() == Approx(12.0 * std::pow(0.5, 1.0 / 7.0)));
+  w.height_m = 0.0;  // unknown height
+  CHECK_THROWS_WITH(check_wind(w, "sea.json", "/wind/"), Catch::Contains("height"));
+  w.height_m = 10.0;
+  w.speed_m_s = std::nan("");
+  CHECK_THROWS_AS(check_wind(w, "sea.json", "/wind/"), InputError);
+  CHECK_THROWS_WITH(parse_gust_spectrum("kaimal", "<command line>", "--wind-spectrum"), Catch::Contains("--wind-spectrum"));
+  CurrentCondition c;
+  c.speed_m_s = -1;
+  CHECK_THROWS_AS(check_current(c, "sea.json", "/current/"), InputError);
+}

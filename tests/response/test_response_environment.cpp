@@ -1,0 +1,79 @@
+// Wind gusts in the spectral solver (issue 11): the low-frequency gust response of a single degree
+// of freedom against the closed-form integral of |H|^2 (2 F / U)^2 S_u, and the grid convergence.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "moorspec/response/response.hpp"
+
+using namespace moorspec;
+using namespace moorspec::response;
+
+namespace {
+
+HydroDatabase still_database() {
+  HydroDatabase db;
+  db.source = "synthetic, no hydrodynamics";
+  db.water_depth_m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 50; ++i) db.omega_rad_s.push_back(0.01 + 0.06 * i);
+  db.heading_rad = {0.0, units::pi};
+  db.added_mass.assign(db.omega_rad_s.size(), Mat6::Zero());
+  db.radiation_damping.assign(db.omega_rad_s.size(), Mat6::Zero());
+  db.excitation.values.assign(db.omega_rad_s.size() * 2, Vec6c::Zero());
+  db.excitation.mode_present.fill(true);
+  db.has_hydrostatics = true;
+  return db;
+}
+
+}  // namespace
+
+TEST_CASE("gust response of a single degree of freedom matches the closed-form integral", "[response][wind]") {
+  // Sway SDOF: m = 1.5e8 kg (LNG carrier + added mass), k = 3e6 N/m -> Tn = 44 s, zeta = 5 %.
+  const double m = 1.5e8, k = 3.0e6, wn = std::sqrt(k / m), c = 2 * 0.05 * m * wn;
+  const double u10 = 11.6, f2 = 1.2e6;  // mean sway wind force [N]
+  MotionSystem sys;
+  sys.mass = Mat6::Identity() * m;
+  sys.hydrostatic_stiffness = Mat6::Identity() * k;
+  sys.linear_damping = Mat6::Identity() * c;
+  NaturalModes modes;
+  modes.period_s[1] = 2 * units::pi / wn;
+  modes.damping_ratio[1] = 0.05;
+  EnvironmentSetup env;
+  env.wind = env.gusts = true;
+  env.wind_speed_10m_m_s = u10;
+  env.wind_load[1] = f2;
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(1, 6);
+  rows(0, 1) = 1.0;  // sway displacement
+  const HydroDatabase db = still_database();
+  for (auto kind : {environment::GustSpectrumKind::harris_dnv, environment::GustSpectrumKind::api}) {
+    env.load_case.wind.spectrum = kind;
+    environment::GustSpectrum g;
+    g.kind = kind;
+    g.mean_speed_10m_m_s = u10;
+    const double mu_max = 4 * wn, step = 5e-4;
+    DriftOptions o;
+    const auto force = wind_force_spectrum(env, step, static_cast<std::size_t>(mu_max / step) + 2);
+    const LowFrequencyResponse lf = low_frequency_response(db, sys, force, rows, modes, mu_max, o);
+    const double solver = row_moments(lf.mu_rad_s, lf.spectra, 0).m0;
+    // Closed form of the same integral on the same range, by a fine independent midpoint rule.
+    const double a = lf.mu_rad_s[0], b = lf.mu_rad_s[lf.mu_rad_s.size() - 1];
+    const int n = 400000;
+    double exact = 0;
+    for (int i = 0; i < n; ++i) {
+      const double w = a + (b - a) * (i + 0.5) / n;
+      const double h2 = 1.0 / ((k - m * w * w) * (k - m * w * w) + (c * w) * (c * w));
+      exact += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * (b - a) / n;
+    }
+    INFO(environment::gust_spectrum_name(kind) << ": solver " << solver << " m^2, closed form " << exact);
+    CHECK(solver == Approx(exact).epsilon(5e-3));
+    // The range [mu_min, 4 wn] misses little: the closed form from 1e-6 to 40 wn adds < 2 %.
+    double wide = 0;
+    const int nw = 800000;
+    const double la = std::log(1e-6), lb = std::log(40 * wn);
+    for (int i = 0; i < nw; ++i) {
+      const double w = std::exp(la + (lb - la) * (i + 0.5) / nw);
+      const double h2 = 1.0 / ((k - m * w * w) * (k - m * w * w) + (c * w) * (c * w));
+      wide += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * w * (lb - la) / nw;
+    }
+    CHECK(wide / exact - 1.0 < 0.02);
+  }
+}
