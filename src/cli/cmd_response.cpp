@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "environment_args.hpp"
 #include "moorspec/response/response.hpp"
 #include "registry.hpp"
 
@@ -22,6 +23,7 @@ struct ResponseArgs {
   std::string slow_drift = "auto";
   double lf_damping_pct = 0.0;
   bool no_drift = false, spectra = false, json = false;
+  EnvironmentArgs environment;
 };
 
 double deg_if_rotation(const Quantity& q, double v) { return q.unit == "rad" ? units::to_deg(v) : v; }
@@ -35,6 +37,7 @@ nlohmann::json motion_json(const QuantityResult& r) {
           {"std", c(r.combined.std)},
           {"std_wave_frequency", c(r.wave_frequency.std)},
           {"std_low_frequency", c(r.low_frequency.std)},
+          {"std_wind", c(r.wind_low_frequency.std)},
           {"significant", c(r.combined.significant)},
           {"significant_double_amplitude", c(2 * r.combined.significant)},
           {"tz_s", r.combined.tz_s},
@@ -59,6 +62,10 @@ nlohmann::json force_json(const QuantityResult& r, bool line) {
                       {"std_t", t(r.combined.std)},
                       {"std_wave_frequency_kN", kn(r.wave_frequency.std)},
                       {"std_low_frequency_kN", kn(r.low_frequency.std)},
+                      {"std_wind_kN", kn(r.wind_low_frequency.std)},
+                      {"max_3h_wave_frequency_t", t(r.wave_frequency.max_duration)},
+                      {"max_3h_wind_t", t(r.wind_low_frequency.max_duration)},
+                      {"mean_max_10min_wind_t", t(r.wind_low_frequency.mean_max_interval)},
                       {"significant_t", t(r.combined.significant)},
                       {"tz_s", r.combined.tz_s},
                       {"cycles_10min", r.combined.cycles_per_interval},
@@ -116,6 +123,7 @@ nlohmann::json result_json(const ResponseArgs& a, const DatabaseChoice& choice, 
   out["damping_ratio"] = zeta;
   out["mean_drift"] = {{"surge_kN", r.mean_drift[0] / units::kN}, {"sway_kN", r.mean_drift[1] / units::kN},
                        {"yaw_kNm", r.mean_drift[5] / units::kN}};
+  out["environment"] = environment_json(r.environment);
   out["energy_fraction_in_database_range"] = r.energy_fraction_in_range;
   out["frequencies"] = {{"wave_frequency_count", r.omega_rad_s.size()}, {"low_frequency_count", r.mu_rad_s.size()}};
   if (a.spectra) {
@@ -183,6 +191,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--slow-drift", a->slow_drift,
                   "auto | newman | qtf: slow-drift force spectrum (auto: full difference QTF when the database "
                   "has one for the wave headings, else Newman)");
+  a->environment.add_options(sub);
   sub->add_flag("--spectra", a->spectra, "include the response spectra in the JSON");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->callback([a, sub] {
@@ -200,6 +209,7 @@ CommandRegistration reg([](CLI::App& app) {
     const waves::DirectionalSeaState sea =
         parametric ? waves::sea_state_from_parameters(a->hs_m, a->tp_s, a->gamma, a->direction_deg, a->spreading)
                    : waves::read_sea_state_file(a->sea);
+    const EnvironmentOptions environment = a->environment.options(sub, sea);
     Design design = load_design(a->design);
     const PretensionResult pre = set_lengths_from_pretension(design);
     const LoadingCondition loading = design.ship.at_loading(a->loading_pct);
@@ -213,6 +223,7 @@ CommandRegistration reg([](CLI::App& app) {
     o.drift.slow_drift_method = a->slow_drift == "newman" ? SlowDriftMethod::newman
                                 : a->slow_drift == "qtf"  ? SlowDriftMethod::full_qtf
                                                           : SlowDriftMethod::automatic;
+    o.environment = environment;
     BerthCondition c;
     c.water_level_m = a->water_level_m;
     c.loading_pct = a->loading_pct;
