@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "moorspec/core/json_input.hpp"
 #include "moorspec/response/response.hpp"
+#include "test_paths.hpp"
 
 using namespace moorspec;
 using namespace moorspec::response;
@@ -75,5 +77,42 @@ TEST_CASE("gust response of a single degree of freedom matches the closed-form i
       wide += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * w * (lb - la) / nw;
     }
     CHECK(wide / exact - 1.0 < 0.02);
+  }
+}
+
+TEST_CASE("December 1 wind: LF grid convergence and the report's findings (7.2)", "[response][wind][withnell]") {
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const BerthCondition c{1.3, 100.0, Vec6::Zero()};
+  const LoadingCondition loading = design.ship.at_loading(100.0);
+  const DatabaseChoice db = choose_database(test::source_path("hydro"), loading.draft_m, 1.3 - design.jetty.bottom_level_m);
+  const auto sea = waves::read_sea_state(JsonView(nlohmann::json::parse(R"({"hs_m": 0.12, "tm01_s": 13.0,
+      "gamma": 3.3, "direction_deg": 192})"), "dec1"));
+  auto run = [&](environment::GustSpectrumKind kind, int points, double step) {
+    ResponseOptions o;
+    o.environment.wind.speed_m_s = 11.6;
+    o.environment.wind.direction_rad = units::to_rad(273.0);
+    o.environment.wind.spectrum = kind;
+    o.drift.low_frequency_points = points;
+    o.drift.omega_step_rad_s = step;
+    return analyse(design, c, db.database, sea, o);
+  };
+  const ResponseResult base = run(environment::GustSpectrumKind::harris_dnv, 160, 0.002);
+  const ResponseResult fine = run(environment::GustSpectrumKind::harris_dnv, 320, 0.001);
+  const ResponseResult api = run(environment::GustSpectrumKind::api, 160, 0.002);
+  for (std::size_t i = 0; i < base.quantities.size(); ++i) {
+    const auto& q = base.quantities[i];
+    if (q.quantity.kind != QuantityKind::line) continue;
+    // Grid: halving the difference-frequency step and doubling the LF points moves the wind std
+    // by less than 1 % (measured: docs/wind-current.md).
+    CHECK(q.wind_low_frequency.std == Approx(fine.quantities[i].wind_low_frequency.std).epsilon(0.01));
+    const int id = q.quantity.index + 1;
+    if ((id >= 3 && id <= 5) || (id >= 12 && id <= 14)) {
+      INFO("breast line " << id);
+      // 7.2: the wave part of the breast-line dynamics exceeds the wind part ...
+      CHECK(q.wave_frequency.std > q.wind_low_frequency.std);
+      // ... and the API spectrum gives larger gust loads than Harris-DNV.
+      CHECK(api.quantities[i].wind_low_frequency.std > 1.2 * q.wind_low_frequency.std);
+    }
   }
 }
