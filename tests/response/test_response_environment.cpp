@@ -66,8 +66,8 @@ TEST_CASE("gust response of a single degree of freedom matches the closed-form i
       exact += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * (b - a) / n;
     }
     INFO(environment::gust_spectrum_name(kind) << ": solver " << solver << " m^2, closed form " << exact);
-    CHECK(solver == Approx(exact).epsilon(5e-3));
-    // The range [mu_min, 4 wn] misses little: the closed form from 1e-6 to 40 wn adds < 2 %.
+    CHECK(solver == Approx(exact).epsilon(1e-3));  // measured 5.7e-5 (Harris), 7.7e-5 (API)
+    // The range [mu_min, 4 wn] misses little: the closed form from 1e-6 to 40 wn adds < 0.5 %.
     double wide = 0;
     const int nw = 800000;
     const double la = std::log(1e-6), lb = std::log(40 * wn);
@@ -76,7 +76,7 @@ TEST_CASE("gust response of a single degree of freedom matches the closed-form i
       const double h2 = 1.0 / ((k - m * w * w) * (k - m * w * w) + (c * w) * (c * w));
       wide += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * w * (lb - la) / nw;
     }
-    CHECK(wide / exact - 1.0 < 0.02);
+    CHECK(wide / exact - 1.0 < 0.005);  // measured 0.20 % (Harris), 0.16 % (API)
   }
 }
 
