@@ -52,9 +52,9 @@ void print_table(const OcimfResult& r) {
   std::cout << "OCIMF standard environment, water depth " << fixed(r.water_depth_m, 2) << " m\n";
   std::cout << " wind: " << r.wind_source << "\n current: " << r.current_source << "\n";
   for (const auto& c : r.criteria) std::cout << " criterion " << c.name << ": " << c.limit << " [" << c.source << "]\n";
-  std::cout << "\n wind_to_deg  current                                            line  %WLL    fender  kN      %rated  pass\n";
+  std::cout << "\n wind_to_deg  current                                                         line  %WLL    fender  kN      %rated  pass\n";
   for (const auto& k : r.cases) {
-    std::cout << "  " << std::setw(8) << fixed(k.wind_alpha_deg, 0) << "   " << std::left << std::setw(50) << k.current
+    std::cout << "  " << std::setw(8) << fixed(k.wind_alpha_deg, 0) << "   " << std::left << std::setw(62) << k.current
               << std::right;
     if (!k.converged) {
       std::cout << "  no equilibrium: " << k.failure << "\n";

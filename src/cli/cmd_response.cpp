@@ -169,6 +169,11 @@ void print_table(const ResponseResult& r, const std::vector<std::string>& warnin
   std::cout << "\n natural periods [s]:";
   for (int k = 0; k < 6; ++k) std::cout << " " << kModeNames[k] << " " << fixed(r.modes.period_s[k], 1);
   std::cout << "\n";
+  if (r.environment.wind || r.environment.current) {
+    const Vec6& f = r.environment.mean_load;
+    std::cout << " mean wind + current load: surge " << fixed(f[0] / units::kN, 1) << " kN, sway " << fixed(f[1] / units::kN, 1)
+              << " kN, yaw " << fixed(f[5] / units::kN, 0) << " kN m (in the statics)\n";
+  }
   for (const auto& w : warnings) std::cout << " warning: " << w << "\n";
 }
 
