@@ -116,3 +116,29 @@ TEST_CASE("December 1 wind: LF grid convergence and the report's findings (7.2)"
     }
   }
 }
+
+TEST_CASE("current from a sea-state file: steady force in the statics and linear damping", "[response][current]") {
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const BerthCondition c{1.3, 100.0, Vec6::Zero()};
+  const LoadingCondition loading = design.ship.at_loading(100.0);
+  const DatabaseChoice db = choose_database(test::source_path("hydro"), loading.draft_m, 1.3 - design.jetty.bottom_level_m);
+  const auto sea = waves::read_sea_state(JsonView(nlohmann::json::parse(R"({"hs_m": 0.12, "tm01_s": 13.0,
+      "gamma": 3.3, "direction_deg": 192, "current": {"speed_m_s": 0.4, "direction_deg": 90, "linear_damping": true}})"),
+                                                   "current.json"));
+  REQUIRE(sea.current);
+  ResponseOptions o;
+  o.environment.current.speed_m_s = sea.current->speed_m_s;
+  o.environment.current.direction_rad = units::to_rad(sea.current->direction_deg);
+  o.environment.current.linear_damping = sea.current->linear_damping;
+  const ResponseResult with = analyse(design, c, db.database, sea, o);
+  const ResponseResult without = analyse(design, c, db.database, sea, ResponseOptions{});
+  const double f2 = with.environment.current_load[1];
+  CHECK(f2 > 0);  // flows to port: pushes the ship off the jetty
+  CHECK(with.equilibrium.displacement[1] > without.equilibrium.displacement[1]);
+  // Beam current: B22 = 2 F2 / V added to the system's linear damping.
+  CHECK(with.system.linear_damping(1, 1) - without.system.linear_damping(1, 1) == Approx(2 * f2 / 0.4).epsilon(1e-4));
+  // A sea-state wind without a height is bad input.
+  CHECK_THROWS_WITH(waves::read_sea_state(JsonView(nlohmann::json::parse(R"({"hs_m": 0.1, "tp_s": 12, "direction_deg": 180,
+      "wind": {"speed_m_s": 10, "direction_deg": 90}})"), "nowind.json")), Catch::Contains("unknown height"));
+}
