@@ -1,0 +1,145 @@
+// Batches of sea states on one berth design (issue 12): a hindcast or scatter table through the
+// spectral response, one result per case, failed cases kept with their reason.
+//
+// Fast path (default). Everything that does not depend on the sea is made once per berth
+// condition (water level, loading) and database: the static equilibrium, the motion system, the
+// natural modes, the transfer functions H_q(w, beta) of every output quantity on a fixed frequency
+// grid (uniform step over the database range, refined at the moored resonances as the response
+// solver does), and from them the real products
+//     P_q(w, h) = |H_q(w, beta_h)|^2,   C_q(w, h) = Re(H_q(w, beta_h) conj H_q(w, beta_h+1)).
+// A sea component at heading beta between beta_h and beta_h+1 (weight t on h+1) has
+// |(1 - t) H_h + t H_h+1|^2 = (1 - t)^2 P_h + t^2 P_h+1 + 2 t (1 - t) C_h, so per case only the
+// spreading weights are folded into per-heading coefficients a_h, b_h and
+//     S_q(w) = S(w) sum_h (a_h P_q(w, h) + b_h C_q(w, h))
+// is summed into the spectral moments; the statistics are response::quantity_statistics
+// (eq. 6.3-6.5). The sea state costs no quadrature (fast_sea_state.hpp).
+//
+// The fast path is the wave-frequency response without the second-order terms: it equals
+// `moorspec response --no-drift` for the same case to the frequency-grid difference (measured in
+// tests/batch/test_batch.cpp, docs/batch.md). `full_response` runs response::analyse per case
+// instead (the same result as `moorspec response`, slow drift included; ~1000x slower).
+#pragma once
+
+#include <Eigen/Dense>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "moorspec/batch/cases.hpp"
+#include "moorspec/batch/fast_sea_state.hpp"
+#include "moorspec/criteria/criteria.hpp"
+#include "moorspec/response/response.hpp"
+
+namespace moorspec::batch {
+
+struct BatchOptions {
+  /// Hydro database stem or directory (response::choose_database per condition). Required.
+  std::string hydro;
+  response::SystemOptions system;
+  response::StatisticsOptions statistics;
+  /// Uniform step of the fixed frequency grid over the database range [rad/s]. Converged:
+  /// halving it changes line maxima by < 1e-3 (docs/batch.md).
+  double omega_step_rad_s = 0.005;
+  /// Fewer than this fraction of the wave energy inside the database range: the case fails
+  /// (as response::analyse's require_energy_in_range).
+  double min_energy_fraction = 0.95;
+  /// Per case response::analyse instead of the fast path (includes mean and slow drift).
+  bool full_response = false;
+  response::ResponseOptions response;  ///< options of the full path
+  int threads = 1;                     ///< worker threads (>= 1)
+};
+
+/// Everything of one berth condition that does not depend on the sea state.
+struct ConditionModel {
+  double water_level_m = 0.0;
+  double loading_pct = 50.0;
+  std::string error;  ///< non-empty: the set-up failed; every case of this condition fails with it
+  std::string database_description;
+  std::vector<std::string> warnings;  ///< database choice, statics, system
+  std::shared_ptr<const HydroDatabase> database;
+  Equilibrium equilibrium;
+  response::MotionSystem system;
+  response::NaturalModes modes;
+  std::vector<response::Quantity> quantities;  ///< standard_quantities with the manifold
+  response::TransferTable headings;            ///< grid and heading set (transfer values dropped)
+  Eigen::VectorXd trapezoid_weight;            ///< node weights of the trapezoidal rule [rad/s]
+  /// power[(f * n_heading + h) * n_q + q] = P_q(w_f, h), cross likewise C_q (h + 1 wraps if periodic)
+  std::vector<double> power, cross;
+};
+
+/// Per-thread buffers of the fast path (sized on first use; nothing allocates per case after).
+struct CaseWorkspace {
+  std::vector<double> density, heading_a, heading_b, y, m0, m1, m2, m4;
+  std::vector<int> active_headings;
+};
+
+/// The outcome of one case: statistics of every quantity (fast path: wave frequency; full path:
+/// combined), measures, criteria. `ok` false keeps the reason (bad row or failed analysis).
+struct CaseOutcome {
+  SeaCase input;
+  bool ok = false;
+  std::string reason;
+  std::vector<response::QuantityStatistics> statistics;  ///< same order as the condition's quantities
+  criteria::CaseMeasures measures;
+  std::vector<criteria::CriterionResult> criteria;
+  bool pass = false;  ///< every criterion passed (false for a failed case)
+};
+
+using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;
+
+class BatchRunner {
+ public:
+  /// `design` must have its line lengths set (set_lengths_from_pretension) and outlive the runner;
+  /// `criteria` may be null (no pass/fail).
+  BatchRunner(const Design& design, BatchOptions options, const criteria::CriteriaSet* criteria = nullptr);
+
+  /// Builds the condition models of the cases' distinct (water level, loading), the JONSWAP scale
+  /// nodes and spreading weights they need. Set-up failures are kept per condition, not thrown.
+  void prepare(const std::vector<SeaCase>& cases);
+
+  /// The condition of a case (prepare() must have seen it; ModelError otherwise).
+  const ConditionModel& condition(double water_level_m, double loading_pct) const;
+
+  /// Statistics of every quantity for one valid case (fast or full path). Throws ModelError or
+  /// InputError for a case that cannot be analysed.
+  std::vector<response::QuantityStatistics> statistics(const SeaCase& c, CaseWorkspace& ws) const;
+
+  /// One case; never throws (failures become ok = false with the reason).
+  CaseOutcome run_case(const SeaCase& c, CaseWorkspace& ws) const;
+
+  /// The cases of `shard` (in file order), on options.threads threads; results in case order and
+  /// independent of the thread count. `progress` (may be empty) is called from the calling thread.
+  std::vector<CaseOutcome> run(const std::vector<SeaCase>& cases, const Shard& shard = {},
+                               const ProgressCallback& progress = {}) const;
+
+  const Design& design() const { return design_; }
+  const BatchOptions& options() const { return options_; }
+  const criteria::CriteriaSet* criteria() const { return criteria_; }
+  /// "wave-frequency fast path ..." or "full response ..." (for result files).
+  std::string model_description() const;
+  /// The conditions built so far, in (water level, loading) order.
+  std::vector<const ConditionModel*> conditions() const;
+
+ private:
+  void build_condition(ConditionModel& m) const;
+  std::vector<response::QuantityStatistics> fast_statistics(const ConditionModel& m, const SeaCase& c,
+                                                            CaseWorkspace& ws) const;
+  std::vector<response::QuantityStatistics> full_statistics(const ConditionModel& m, const SeaCase& c) const;
+
+  const Design& design_;
+  BatchOptions options_;
+  const criteria::CriteriaSet* criteria_;
+  std::map<std::pair<double, double>, std::unique_ptr<ConditionModel>> conditions_;
+  JonswapScaleTable scale_;
+  SpreadingTable spreading_;
+};
+
+/// The fixed frequency grid of a condition: uniform step over [omega_min, omega_max] plus the
+/// resonance refinement of the response solver (spacing zeta w_n / 6 within +-6 zeta w_n and
+/// coarser shoulders to +-30 zeta w_n; zeta clamped to [0.2 %, 50 %]) [rad/s].
+Eigen::VectorXd batch_frequency_grid(double omega_min_rad_s, double omega_max_rad_s, double step_rad_s,
+                                     const response::NaturalModes& modes);
+
+}  // namespace moorspec::batch

@@ -1,0 +1,330 @@
+// Batch runner: per-condition precomputation (statics, system, transfer products on a fixed grid),
+// the per-case fast path (spectrum weights, spreading, moments, statistics), threads and shards.
+// Physics and verification: batch.hpp, docs/batch.md.
+#include "moorspec/batch/batch.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "moorspec/waves/sea_state.hpp"
+
+namespace moorspec::batch {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * units::pi;
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+Eigen::VectorXd batch_frequency_grid(double lo, double hi, double step, const response::NaturalModes& modes) {
+  if (!(hi > lo) || !(lo >= 0) || !(step > 0))
+    throw ModelError("batch frequency grid: need 0 <= omega_min < omega_max and a positive step [rad/s]");
+  std::vector<double> g;
+  const int n = std::max(2, static_cast<int>(std::ceil((hi - lo) / step)));
+  for (int i = 0; i <= n; ++i) g.push_back(lo + (hi - lo) * i / n);
+  auto add_uniform = [&](double a, double b, int count) {
+    a = std::max(a, lo);
+    b = std::min(b, hi);
+    if (!(b > a)) return;
+    for (int i = 0; i <= count; ++i) g.push_back(a + (b - a) * i / count);
+  };
+  // The moored resonances inside the range, as response::analyse refines them (its grid options:
+  // 6 points per bandwidth zeta w_n within +-6 bandwidths, shoulders to +-30 at half density).
+  for (int i = 0; i < 6; ++i) {
+    const double tp = modes.period_s[i];
+    if (!std::isfinite(tp) || tp <= 0) continue;
+    const double wn = kTwoPi / tp;
+    if (wn < lo || wn > hi) continue;
+    const double zeta = std::clamp(modes.damping_ratio[i], 0.002, 0.5);
+    const double half = 6.0 * zeta * wn;
+    add_uniform(wn - half, wn + half, 72);
+    add_uniform(wn - 5 * half, wn + 5 * half, 36);
+  }
+  std::sort(g.begin(), g.end());
+  std::vector<double> u;
+  for (double w : g)
+    if (u.empty() || w - u.back() > 1e-9 * std::max(1.0, w)) u.push_back(w);
+  return Eigen::Map<const Eigen::VectorXd>(u.data(), static_cast<Eigen::Index>(u.size()));
+}
+
+BatchRunner::BatchRunner(const Design& design, BatchOptions options, const criteria::CriteriaSet* criteria)
+    : design_(design), options_(std::move(options)), criteria_(criteria) {
+  if (options_.hydro.empty()) throw InputError("<batch options>", "hydro", "a hydro database stem or directory is required");
+  if (!(options_.omega_step_rad_s > 0 && options_.omega_step_rad_s < 0.5))
+    throw InputError("<batch options>", "omega_step_rad_s", "expected a step in (0, 0.5) rad/s");
+  if (options_.threads < 1 || options_.threads > 256)
+    throw InputError("<command line>", "--threads", "expected 1..256 threads");
+}
+
+std::string BatchRunner::model_description() const {
+  if (options_.full_response)
+    return "full response per case (response::analyse: wave frequency + mean and slow drift; equals `moorspec response`)";
+  return "wave-frequency fast path (fixed grid step " + num(options_.omega_step_rad_s, 3) +
+         " rad/s + resonance refinement; no mean or slow drift: equals `moorspec response --no-drift` to the grid difference)";
+}
+
+void BatchRunner::build_condition(ConditionModel& m) const {
+  try {
+    const LoadingCondition loading = design_.ship.at_loading(m.loading_pct);
+    const double depth = m.water_level_m - design_.jetty.bottom_level_m;
+    response::DatabaseChoice choice = response::choose_database(options_.hydro, loading.draft_m, depth);
+    m.database_description = choice.description;
+    m.warnings = choice.warnings;
+    m.database = std::make_shared<const HydroDatabase>(std::move(choice.database));
+    m.database->validate();
+    BerthCondition bc;
+    bc.water_level_m = m.water_level_m;
+    bc.loading_pct = m.loading_pct;
+    m.equilibrium = solve_equilibrium(MooringModel(design_, bc));
+    for (const auto& w : m.equilibrium.warnings) m.warnings.push_back("statics: " + w);
+    if (options_.full_response) return;  // analyse() does the rest per case
+    m.system = response::make_motion_system(design_, m.equilibrium, *m.database, options_.system);
+    for (const auto& w : m.system.warnings) m.warnings.push_back(w);
+    m.modes = response::natural_modes(*m.database, m.system);
+    m.quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
+    const Eigen::VectorXd omega = batch_frequency_grid(m.database->omega_rad_s.front(), m.database->omega_rad_s.back(),
+                                                       options_.omega_step_rad_s, m.modes);
+    response::TransferTable t = response::compute_transfer(*m.database, m.system, omega, response::quantity_rows(m.quantities));
+    const Eigen::Index nf = omega.size(), nq = t.output.rows();
+    const Eigen::Index nh = static_cast<Eigen::Index>(t.heading_count());
+    m.power.assign(static_cast<std::size_t>(nf * nh * nq), 0.0);
+    m.cross.assign(static_cast<std::size_t>(nf * nh * nq), 0.0);
+    for (Eigen::Index f = 0; f < nf; ++f)
+      for (Eigen::Index h = 0; h < nh; ++h) {
+        const Eigen::Index next = h + 1 < nh ? h + 1 : (t.periodic ? 0 : -1);
+        const Complex* a = t.output.col(f * nh + h).data();
+        const Complex* b = next >= 0 ? t.output.col(f * nh + next).data() : nullptr;
+        double* p = m.power.data() + (f * nh + h) * nq;
+        double* c = m.cross.data() + (f * nh + h) * nq;
+        for (Eigen::Index q = 0; q < nq; ++q) {
+          p[q] = std::norm(a[q]);
+          c[q] = b ? (a[q] * std::conj(b[q])).real() : 0.0;
+        }
+      }
+    m.trapezoid_weight = Eigen::VectorXd::Zero(nf);
+    for (Eigen::Index f = 0; f + 1 < nf; ++f) {
+      const double h = 0.5 * (omega[f + 1] - omega[f]);
+      m.trapezoid_weight[f] += h;
+      m.trapezoid_weight[f + 1] += h;
+    }
+    t.output.resize(0, 0);
+    t.motion.clear();
+    m.headings = std::move(t);
+  } catch (const std::exception& e) {
+    m.error = "condition water level " + num(m.water_level_m, 4) + " m, loading " + num(m.loading_pct, 4) + " %: " + e.what();
+  }
+}
+
+void BatchRunner::prepare(const std::vector<SeaCase>& cases) {
+  for (const auto& c : cases) {
+    if (!c.error.empty()) continue;
+    const auto key = std::make_pair(c.water_level_m, c.loading_pct);
+    if (conditions_.count(key) == 0) {
+      auto m = std::make_unique<ConditionModel>();
+      m->water_level_m = c.water_level_m;
+      m->loading_pct = c.loading_pct;
+      build_condition(*m);
+      conditions_.emplace(key, std::move(m));
+    }
+    try {
+      scale_.prepare(c.gamma);
+      spreading_.offsets(c.spreading);
+    } catch (const std::exception&) {
+      // reported per case by run_case
+    }
+  }
+}
+
+const ConditionModel& BatchRunner::condition(double wl, double loading) const {
+  const auto it = conditions_.find({wl, loading});
+  if (it == conditions_.end())
+    throw ModelError("batch: condition water level " + num(wl) + " m, loading " + num(loading) + " % was not prepared");
+  return *it->second;
+}
+
+std::vector<const ConditionModel*> BatchRunner::conditions() const {
+  std::vector<const ConditionModel*> out;
+  for (const auto& [k, m] : conditions_) out.push_back(m.get());
+  return out;
+}
+
+std::vector<response::QuantityStatistics> BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c,
+                                                                       CaseWorkspace& ws) const {
+  const Eigen::VectorXd& omega = m.headings.omega_rad_s;
+  const std::size_t nf = static_cast<std::size_t>(omega.size()), nq = m.quantities.size();
+  const std::size_t nh = m.headings.heading_count();
+  ws.density.resize(nf);
+  ws.heading_a.assign(nh, 0.0);
+  ws.heading_b.assign(nh, 0.0);
+  ws.y.resize(nq);
+  ws.m0.assign(nq, 0.0);
+  ws.m1.assign(nq, 0.0);
+  ws.m2.assign(nq, 0.0);
+  ws.m4.assign(nq, 0.0);
+
+  // The spectrum on the grid (no quadrature: alpha from the table) and its energy in range.
+  const double alpha = scale_.alpha(c.gamma);
+  const double wp = kTwoPi / c.tp_s;
+  double m0_grid = 0.0;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const double w = omega[static_cast<Eigen::Index>(f)];
+    // Below 0.3 wp the JONSWAP density is < 1e-67 of its scale (waves::JonswapSpectrum support).
+    ws.density[f] = w < 0.3 * wp ? 0.0 : jonswap_density(w, c.hs_m, c.tp_s, c.gamma, alpha);
+    m0_grid += m.trapezoid_weight[static_cast<Eigen::Index>(f)] * ws.density[f];
+  }
+  const double fraction = m0_grid / (c.hs_m * c.hs_m / 16.0);
+  if (fraction < options_.min_energy_fraction)
+    throw ModelError("only " + num(100.0 * fraction, 4) + " % of the wave energy (Hs " + num(c.hs_m) + " m, Tp " +
+                     num(c.tp_s) + " s) lies in the database range " + num(omega[0], 4) + ".." +
+                     num(omega[omega.size() - 1], 4) + " rad/s (at least " + num(100 * options_.min_energy_fraction, 3) +
+                     " % required)");
+
+  // Spreading weights folded into per-heading coefficients (see batch.hpp).
+  const double mean = units::to_rad(c.direction_deg);
+  for (const auto& hw : spreading_.offsets(c.spreading)) {
+    const FrequencyBracket b = m.headings.heading_bracket(mean + hw.heading_rad);
+    const double t = b.weight_upper, s = 1.0 - t;
+    if (b.lower == b.upper) {
+      ws.heading_a[b.lower] += hw.weight;
+      continue;
+    }
+    ws.heading_a[b.lower] += hw.weight * s * s;
+    ws.heading_a[b.upper] += hw.weight * t * t;
+    // the cross term belongs to the pair (h, h + 1 mod n): lower is h
+    ws.heading_b[b.lower] += 2.0 * hw.weight * s * t;
+  }
+  ws.active_headings.clear();
+  for (std::size_t h = 0; h < nh; ++h)
+    if (ws.heading_a[h] != 0.0 || ws.heading_b[h] != 0.0) ws.active_headings.push_back(static_cast<int>(h));
+
+  // S_q(w) = S(w) sum_h (a_h P + b_h C), summed straight into the trapezoidal moments.
+  double* y = ws.y.data();
+  for (std::size_t f = 0; f < nf; ++f) {
+    const double s = ws.density[f];
+    if (s == 0.0) continue;
+    std::fill(ws.y.begin(), ws.y.end(), 0.0);
+    for (int h : ws.active_headings) {
+      const double a = ws.heading_a[static_cast<std::size_t>(h)], b = ws.heading_b[static_cast<std::size_t>(h)];
+      const double* p = m.power.data() + (f * nh + static_cast<std::size_t>(h)) * nq;
+      const double* x = m.cross.data() + (f * nh + static_cast<std::size_t>(h)) * nq;
+      for (std::size_t q = 0; q < nq; ++q) y[q] += a * p[q] + b * x[q];
+    }
+    const double w = omega[static_cast<Eigen::Index>(f)], w2 = w * w;
+    const double k0 = m.trapezoid_weight[static_cast<Eigen::Index>(f)] * s;
+    for (std::size_t q = 0; q < nq; ++q) {
+      const double v = k0 * y[q];
+      ws.m0[q] += v;
+      ws.m1[q] += v * w;
+      ws.m2[q] += v * w2;
+      ws.m4[q] += v * w2 * w2;
+    }
+  }
+  std::vector<response::QuantityStatistics> out(nq);
+  for (std::size_t q = 0; q < nq; ++q) {
+    statistics::SpectralMoments mo;
+    mo.m0 = ws.m0[q];
+    mo.m1 = ws.m1[q];
+    mo.m2 = ws.m2[q];
+    mo.m4 = ws.m4[q];
+    out[q] = response::quantity_statistics(mo, m.quantities[q].mean, options_.statistics);
+  }
+  return out;
+}
+
+std::vector<response::QuantityStatistics> BatchRunner::full_statistics(const ConditionModel& m, const SeaCase& c) const {
+  const auto sea = waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading);
+  BerthCondition bc;
+  bc.water_level_m = c.water_level_m;
+  bc.loading_pct = c.loading_pct;
+  response::ResponseOptions o = options_.response;
+  o.system = options_.system;
+  o.statistics = options_.statistics;
+  const response::ResponseResult r = response::analyse(design_, bc, *m.database, sea, o);
+  std::vector<response::QuantityStatistics> out;
+  for (const auto& q : r.quantities) out.push_back(q.combined);
+  // The quantities' means include the mean drift offset: carry them in the statistics' mean.
+  return out;
+}
+
+std::vector<response::QuantityStatistics> BatchRunner::statistics(const SeaCase& c, CaseWorkspace& ws) const {
+  if (!c.error.empty()) throw InputError("", "", c.error);
+  const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
+  if (!m.error.empty()) throw ModelError(m.error);
+  return options_.full_response ? full_statistics(m, c) : fast_statistics(m, c, ws);
+}
+
+CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
+  CaseOutcome out;
+  out.input = c;
+  if (!c.error.empty()) {
+    out.reason = c.error;
+    return out;
+  }
+  try {
+    out.statistics = statistics(c, ws);
+    const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
+    std::vector<response::Quantity> quantities = m.quantities;
+    if (options_.full_response) {
+      // analyse() builds its own quantities (with the mean drift in the statics): same order and names.
+      quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
+    }
+    std::vector<criteria::QuantityExtreme> extremes(out.statistics.size());
+    for (std::size_t i = 0; i < extremes.size(); ++i) extremes[i] = {out.statistics[i].mean, out.statistics[i].max_duration};
+    out.measures = criteria::case_measures(design_, quantities, extremes);
+    out.pass = true;
+    if (criteria_) {
+      out.criteria = criteria::evaluate(*criteria_, out.measures);
+      for (const auto& r : out.criteria) out.pass = out.pass && r.pass;
+    }
+    out.ok = true;
+  } catch (const std::exception& e) {
+    out.ok = false;
+    out.pass = false;
+    out.statistics.clear();
+    out.reason = "row " + std::to_string(c.row) + " (" + c.id + "): " + e.what();
+  }
+  return out;
+}
+
+std::vector<CaseOutcome> BatchRunner::run(const std::vector<SeaCase>& cases, const Shard& shard,
+                                          const ProgressCallback& progress) const {
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (shard.contains(i)) mine.push_back(i);
+  std::vector<CaseOutcome> out(mine.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  // Work in chunks taken from a shared counter; each result goes to its own slot, so the output
+  // does not depend on the thread count or the scheduling.
+  constexpr std::size_t chunk = 64;
+  auto worker = [&](bool report) {
+    CaseWorkspace ws;
+    for (;;) {
+      const std::size_t begin = next.fetch_add(chunk);
+      if (begin >= mine.size()) break;
+      const std::size_t end = std::min(mine.size(), begin + chunk);
+      for (std::size_t i = begin; i < end; ++i) out[i] = run_case(cases[mine[i]], ws);
+      done.fetch_add(end - begin);
+      if (report && progress) progress(done.load(), mine.size());
+    }
+  };
+  const int extra = std::min<int>(options_.threads - 1, static_cast<int>(mine.size() / chunk));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < extra; ++t) pool.emplace_back(worker, false);
+  worker(true);  // the calling thread works too and reports between its chunks
+  for (auto& t : pool) t.join();
+  if (progress) progress(mine.size(), mine.size());
+  return out;
+}
+
+}  // namespace moorspec::batch

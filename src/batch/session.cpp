@@ -1,0 +1,36 @@
+// A batch job from files (see session.hpp).
+#include "moorspec/batch/session.hpp"
+
+namespace moorspec::batch {
+
+Design load_prepared_design(const std::string& path, std::vector<std::string>* warnings) {
+  Design design = load_design(path);
+  const PretensionResult pre = set_lengths_from_pretension(design);
+  if (warnings)
+    for (const auto& w : pre.warnings) warnings->push_back("pretension: " + w);
+  return design;
+}
+
+BatchSession::BatchSession(const BatchJob& job) : job_(job) {
+  if (job_.cases_file.empty()) throw InputError("<command line>", "--cases", "a case file (.csv or .json) is required");
+  cases_ = read_cases_file(job_.cases_file);
+  start();
+}
+
+BatchSession::BatchSession(const BatchJob& job, std::vector<SeaCase> cases) : job_(job), cases_(std::move(cases)) { start(); }
+
+void BatchSession::start() {
+  design_ = load_prepared_design(job_.design_file, &warnings_);
+  if (!job_.criteria_file.empty()) criteria_ = criteria::read_criteria_file(job_.criteria_file);
+  runner_ = std::make_unique<BatchRunner>(design_, job_.options, criteria_ ? &*criteria_ : nullptr);
+  std::vector<SeaCase> mine;
+  for (std::size_t i = 0; i < cases_.size(); ++i)
+    if (job_.shard.contains(i)) mine.push_back(cases_[i]);
+  runner_->prepare(mine);
+}
+
+std::vector<CaseOutcome> BatchSession::run(const ProgressCallback& progress) const {
+  return runner_->run(cases_, job_.shard, progress);
+}
+
+}  // namespace moorspec::batch
