@@ -27,7 +27,8 @@ std::string num(double v, int precision = 4) {
 
 }  // namespace
 
-Eigen::VectorXd batch_frequency_grid(double lo, double hi, double step, const response::NaturalModes& modes) {
+Eigen::VectorXd batch_frequency_grid(double lo, double hi, double step, const response::NaturalModes& modes,
+                                     int points_per_bandwidth, double bandwidths_each_side) {
   if (!(hi > lo) || !(lo >= 0) || !(step > 0))
     throw ModelError("batch frequency grid: need 0 <= omega_min < omega_max and a positive step [rad/s]");
   std::vector<double> g;
@@ -47,9 +48,10 @@ Eigen::VectorXd batch_frequency_grid(double lo, double hi, double step, const re
     const double wn = kTwoPi / tp;
     if (wn < lo || wn > hi) continue;
     const double zeta = std::clamp(modes.damping_ratio[i], 0.002, 0.5);
-    const double half = 6.0 * zeta * wn;
-    add_uniform(wn - half, wn + half, 72);
-    add_uniform(wn - 5 * half, wn + 5 * half, 36);
+    const double half = bandwidths_each_side * zeta * wn;
+    const int count = std::max(2, static_cast<int>(std::ceil(2.0 * bandwidths_each_side * points_per_bandwidth)));
+    add_uniform(wn - half, wn + half, count);
+    add_uniform(wn - 5 * half, wn + 5 * half, count / 2);
   }
   std::sort(g.begin(), g.end());
   std::vector<double> u;
@@ -88,28 +90,29 @@ void BatchRunner::build_condition(ConditionModel& m) const {
     bc.loading_pct = m.loading_pct;
     m.equilibrium = solve_equilibrium(MooringModel(design_, bc));
     for (const auto& w : m.equilibrium.warnings) m.warnings.push_back("statics: " + w);
-    if (options_.full_response) return;  // analyse() does the rest per case
+    // analyse() builds its own system per case (mean drift in the statics); the quantities' kinds,
+    // names and order are the same, which is all the measures read.
+    m.quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
+    if (options_.full_response) return;
     m.system = response::make_motion_system(design_, m.equilibrium, *m.database, options_.system);
     for (const auto& w : m.system.warnings) m.warnings.push_back(w);
     m.modes = response::natural_modes(*m.database, m.system);
-    m.quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
     const Eigen::VectorXd omega = batch_frequency_grid(m.database->omega_rad_s.front(), m.database->omega_rad_s.back(),
-                                                       options_.omega_step_rad_s, m.modes);
+                                                       options_.omega_step_rad_s, m.modes,
+                                                       options_.points_per_bandwidth, options_.bandwidths_each_side);
     response::TransferTable t = response::compute_transfer(*m.database, m.system, omega, response::quantity_rows(m.quantities));
     const Eigen::Index nf = omega.size(), nq = t.output.rows();
     const Eigen::Index nh = static_cast<Eigen::Index>(t.heading_count());
-    m.power.assign(static_cast<std::size_t>(nf * nh * nq), 0.0);
-    m.cross.assign(static_cast<std::size_t>(nf * nh * nq), 0.0);
+    m.products.assign(static_cast<std::size_t>(nf * nh * 2 * nq), 0.0f);
     for (Eigen::Index f = 0; f < nf; ++f)
       for (Eigen::Index h = 0; h < nh; ++h) {
         const Eigen::Index next = h + 1 < nh ? h + 1 : (t.periodic ? 0 : -1);
         const Complex* a = t.output.col(f * nh + h).data();
         const Complex* b = next >= 0 ? t.output.col(f * nh + next).data() : nullptr;
-        double* p = m.power.data() + (f * nh + h) * nq;
-        double* c = m.cross.data() + (f * nh + h) * nq;
+        float* p = m.products.data() + (f * nh + h) * 2 * nq;
         for (Eigen::Index q = 0; q < nq; ++q) {
-          p[q] = std::norm(a[q]);
-          c[q] = b ? (a[q] * std::conj(b[q])).real() : 0.0;
+          p[q] = static_cast<float>(std::norm(a[q]));
+          p[nq + q] = b ? static_cast<float>((a[q] * std::conj(b[q])).real()) : 0.0f;
         }
       }
     m.trapezoid_weight = Eigen::VectorXd::Zero(nf);
@@ -159,8 +162,7 @@ std::vector<const ConditionModel*> BatchRunner::conditions() const {
   return out;
 }
 
-std::vector<response::QuantityStatistics> BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c,
-                                                                       CaseWorkspace& ws) const {
+void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, CaseWorkspace& ws) const {
   const Eigen::VectorXd& omega = m.headings.omega_rad_s;
   const std::size_t nf = static_cast<std::size_t>(omega.size()), nq = m.quantities.size();
   const std::size_t nh = m.headings.heading_count();
@@ -209,37 +211,36 @@ std::vector<response::QuantityStatistics> BatchRunner::fast_statistics(const Con
     if (ws.heading_a[h] != 0.0 || ws.heading_b[h] != 0.0) ws.active_headings.push_back(static_cast<int>(h));
 
   // S_q(w) = S(w) sum_h (a_h P + b_h C), summed straight into the trapezoidal moments.
-  double* y = ws.y.data();
+  double* __restrict y = ws.y.data();
+  const float* table = m.products.data();
   for (std::size_t f = 0; f < nf; ++f) {
     const double s = ws.density[f];
     if (s == 0.0) continue;
     std::fill(ws.y.begin(), ws.y.end(), 0.0);
     for (int h : ws.active_headings) {
       const double a = ws.heading_a[static_cast<std::size_t>(h)], b = ws.heading_b[static_cast<std::size_t>(h)];
-      const double* p = m.power.data() + (f * nh + static_cast<std::size_t>(h)) * nq;
-      const double* x = m.cross.data() + (f * nh + static_cast<std::size_t>(h)) * nq;
+      const float* __restrict p = table + (f * nh + static_cast<std::size_t>(h)) * 2 * nq;
+      const float* __restrict x = p + nq;
       for (std::size_t q = 0; q < nq; ++q) y[q] += a * p[q] + b * x[q];
     }
     const double w = omega[static_cast<Eigen::Index>(f)], w2 = w * w;
-    const double k0 = m.trapezoid_weight[static_cast<Eigen::Index>(f)] * s;
+    const double k0 = m.trapezoid_weight[static_cast<Eigen::Index>(f)] * s, k1 = k0 * w, k2 = k0 * w2, k4 = k2 * w2;
     for (std::size_t q = 0; q < nq; ++q) {
-      const double v = k0 * y[q];
-      ws.m0[q] += v;
-      ws.m1[q] += v * w;
-      ws.m2[q] += v * w2;
-      ws.m4[q] += v * w2 * w2;
+      ws.m0[q] += k0 * y[q];
+      ws.m1[q] += k1 * y[q];
+      ws.m2[q] += k2 * y[q];
+      ws.m4[q] += k4 * y[q];
     }
   }
-  std::vector<response::QuantityStatistics> out(nq);
+  ws.statistics.resize(nq);
   for (std::size_t q = 0; q < nq; ++q) {
     statistics::SpectralMoments mo;
     mo.m0 = ws.m0[q];
     mo.m1 = ws.m1[q];
     mo.m2 = ws.m2[q];
     mo.m4 = ws.m4[q];
-    out[q] = response::quantity_statistics(mo, m.quantities[q].mean, options_.statistics);
+    ws.statistics[q] = response::quantity_statistics(mo, m.quantities[q].mean, options_.statistics);
   }
-  return out;
 }
 
 std::vector<response::QuantityStatistics> BatchRunner::full_statistics(const ConditionModel& m, const SeaCase& c) const {
@@ -257,11 +258,13 @@ std::vector<response::QuantityStatistics> BatchRunner::full_statistics(const Con
   return out;
 }
 
-std::vector<response::QuantityStatistics> BatchRunner::statistics(const SeaCase& c, CaseWorkspace& ws) const {
+const std::vector<response::QuantityStatistics>& BatchRunner::statistics(const SeaCase& c, CaseWorkspace& ws) const {
   if (!c.error.empty()) throw InputError("", "", c.error);
   const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
   if (!m.error.empty()) throw ModelError(m.error);
-  return options_.full_response ? full_statistics(m, c) : fast_statistics(m, c, ws);
+  if (options_.full_response) ws.statistics = full_statistics(m, c);
+  else fast_statistics(m, c, ws);
+  return ws.statistics;
 }
 
 CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
@@ -272,16 +275,11 @@ CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
     return out;
   }
   try {
-    out.statistics = statistics(c, ws);
+    const auto& stats = statistics(c, ws);
     const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
-    std::vector<response::Quantity> quantities = m.quantities;
-    if (options_.full_response) {
-      // analyse() builds its own quantities (with the mean drift in the statics): same order and names.
-      quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
-    }
-    std::vector<criteria::QuantityExtreme> extremes(out.statistics.size());
-    for (std::size_t i = 0; i < extremes.size(); ++i) extremes[i] = {out.statistics[i].mean, out.statistics[i].max_duration};
-    out.measures = criteria::case_measures(design_, quantities, extremes);
+    ws.extremes.resize(stats.size());
+    for (std::size_t i = 0; i < stats.size(); ++i) ws.extremes[i] = {stats[i].mean, stats[i].max_duration};
+    out.measures = criteria::case_measures(design_, m.quantities, ws.extremes);
     out.pass = true;
     if (criteria_) {
       out.criteria = criteria::evaluate(*criteria_, out.measures);
@@ -291,7 +289,6 @@ CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
   } catch (const std::exception& e) {
     out.ok = false;
     out.pass = false;
-    out.statistics.clear();
     out.reason = "row " + std::to_string(c.row) + " (" + c.id + "): " + e.what();
   }
   return out;

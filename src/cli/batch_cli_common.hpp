@@ -15,14 +15,14 @@ struct RunArgs {
   std::string design, hydro, criteria, shard = "1/1";
   int threads = 1;
   bool full = false, quiet = false, progress = false;
-  double omega_step_rad_s = 0.005;
+  double omega_step_rad_s = 0.01;
 };
 
 inline void add_run_options(CLI::App* sub, const std::shared_ptr<RunArgs>& a) {
   sub->add_option("design", a->design, "berth design file (JSON)")->required();
   sub->add_option("--hydro", a->hydro, "hydro database stem or directory of databases with sidecars (default: hydro/ in the repository)");
   sub->add_option("--threads", a->threads, "worker threads (default 1)");
-  sub->add_option("--omega-step", a->omega_step_rad_s, "fast path: uniform frequency step [rad/s] (default 0.005)");
+  sub->add_option("--omega-step", a->omega_step_rad_s, "fast path: uniform frequency step [rad/s] (default 0.01)");
   sub->add_flag("--full", a->full, "run the full response per case (slow drift included; about 1000x slower)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");

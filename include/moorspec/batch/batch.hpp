@@ -39,9 +39,13 @@ struct BatchOptions {
   std::string hydro;
   response::SystemOptions system;
   response::StatisticsOptions statistics;
-  /// Uniform step of the fixed frequency grid over the database range [rad/s]. Converged:
-  /// halving it changes line maxima by < 1e-3 (docs/batch.md).
-  double omega_step_rad_s = 0.005;
+  /// Uniform step of the fixed frequency grid over the database range [rad/s]. With the resonance
+  /// refinement below, the measures differ from a 10x finer grid by < 1e-3 (docs/batch.md).
+  double omega_step_rad_s = 0.01;
+  /// Resonance refinement of the grid: points per damping bandwidth zeta w_n, and bandwidths on
+  /// each side (the response solver's rule is 6 and 6; docs/batch.md has the convergence study).
+  int points_per_bandwidth = 3;
+  double bandwidths_each_side = 4.0;
   /// Fewer than this fraction of the wave energy inside the database range: the case fails
   /// (as response::analyse's require_energy_in_range).
   double min_energy_fraction = 0.95;
@@ -65,23 +69,27 @@ struct ConditionModel {
   std::vector<response::Quantity> quantities;  ///< standard_quantities with the manifold
   response::TransferTable headings;            ///< grid and heading set (transfer values dropped)
   Eigen::VectorXd trapezoid_weight;            ///< node weights of the trapezoidal rule [rad/s]
-  /// power[(f * n_heading + h) * n_q + q] = P_q(w_f, h), cross likewise C_q (h + 1 wraps if periodic)
-  std::vector<double> power, cross;
+  /// products[((f * n_heading + h) * 2 + k) * n_q + q]: k = 0 P_q(w_f, h), k = 1 C_q(w_f, h) (h + 1
+  /// wraps if periodic). Single precision (relative 6e-8, far below the grid error): the per-case
+  /// sum is memory-bound, and float halves the bytes read per case.
+  std::vector<float> products;
 };
 
 /// Per-thread buffers of the fast path (sized on first use; nothing allocates per case after).
 struct CaseWorkspace {
   std::vector<double> density, heading_a, heading_b, y, m0, m1, m2, m4;
   std::vector<int> active_headings;
+  std::vector<criteria::QuantityExtreme> extremes;
+  std::vector<response::QuantityStatistics> statistics;
 };
 
-/// The outcome of one case: statistics of every quantity (fast path: wave frequency; full path:
-/// combined), measures, criteria. `ok` false keeps the reason (bad row or failed analysis).
+/// The outcome of one case: measures and criteria (the per-quantity statistics are not kept: a
+/// batch of 1e5 cases would hold 600 MB; BatchRunner::statistics gives them for one case).
+/// `ok` false keeps the reason (bad row or failed analysis).
 struct CaseOutcome {
   SeaCase input;
   bool ok = false;
   std::string reason;
-  std::vector<response::QuantityStatistics> statistics;  ///< same order as the condition's quantities
   criteria::CaseMeasures measures;
   std::vector<criteria::CriterionResult> criteria;
   bool pass = false;  ///< every criterion passed (false for a failed case)
@@ -102,9 +110,10 @@ class BatchRunner {
   /// The condition of a case (prepare() must have seen it; ModelError otherwise).
   const ConditionModel& condition(double water_level_m, double loading_pct) const;
 
-  /// Statistics of every quantity for one valid case (fast or full path). Throws ModelError or
-  /// InputError for a case that cannot be analysed.
-  std::vector<response::QuantityStatistics> statistics(const SeaCase& c, CaseWorkspace& ws) const;
+  /// Statistics of every quantity for one valid case (fast or full path), in the order of the
+  /// condition's quantities, written to ws.statistics. Throws ModelError or InputError for a case
+  /// that cannot be analysed.
+  const std::vector<response::QuantityStatistics>& statistics(const SeaCase& c, CaseWorkspace& ws) const;
 
   /// One case; never throws (failures become ok = false with the reason).
   CaseOutcome run_case(const SeaCase& c, CaseWorkspace& ws) const;
@@ -124,8 +133,7 @@ class BatchRunner {
 
  private:
   void build_condition(ConditionModel& m) const;
-  std::vector<response::QuantityStatistics> fast_statistics(const ConditionModel& m, const SeaCase& c,
-                                                            CaseWorkspace& ws) const;
+  void fast_statistics(const ConditionModel& m, const SeaCase& c, CaseWorkspace& ws) const;
   std::vector<response::QuantityStatistics> full_statistics(const ConditionModel& m, const SeaCase& c) const;
 
   const Design& design_;
@@ -140,6 +148,7 @@ class BatchRunner {
 /// resonance refinement of the response solver (spacing zeta w_n / 6 within +-6 zeta w_n and
 /// coarser shoulders to +-30 zeta w_n; zeta clamped to [0.2 %, 50 %]) [rad/s].
 Eigen::VectorXd batch_frequency_grid(double omega_min_rad_s, double omega_max_rad_s, double step_rad_s,
-                                     const response::NaturalModes& modes);
+                                     const response::NaturalModes& modes, int points_per_bandwidth = 6,
+                                     double bandwidths_each_side = 6.0);
 
 }  // namespace moorspec::batch

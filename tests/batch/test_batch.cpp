@@ -1,0 +1,178 @@
+// The batch fast path against the response solver (same case), its own algebra against the
+// library's spectra on the same grid, thread independence, bad rows, shards and merging.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "moorspec/batch/results.hpp"
+#include "moorspec/batch/session.hpp"
+#include "moorspec/waves/sea_state.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+
+namespace {
+
+std::vector<batch::SeaCase> test_cases() {
+  const std::string csv =
+      "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+      "swell,0.24,16.8,3.3,198,none,-1.1,100\n"
+      "spread,1.2,13,2,170,cos2s:15:9,0,50\n"
+      "bad,1.0,x,3.3,180,none,0,50\n"
+      "two,0.8,15,5,205,two-direction:10,0,50\n"
+      "short,1.0,4,3.3,180,none,0,50\n"
+      "badspread,1.0,12,3.3,180,cos2s:-3,0,50\n";
+  return batch::read_cases_csv(csv, "cases.csv");
+}
+
+batch::BatchJob job(int threads = 1) {
+  batch::BatchJob j;
+  j.design_file = test::source_path("designs/withnell-bay/design.json");
+  j.criteria_file = test::source_path("designs/withnell-bay/criteria.json");
+  j.cases_file = "cases.csv";
+  j.options.hydro = test::source_path("hydro");
+  j.options.threads = threads;
+  return j;
+}
+
+const batch::BatchSession& session() {
+  static const auto s = std::make_unique<batch::BatchSession>(job(), test_cases());
+  return *s;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+}  // namespace
+
+TEST_CASE("bad rows are kept as failed cases with their row number; the batch does not stop") {
+  const auto out = session().run();
+  REQUIRE(out.size() == 6);
+  CHECK(out[0].ok);
+  CHECK(out[1].ok);
+  CHECK(!out[2].ok);
+  CHECK(out[2].reason.find("line 4") != std::string::npos);
+  CHECK(out[2].reason.find("tp_s") != std::string::npos);
+  CHECK(out[3].ok);
+  CHECK(!out[4].ok);  // Tp 4 s: its energy lies above the database's 5 s shortest period
+  CHECK(out[4].reason.find("row 6") != std::string::npos);
+  CHECK(out[4].reason.find("energy") != std::string::npos);
+  CHECK(!out[5].ok);
+  CHECK(out[5].reason.find("spreading") != std::string::npos);
+}
+
+TEST_CASE("fast path equals response::analyse without drift for the same case") {
+  // Tolerance: the two grids differ (the response's 80 energetic + 41 peak + resonance points per
+  // sea state against the batch's fixed 0.01 rad/s + resonance grid); both are converged to
+  // ~1e-3 (docs/batch.md). Measured worst here: printed below.
+  const auto& s = session();
+  batch::CaseWorkspace ws;
+  double worst_std = 0, worst_max = 0;
+  for (int i : {0, 1, 3}) {
+    const batch::SeaCase& c = s.cases()[static_cast<std::size_t>(i)];
+    const auto fast = s.runner().statistics(c, ws);
+    const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+    response::ResponseOptions o;
+    o.low_frequency = false;
+    BerthCondition bc;
+    bc.water_level_m = c.water_level_m;
+    bc.loading_pct = c.loading_pct;
+    const auto r = response::analyse(s.design(), bc, *m.database,
+                                     waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), o);
+    REQUIRE(r.quantities.size() == fast.size());
+    for (std::size_t q = 0; q < fast.size(); ++q) {
+      CHECK(r.quantities[q].quantity.name == m.quantities[q].name);
+      CHECK(fast[q].mean == Approx(r.quantities[q].quantity.mean).epsilon(1e-9));
+      const auto& ref = r.quantities[q].wave_frequency;
+      if (ref.std == 0) continue;
+      worst_std = std::max(worst_std, rel(fast[q].std, ref.std));
+      CHECK(fast[q].form == ref.form);
+      worst_max = std::max(worst_max, rel(fast[q].max_duration, ref.max_duration));
+    }
+  }
+  INFO("worst relative difference: std " << worst_std << ", 3-h max " << worst_max);
+  CHECK(worst_std < 2e-3);
+  CHECK(worst_max < 2e-3);
+  WARN("batch vs response (no drift): worst relative std " << worst_std << ", 3-h max " << worst_max);
+}
+
+TEST_CASE("fast path algebra equals the library's spectra on the batch's own grid") {
+  // Same grid, same transfer functions: only the P/C heading algebra, the tabulated alpha, the
+  // single-precision table and the moment summation differ from response_spectra + row_moments.
+  const auto& s = session();
+  batch::CaseWorkspace ws;
+  const batch::SeaCase& c = s.cases()[1];
+  const auto fast = s.runner().statistics(c, ws);
+  const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+  const auto table = response::compute_transfer(*m.database, m.system, m.headings.omega_rad_s, response::quantity_rows(m.quantities));
+  response::SpectrumWorkspace sw;
+  response::response_spectra(table, waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), sw);
+  double worst = 0;
+  for (std::size_t q = 0; q < fast.size(); ++q) {
+    const auto mo = response::row_moments(table.omega_rad_s, sw.spectra, static_cast<Eigen::Index>(q));
+    if (mo.m0 == 0) continue;
+    worst = std::max({worst, rel(fast[q].moments.m0, mo.m0), rel(fast[q].moments.m2, mo.m2), rel(fast[q].moments.m4, mo.m4)});
+  }
+  CHECK(worst < 1e-6);
+}
+
+TEST_CASE("results do not depend on the thread count; shards merge to the serial file byte for byte") {
+  std::vector<batch::SeaCase> many;
+  for (int i = 0; i < 300; ++i) {
+    batch::SeaCase c;
+    c.row = i + 2;
+    c.id = "c" + std::to_string(i);
+    c.hs_m = 0.3 + 0.005 * i;
+    c.tp_s = 11 + (i % 9);
+    c.gamma = 1 + (i % 4);
+    c.direction_deg = 150 + (i % 13) * 5;
+    c.spreading = i % 2 ? "cos2s:15:9" : "none";
+    c.water_level_m = i % 3 == 0 ? 1.0 : 0.0;
+    c.month = 1 + i % 12;
+    if (i == 7) c.error = "cases.csv line 9: test bad row";
+    many.push_back(c);
+  }
+  batch::BatchJob j1 = job(1), j2 = job(2);
+  const batch::BatchSession serial(j1, many), threaded(j2, many);
+  const auto a = serial.run(), b = threaded.run();
+  REQUIRE(a.size() == b.size());
+  const std::string csv1 = batch::results_csv(serial.runner(), a), csv2 = batch::results_csv(threaded.runner(), b);
+  CHECK(csv1 == csv2);
+  const std::string json1 = batch::json_text(batch::results_json(serial.runner(), serial.context(), a));
+  // Three shards, merged.
+  std::vector<std::string> csv_files, json_files;
+  for (int k = 1; k <= 3; ++k) {
+    batch::BatchJob js = job(1);
+    js.shard = {k, 3};
+    const batch::BatchSession shard(js, many);
+    const auto out = shard.run();
+    CHECK(out.size() == (k == 1 ? 100u : 100u));
+    const std::string stem = "/tmp/moorspec_test_shard" + std::to_string(k);
+    batch::write_results(stem + ".csv", shard.runner(), shard.context(), out);
+    batch::write_results(stem + ".json", shard.runner(), shard.context(), out);
+    csv_files.push_back(stem + ".csv");
+    json_files.push_back(stem + ".json");
+  }
+  CHECK(batch::merge_result_files(csv_files) == csv1);
+  CHECK(batch::merge_result_files(json_files) == json1);
+  // A missing shard, or one given twice, is bad input.
+  CHECK_THROWS_AS(batch::merge_result_files({json_files[0], json_files[1]}), InputError);
+  CHECK_THROWS_AS(batch::merge_result_files({json_files[0], json_files[0], json_files[1]}), InputError);
+}
+
+TEST_CASE("shard specs: k/N with 1 <= k <= N") {
+  CHECK(batch::parse_shard("2/5").index == 2);
+  CHECK(batch::parse_shard("2/5").count == 5);
+  CHECK_THROWS_AS(batch::parse_shard("0/5"), InputError);
+  CHECK_THROWS_AS(batch::parse_shard("6/5"), InputError);
+  CHECK_THROWS_AS(batch::parse_shard("2"), InputError);
+  CHECK_THROWS_AS(batch::parse_shard("a/b"), InputError);
+  try {
+    batch::parse_shard("6/5");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("out of range") != std::string::npos);
+  }
+  const batch::Shard s{2, 3};
+  CHECK(!s.contains(0));
+  CHECK(s.contains(1));
+  CHECK(s.contains(4));
+}
