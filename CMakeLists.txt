@@ -23,7 +23,7 @@ find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 
 # The library: every module under src/ (one concept per file), public headers in include/moorspec/.
 file(GLOB_RECURSE MOORSPEC_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER MOORSPEC_LIB_SOURCES EXCLUDE REGEX ".*/src/(cli|paths)/.*")
+list(FILTER MOORSPEC_LIB_SOURCES EXCLUDE REGEX ".*/src/(cli|paths|mpi)/.*")
 add_library(moorspec_lib STATIC ${MOORSPEC_LIB_SOURCES})
 # src/ is a private include root so that a domain reaches another domain's internal header as
 # "core/quadrature.hpp"; public headers are reached as "moorspec/<domain>/<module>.hpp".
@@ -63,6 +63,24 @@ foreach(test_source ${MOORSPEC_TEST_SOURCES})
     ENVIRONMENT "MOORSPEC_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;MOORSPEC_CLI=$<TARGET_FILE:moorspec>"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Optional MPI driver of batches (OpenMPI from Debian: openmpi-bin libopenmpi-dev). When it is
+# built, test_batch_mpi runs it with mpirun -n 2 against the serial batch.
+option(MOORSPEC_MPI "build the MPI batch driver moorspec-mpi when MPI is found" ON)
+if(MOORSPEC_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    add_executable(moorspec-mpi ${PROJECT_SOURCE_DIR}/src/mpi/moorspec_mpi.cpp)
+    target_link_libraries(moorspec-mpi PRIVATE moorspec_lib moorspec_source_dir MPI::MPI_CXX CLI11::CLI11)
+    target_compile_options(moorspec-mpi PRIVATE -Wall -Wextra)
+    if(TARGET test_batch_mpi)
+      set_property(TEST test_batch_mpi APPEND PROPERTY ENVIRONMENT "MOORSPEC_MPI_DRIVER=$<TARGET_FILE:moorspec-mpi>")
+      add_dependencies(test_batch_mpi moorspec-mpi)
+    endif()
+  else()
+    message(STATUS "MPI not found: moorspec-mpi is not built (install openmpi-bin libopenmpi-dev)")
+  endif()
+endif()
 
 # Benchmarks: not part of the timed tests (scripts/bench runs them).
 file(GLOB MOORSPEC_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)

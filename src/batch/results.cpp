@@ -196,7 +196,19 @@ void write_results(const std::string& path, const BatchRunner& runner, const Res
 }
 
 std::string merge_result_files(const std::vector<std::string>& paths) {
+  std::vector<std::pair<std::string, std::string>> texts;
+  for (const auto& p : paths) {
+    if (!(ends_with(p, ".csv") || ends_with(p, ".json"))) throw InputError(p, "", "shard files must be .csv or .json");
+    texts.emplace_back(p, read_all(p));
+  }
+  return merge_result_texts(texts);
+}
+
+std::string merge_result_texts(const std::vector<std::pair<std::string, std::string>>& named) {
+  std::vector<std::string> paths;
+  for (const auto& [name, text] : named) paths.push_back(name);
   if (paths.empty()) throw InputError("<command line>", "shards", "give the shard result files to merge");
+  auto text_of = [&](std::size_t i) -> const std::string& { return named[i].second; };
   const bool csv = ends_with(paths[0], ".csv");
   for (const auto& p : paths)
     if (ends_with(p, ".csv") != csv || !(ends_with(p, ".csv") || ends_with(p, ".json")))
@@ -204,8 +216,9 @@ std::string merge_result_files(const std::vector<std::string>& paths) {
   if (csv) {
     std::string header;
     std::vector<std::pair<long, std::string>> rows;
-    for (const auto& p : paths) {
-      std::istringstream in(read_all(p));
+    for (std::size_t fi = 0; fi < paths.size(); ++fi) {
+      const std::string& p = paths[fi];
+      std::istringstream in(text_of(fi));
       std::string line, h;
       if (!std::getline(in, h)) throw InputError(p, "line 1", "empty shard file (no header)");
       if (header.empty()) header = h;
@@ -233,8 +246,9 @@ std::string merge_result_files(const std::vector<std::string>& paths) {
   int count = 0;
   std::map<std::pair<double, double>, nlohmann::json> conditions;
   std::vector<nlohmann::json> cases;
-  for (const auto& p : paths) {
-    const nlohmann::json j = parse_json_text(read_all(p), p);
+  for (std::size_t fi = 0; fi < paths.size(); ++fi) {
+    const std::string& p = paths[fi];
+    const nlohmann::json j = parse_json_text(text_of(fi), p);
     if (!j.is_object() || j.value("kind", "") != "batch") throw InputError(p, "kind", "expected a batch result file (kind \"batch\")");
     const int k = j.at("shard").at("index").get<int>(), n = j.at("shard").at("count").get<int>();
     if (merged.is_null()) {

@@ -42,6 +42,8 @@ std::string json_text(const nlohmann::json& document);
 /// row. JSON shards must be k/N for every k of one N exactly once; the merged file says 1/1. The
 /// result equals the serial run's file byte for byte. InputError for mismatched or missing shards.
 std::string merge_result_files(const std::vector<std::string>& paths);
+/// Same on texts already in memory: (name for messages, text) pairs, names ending .csv or .json.
+std::string merge_result_texts(const std::vector<std::pair<std::string, std::string>>& named_texts);
 
 /// Recomputes the summary counts of a batch JSON document from its cases.
 void update_summary(nlohmann::json& document);
