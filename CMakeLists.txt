@@ -64,6 +64,13 @@ foreach(test_source ${MOORSPEC_TEST_SOURCES})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
+# The browser test decodes Chromium's PNG screenshots with libpng (libpng-dev).
+find_package(PNG)
+if(TARGET test_report_browser AND PNG_FOUND)
+  target_link_libraries(test_report_browser PRIVATE PNG::PNG)
+  target_compile_definitions(test_report_browser PRIVATE MOORSPEC_HAVE_PNG=1)
+endif()
+
 # Optional MPI driver of batches (OpenMPI from Debian: openmpi-bin libopenmpi-dev). When it is
 # built, test_batch_mpi runs it with mpirun -n 2 against the serial batch.
 option(MOORSPEC_MPI "build the MPI batch driver moorspec-mpi when MPI is found" ON)

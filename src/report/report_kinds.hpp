@@ -1,0 +1,30 @@
+// The renderers of the report kinds (internal to the report domain): each returns the HTML body
+// sections for one kind of result document. One file per kind: report_<kind>.cpp.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "moorspec/report/report.hpp"
+
+namespace moorspec::report {
+
+using Renderer = std::string (*)(const nlohmann::json& result, const ReportContext& context);
+
+std::string render_response(const nlohmann::json& result, const ReportContext& context);
+std::string render_static(const nlohmann::json& result, const ReportContext& context);
+std::string render_tide(const nlohmann::json& result, const ReportContext& context);
+std::string render_batch(const nlohmann::json& result, const ReportContext& context);
+std::string render_operability(const nlohmann::json& result, const ReportContext& context);
+
+/// Helpers shared by the renderers.
+/// The static equilibrium of the design at the result's water level and loading (for the plan).
+Equilibrium equilibrium_at(const Design& design, const nlohmann::json& result);
+/// WLL [N] of each line and the text of its rule and source (MEG4).
+std::vector<std::pair<double, std::string>> line_wll(const Design& design);
+/// A criteria table (id, measure, statistic, limit, source and clause).
+std::string criteria_table(const nlohmann::json& criteria_array);
+/// Number from a JSON value (NaN when absent or not a number).
+double number(const nlohmann::json& j, const char* key);
+
+}  // namespace moorspec::report

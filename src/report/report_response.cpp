@@ -1,0 +1,139 @@
+// Report of a `moorspec response` result: berth plan, lines against MBL and WLL, fenders, manifold
+// motions against criteria, natural periods, response spectra.
+#include <cmath>
+
+#include "moorspec/report/svg.hpp"
+#include "report_kinds.hpp"
+
+namespace moorspec::report {
+
+double number(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+Equilibrium equilibrium_at(const Design& design, const nlohmann::json& r) {
+  BerthCondition c;
+  if (r.contains("water_level_m") && r["water_level_m"].is_number()) c.water_level_m = r["water_level_m"];
+  if (r.contains("loading_pct") && r["loading_pct"].is_number()) c.loading_pct = r["loading_pct"];
+  return solve_equilibrium(MooringModel(design, c));
+}
+
+std::vector<std::pair<double, std::string>> line_wll(const Design& d) {
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& l : d.lines) {
+    const LineSegment* gov = nullptr;
+    const double wll = l.working_load_limit_N(&gov);
+    const WorkingLoadLimit rule = working_load_limit(gov ? gov->type->material : LineMaterial::unspecified);
+    out.emplace_back(wll, fmt(100 * rule.fraction_of_mbl, 0) + " % MBL (" + rule.material + ")");
+  }
+  return out;
+}
+
+std::string criteria_table(const nlohmann::json& crit) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : crit)
+    rows.push_back({c.value("id", ""), c.value("measure", ""), fmt(number(c, "limit"), 2) + " " + c.value("unit", ""),
+                    c.value("statistic", ""), c.value("source", "") + "; " + c.value("clause", ""), c.value("note", "")});
+  return html_table({"criterion", "measure", "limit", "statistic", "source; clause", "note"}, rows);
+}
+
+std::string render_response(const nlohmann::json& r, const ReportContext& ctx) {
+  std::string h;
+  h += "<h2>Case</h2>\n<p>water level " + fmt(number(r, "water_level_m"), 2) + " m (chart datum), loading " +
+       fmt(number(r, "loading_pct"), 0) + " %, draft " + fmt(number(r, "draft_m"), 2) + " m; hydro database: " +
+       xml_escape(r.value("hydro", "")) + "</p>\n";
+  if (r.contains("sea") && r["sea"].contains("systems"))
+    for (const auto& s : r["sea"]["systems"]) h += "<p>sea: " + xml_escape(s.dump()) + "</p>\n";
+  const nlohmann::json& lines = r["lines"];
+  std::vector<std::pair<double, std::string>> wll;
+  if (ctx.design) wll = line_wll(*ctx.design);
+  std::vector<double> util;
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto& l = lines[i];
+    const double total_t = number(l, "max_3h_total_t");
+    const double wll_t = i < wll.size() ? units::N_to_tonnef(wll[i].first) : std::nan("");
+    util.push_back(total_t / wll_t);
+    const double pre = ctx.design && i < ctx.design->lines.size() && ctx.design->lines[i].pretension_N
+                           ? units::N_to_tonnef(*ctx.design->lines[i].pretension_N) : std::nan("");
+    rows.push_back({std::to_string(l.value("id", 0)), fmt(pre, 1), fmt(number(l, "mean_t"), 2), fmt(number(l, "std_t"), 2),
+                    fmt(number(l, "mean_t") + number(l, "mean_max_10min_t"), 2), fmt(total_t, 2),
+                    fmt(number(l, "utilisation_pct_mbl"), 1), fmt(100 * total_t / wll_t, 1),
+                    i < wll.size() ? wll[i].second : "design not read"});
+  }
+  if (ctx.design) {
+    h += "<h2>Berth plan</h2>\n" +
+         berth_plan_svg(*ctx.design, equilibrium_at(*ctx.design, r), util, "Berth plan: lines coloured by 3-h maximum / WLL");
+  }
+  h += "<h2>Mooring lines</h2>\n<p class=\"note\">Tensions in tonnes-force (1 t = 9.80665 kN). 10-min: mean + mean of the "
+       "10-minute maxima (eq. 6.3); 3-h: mean + expected 3-hour maximum (eq. 6.4/6.5). WLL per OCIMF MEG4 of the governing "
+       "segment.</p>\n";
+  h += html_table({"line", "pretension [t]", "mean [t]", "std [t]", "10-min mean max [t]", "3-h max [t]", "% MBL", "% WLL",
+                   "WLL rule"}, rows);
+  h += "<p class=\"note\">WLL source: " + xml_escape(working_load_limit(LineMaterial::steel_wire).source + ", " +
+                                                working_load_limit(LineMaterial::steel_wire).clause) + "</p>\n";
+  rows.clear();
+  for (const auto& f : r["fenders"])
+    rows.push_back({f.value("name", ""), fmt(number(f, "mean_kN"), 0), fmt(number(f, "std_kN"), 1), fmt(number(f, "max_3h_kN"), 0),
+                    fmt(number(f, "mean_kN") + number(f, "max_3h_kN"), 0)});
+  h += "<h2>Fenders</h2>\n" + html_table({"fender", "mean [kN]", "std [kN]", "3-h max dynamic [kN]", "mean + 3-h max [kN]"}, rows);
+  // Manifold and ship motions, against the criteria when given.
+  const auto& p = r["points"];
+  const auto& m = r["motions"];
+  auto max3h = [](const nlohmann::json& j, const char* k) { return j.contains(k) ? number(j[k], "max_3h") : std::nan(""); };
+  std::vector<std::pair<std::string, double>> meas = {
+      {"manifold_surge_peak_to_peak_m", 2 * max3h(p, "manifold.x")}, {"manifold_sway_zero_to_peak_m", max3h(p, "manifold.y")},
+      {"manifold_heave_peak_to_peak_m", 2 * max3h(p, "manifold.z")}, {"roll_peak_to_peak_deg", 2 * max3h(m, "roll")},
+      {"pitch_peak_to_peak_deg", 2 * max3h(m, "pitch")}, {"yaw_peak_to_peak_deg", 2 * max3h(m, "yaw")}};
+  rows.clear();
+  for (const auto& [name, v] : meas) {
+    criteria::Measure k;
+    criteria::parse_measure(name, &k);
+    std::string limit = "–", verdict = "–", source = "no criteria given (--criteria)";
+    if (ctx.criteria)
+      for (const auto& c : ctx.criteria->criteria)
+        if (c.measure == k) {
+          limit = fmt(c.limit, 2) + " " + c.unit;
+          verdict = v <= c.limit ? "pass" : "FAIL";
+          source = c.source + "; " + c.clause;
+        }
+    rows.push_back({name, fmt(v, 3), criteria::statistic_of(k), limit, verdict, source});
+  }
+  h += "<h2>Manifold and ship motions</h2>\n" + html_table({"measure", "value", "statistic", "limit", "verdict", "source"}, rows);
+  rows.clear();
+  if (r.contains("natural_periods_s"))
+    for (auto& [mode, t] : r["natural_periods_s"].items())
+      rows.push_back({mode, t.is_number() ? fmt(t.get<double>(), 2) : "–",
+                      r.contains("damping_ratio") ? fmt(100 * number(r["damping_ratio"], mode.c_str()), 2) : "–"});
+  h += "<h2>Natural periods</h2>\n" + html_table({"mode", "period [s]", "damping [% critical]"}, rows);
+  h += "<h2>Response spectra</h2>\n";
+  if (r.contains("spectra") && r["spectra"].contains("wave_frequency")) {
+    const auto& s = r["spectra"];
+    const auto w = s["omega_rad_s"].get<std::vector<double>>();
+    std::vector<Series> motions, tensions;
+    for (const char* q : {"surge", "sway", "heave"})
+      if (s["wave_frequency"].contains(q)) motions.push_back({q, w, s["wave_frequency"][q].get<std::vector<double>>(), "", false});
+    for (const char* q : {"manifold.x", "manifold.y", "manifold.z"})
+      if (s["wave_frequency"].contains(q)) motions.push_back({q, w, s["wave_frequency"][q].get<std::vector<double>>(), "", false});
+    h += line_plot(motions, {"Wave-frequency motion spectra", "wave frequency ω [rad/s]", "S(ω) [m² s/rad]", false, 660, 340});
+    for (int id : {1, 4, 8, 12, 15})
+      if (s["wave_frequency"].contains("line " + std::to_string(id))) {
+        auto v = s["wave_frequency"]["line " + std::to_string(id)].get<std::vector<double>>();
+        for (double& x : v) x /= 1e6;  // N^2 -> kN^2
+        tensions.push_back({"line " + std::to_string(id), w, v, "", false});
+      }
+    h += line_plot(tensions, {"Line tension spectra", "wave frequency ω [rad/s]", "S_T(ω) [kN² s/rad]", false, 660, 340});
+  } else {
+    h += "<p class=\"note\">The result has no spectra: run <code>moorspec response ... --json --spectra</code>.</p>\n";
+  }
+  h += "<h2>RAOs</h2>\n<p class=\"note\">Not in a response result file: the RAO section needs <code>moorspec rao</code> "
+       "output, which the report does not read yet.</p>\n";
+  if (r.contains("warnings") && !r["warnings"].empty()) {
+    h += "<h2>Warnings</h2>\n<ul>";
+    for (const auto& w : r["warnings"]) h += "<li>" + xml_escape(w.get<std::string>()) + "</li>";
+    h += "</ul>\n";
+  }
+  return h;
+}
+
+}  // namespace moorspec::report
