@@ -107,3 +107,37 @@ TEST_CASE("operability CLI: downtime per criterion, sector and month from a hind
   for (const auto& c : j["criteria"]) CHECK(!c["source"].get<std::string>().empty());
   CHECK(test::run_cli("operability " + kDesign + " --criteria " + kCriteria, &out, &err) == 2);
 }
+
+TEST_CASE("batch --full equals moorspec response (slow drift included) for the same case") {
+  const std::string cases = write("one.csv", "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+                                             "one,0.6,13,3.3,195,cos2s:15:5,0.5,50\n");
+  std::string out, err;
+  REQUIRE(test::run_cli("batch " + kDesign + " --cases " + cases + " --full --quiet --out /tmp/moorspec_batchcli_full.json", &out, &err) == 0);
+  REQUIRE(test::run_cli("response " + kDesign + " --hs 0.6 --tp 13 --gamma 3.3 --direction 195 --spreading cos2s:15:5 "
+                        "--water-level 0.5 --loading 50 --json", &out, &err) == 0);
+  const auto resp = nlohmann::json::parse(out);
+  const auto batch = nlohmann::json::parse(test::slurp("/tmp/moorspec_batchcli_full.json"));
+  REQUIRE(batch["cases"][0]["status"] == "ok");
+  CHECK(batch["model"].get<std::string>().find("full response") != std::string::npos);
+  const auto pct = batch["cases"][0]["lines_pct_wll"];
+  REQUIRE(pct.size() == resp["lines"].size());
+  for (std::size_t i = 0; i < pct.size(); ++i) {
+    const double wll_kN = batch["lines"][i]["wll_kN"];
+    const double total_kN = resp["lines"][i]["mean_kN"].get<double>() + resp["lines"][i]["max_3h_kN"].get<double>();
+    CHECK(pct[i].get<double>() == Approx(100.0 * total_kN / wll_kN).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("progress on stderr only when asked (stderr is not a terminal here), never with --quiet") {
+  std::string csv = "hs_m,tp_s,direction_deg\n";
+  for (int i = 0; i < 40; ++i) csv += std::to_string(0.3 + 0.01 * i) + ",13,180\n";
+  const std::string cases = write("progress.csv", csv);
+  std::string out, err;
+  // --full makes each case ~0.1 s, so the run lasts over a second.
+  REQUIRE(test::run_cli("batch " + kDesign + " --cases " + cases + " --full --out /tmp/moorspec_batchcli_p.csv", &out, &err) == 0);
+  CHECK(err.find("batch: ") == std::string::npos);
+  REQUIRE(test::run_cli("batch " + kDesign + " --cases " + cases + " --full --progress --out /tmp/moorspec_batchcli_p.csv", &out, &err) == 0);
+  CHECK(err.find("batch: 40/40") != std::string::npos);
+  REQUIRE(test::run_cli("batch " + kDesign + " --cases " + cases + " --full --progress --quiet --out /tmp/moorspec_batchcli_p.csv", &out, &err) == 0);
+  CHECK(err.find("batch: ") == std::string::npos);
+}
