@@ -5,12 +5,13 @@
 #include "moorspec/core/json_input.hpp"
 #include "moorspec/report/report.hpp"
 #include "registry.hpp"
+#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
 
 struct ReportArgs {
-  std::string result, out, criteria, title;
+  std::string result, out, criteria, title, design;
 };
 
 CommandRegistration reg([](CLI::App& app) {
@@ -20,11 +21,14 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--out", a->out, "output directory (report.html is written there)")->required();
   sub->add_option("--criteria", a->criteria, "criteria file: motions and lines against these limits");
   sub->add_option("--title", a->title, "page title");
+  sub->add_option("--design-file", a->design, "design file to draw and check against (default: the one the result names)");
   sub->callback([a] {
     const nlohmann::json j = parse_json_file(a->result);
     report::ReportOptions o;
     o.criteria_file = a->criteria;
     o.title = a->title;
+    o.design_file = a->design;
+    o.design_search_dirs = {moorspec::configured_source_dir()};
     std::cout << report::write_report(j, a->result, a->out, o) << "\n";
   });
 });

@@ -90,14 +90,31 @@ std::string render_report(const nlohmann::json& j, const std::string& source, co
   ctx.source = source;
   ctx.options = options;
   if (!options.criteria_file.empty()) ctx.criteria = criteria::read_criteria_file(options.criteria_file);
-  if (j.contains("design") && j["design"].is_string()) {
+  std::string design_path = options.design_file;
+  if (design_path.empty() && j.contains("design") && j["design"].is_string()) {
+    // A relative path in a result is relative to where the command ran: try the working directory,
+    // the result's directory, then the search directories.
+    const std::filesystem::path named = j["design"].get<std::string>();
+    std::vector<std::filesystem::path> candidates = {named};
+    if (named.is_relative()) {
+      candidates.push_back(std::filesystem::path(source).parent_path() / named);
+      for (const auto& d : options.design_search_dirs) candidates.push_back(std::filesystem::path(d) / named);
+    }
+    design_path = named.string();
+    for (const auto& c : candidates)
+      if (std::filesystem::exists(c)) {
+        design_path = c.string();
+        break;
+      }
+  }
+  if (!design_path.empty()) {
     try {
-      ctx.design = batch::load_prepared_design(j["design"].get<std::string>());
+      ctx.design = batch::load_prepared_design(design_path);
     } catch (const std::exception& e) {
-      ctx.design_note = std::string("design file not readable from here: ") + e.what();
+      ctx.design_note = std::string("design file not readable from here (berth plan and WLL omitted): ") + e.what();
     }
   } else {
-    ctx.design_note = "the result names no design file";
+    ctx.design_note = "the result names no design file (berth plan and WLL omitted)";
   }
   std::string body;
   for (const auto& r : kRenderers)

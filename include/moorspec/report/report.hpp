@@ -21,6 +21,10 @@ namespace moorspec::report {
 struct ReportOptions {
   std::string criteria_file;  ///< optional: manifold motions and lines against these criteria
   std::string title;          ///< optional page title
+  /// Where to look for the design a result names when its path is relative and not found from the
+  /// working directory: the result file's directory first, then these (e.g. the repository).
+  std::vector<std::string> design_search_dirs;
+  std::string design_file;    ///< optional: use this design instead of the one the result names
 };
 
 /// What a renderer gets: the result, where it came from, and the design it names (loaded with its

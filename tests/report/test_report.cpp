@@ -1,0 +1,63 @@
+// Report building blocks without a browser: kind dispatch, the SVG writer, the berth plan.
+#include <catch2/catch.hpp>
+
+#include "moorspec/report/report.hpp"
+#include "moorspec/report/svg.hpp"
+#include <filesystem>
+
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::report;
+
+TEST_CASE("result kinds: the kind key, legacy keys, unknown kinds") {
+  CHECK(result_kind({{"kind", "batch"}}, "x.json") == "batch");
+  CHECK(result_kind({{"motions", 1}, {"natural_periods_s", 1}, {"lines", 1}}, "x.json") == "response");
+  CHECK(result_kind({{"mooring_stiffness", 1}, {"equilibrium", 1}}, "x.json") == "static");
+  CHECK(result_kind({{"table", 1}, {"line_ids", 1}}, "x.json") == "tide");
+  CHECK_THROWS_AS(result_kind({{"kind", "optimise"}}, "x.json"), InputError);
+  CHECK_THROWS_AS(result_kind(nlohmann::json::array(), "x.json"), InputError);
+  try {
+    result_kind({{"kind", "optimise"}}, "x.json");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("x.json") != std::string::npos);
+    for (const auto& k : report_kinds()) CHECK(m.find(k) != std::string::npos);
+  }
+}
+
+TEST_CASE("nice ticks cover the range with 1-2-2.5-5 steps; XML is escaped") {
+  const auto t = nice_ticks(0.0, 0.93);
+  REQUIRE(t.size() >= 4);
+  CHECK(t.front() == Approx(0.0));
+  CHECK(t.back() >= 0.8);
+  CHECK(t[1] - t[0] == Approx(0.2));
+  CHECK(xml_escape("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
+  const std::string svg = line_plot({{"s<1>", {0, 1, 2}, {0, 1, 4}, "", false}}, {"T", "x [m]", "y [s]", false, 600, 300});
+  CHECK(svg.find("s&lt;1&gt;") != std::string::npos);
+  CHECK(svg.find("class=\"axis-title\"") != std::string::npos);
+  CHECK(svg.find("x [m]") != std::string::npos);
+}
+
+TEST_CASE("a static result with a relative design path draws the berth plan with 16 labelled lines") {
+  nlohmann::json r = {{"kind", "static"}, {"design", "designs/withnell-bay/design.json"}, {"water_level_m", 0.0},
+                      {"loading_pct", 50.0}, {"lines", nlohmann::json::array()}, {"fenders", nlohmann::json::array()}};
+  ReportOptions o;
+  o.design_search_dirs = {test::source_path("")};
+  const std::string html = render_report(r, "/tmp/elsewhere/result.json", o);
+  CHECK(html.find("class=\"plot berth-plan\"") != std::string::npos);
+  std::size_t labels = 0;
+  for (std::size_t p = html.find("class=\"line-label\""); p != std::string::npos; p = html.find("class=\"line-label\"", p + 1)) ++labels;
+  CHECK(labels == 16);
+  CHECK(html.find("design file not readable") == std::string::npos);
+  o.design_search_dirs.clear();
+  const std::string without = render_report(r, "/tmp/elsewhere/result.json", o);
+  if (!std::filesystem::exists("designs/withnell-bay/design.json")) CHECK(without.find("design file not readable") != std::string::npos);
+}
+
+TEST_CASE("utilisation colours: green at 0, red at 100 %, dark red above") {
+  CHECK(utilisation_colour(0.0) == "#00be00");
+  CHECK(utilisation_colour(1.0) == "#e60000");
+  CHECK(utilisation_colour(1.2) == "#7f0000");
+  CHECK(utilisation_colour(std::nan("")) == "#888888");
+}
