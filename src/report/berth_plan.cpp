@@ -37,7 +37,8 @@ std::string berth_plan_svg(const Design& d, const Equilibrium& eq, const std::ve
   const double width = 660, height = 420, margin = 30, legend = 70;
   const double scale = std::min((width - 2 * margin) / (x1 - x0), (height - 2 * margin - legend) / (y1 - y0));
   auto px = [&](double x) { return margin + (x - x0) * scale; };
-  auto py = [&](double y) { return height - legend - margin - (y - y0) * scale; };
+  const double spare = (height - 2 * margin - legend) - (y1 - y0) * scale;  // centre the plan vertically
+  auto py = [&](double y) { return height - legend - margin - 0.5 * spare - (y - y0) * scale; };
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
@@ -79,12 +80,13 @@ std::string berth_plan_svg(const Design& d, const Equilibrium& eq, const std::ve
   const double ly = height - legend + 10;
   for (int k = 0; k <= 10; ++k)
     s << "<rect x=\"" << margin + 22.0 * k << "\" y=\"" << ly << "\" width=\"22\" height=\"10\" fill=\"" << utilisation_colour(0.1 * k) << "\"/>";
-  s << "<rect x=\"" << margin + 242 << "\" y=\"" << ly << "\" width=\"22\" height=\"10\" fill=\"" << utilisation_colour(1.5) << "\"/>";
+  s << "<rect x=\"" << margin + 270 << "\" y=\"" << ly << "\" width=\"22\" height=\"10\" fill=\"" << utilisation_colour(1.5) << "\"/>";
   for (int k = 0; k <= 10; k += 5)
     s << "<text x=\"" << margin + 22.0 * k << "\" y=\"" << ly + 24 << "\">" << 10 * k << " %</text>";
-  s << "<text x=\"" << margin + 242 << "\" y=\"" << ly + 24 << "\">&gt; 100 %</text>";
-  s << "<text x=\"" << margin << "\" y=\"" << ly + 40 << "\">line load / working load limit (MEG4); ■ dolphin (dark: breasting), "
-    << "● fender in contact, ○ out of contact; scale " << std::setprecision(0) << 100.0 / scale << " m per 100 px</text>";
+  s << "<text x=\"" << margin + 270 << "\" y=\"" << ly + 24 << "\">&gt; 100 %</text>";
+  s << "<text x=\"" << margin + 320 << "\" y=\"" << ly + 9 << "\">line load / working load limit (MEG4)</text>";
+  s << "<text x=\"" << margin << "\" y=\"" << ly + 42 << "\">■ dolphin (dark: breasting), ● fender in contact, ○ out of contact; "
+    << "earth axes, scale " << std::setprecision(0) << 100.0 / scale << " m per 100 px</text>";
   s << "</g>\n</svg>\n";
   return s.str();
 }
