@@ -1,0 +1,34 @@
+// The set-up every optimise command shares: the design (its JSON kept for writing variants), line
+// lengths from the pretensions, the berth condition and the hydrodynamic database for its draft
+// and depth. Written once here (the library case layer of another domain will replace it).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "moorspec/mooring/design.hpp"
+#include "moorspec/mooring/statics.hpp"
+#include "moorspec/response/response.hpp"
+
+namespace moorspec::optimise {
+
+struct BerthCase {
+  std::string design_file;
+  nlohmann::json design_json;
+  Design design;                      ///< line lengths set from the pretension targets
+  BerthCondition condition;
+  double water_depth_m = 0;
+  response::DatabaseChoice database;  ///< for the draft at the condition's loading and the depth
+  std::vector<std::string> warnings;
+};
+
+/// Loads the design, sets its line lengths and chooses the database (response::choose_database).
+BerthCase load_berth_case(const std::string& design_file, const std::string& hydro_stem_or_directory,
+                          const BerthCondition& condition);
+
+/// Appends library warnings with a prefix: the one place warnings are forwarded (their type will
+/// change to a structured diagnostic).
+void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const std::vector<std::string>& from);
+
+}  // namespace moorspec::optimise

@@ -1,0 +1,126 @@
+// Fast re-evaluation of the spectral response when only the mooring changes (issue 9).
+//
+// Between two candidate moorings of one berth (same ship, loading, water level, hydrodynamic
+// database and design sea states) only the mooring stiffness K, the static line/fender states and
+// their tension Jacobians change. Everything else of
+//
+//     Z(w) xi = X(w, beta),   Z = -w^2 (M + A(w)) + i w (B(w) + B_visc) + C + K
+//
+// is precomputed once on a fixed frequency grid: the real part -w^2 (M + A) + C, the imaginary part
+// w (B + B_visc), the excitation X_G(w, beta_k) at every component heading of every sea state
+// (heading-interpolated as response::compute_transfer does), and the spectral quadrature weights
+// S_k(w_f) dw_f of each sea state (trapezoid). One evaluation is then, per frequency, one scaled
+// 6x6 LU with the new K and one solve per heading, and the moments m0, m1, m2, m4 of every output
+// quantity y = L xi per sea state; the statistics are response::quantity_statistics (eq. 6.3-6.5).
+//
+// First order (wave frequency) only: the slow drift and the mean drift in the statics are left out
+// of the objective (docs/optimisation.md measures what that omits against response::analyse).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "moorspec/core/core.hpp"
+#include "moorspec/hydro/hydro.hpp"
+#include "moorspec/mooring/design.hpp"
+#include "moorspec/mooring/statics.hpp"
+#include "moorspec/response/response.hpp"
+#include "moorspec/waves/sea_state.hpp"
+
+namespace moorspec::optimise {
+
+/// One design sea state with its probability of occurrence (scatter-table cell or list entry).
+struct DesignSeaState {
+  std::string name;
+  double probability = 1.0;  ///< [-], the set's probabilities are normalised to sum 1
+  waves::DirectionalSeaState sea;
+};
+
+struct EvaluatorOptions {
+  /// Uniform step of the fixed frequency grid [rad/s]. The grid spans the union of the sea states'
+  /// energetic ranges (quantiles `energy_tail`, 1 - `energy_tail` of m0) inside the database range.
+  /// 0.004 rad/s resolves the moored Withnell Bay modes (damping ratios 18-25 %, half-power width
+  /// 2 zeta w_n >= 0.07 rad/s) with < 0.1 % change on halving (tests/optimise/test_spectral_evaluator).
+  double omega_step_rad_s = 0.004;
+  double energy_tail = 1e-4;
+  response::SystemOptions system;
+  response::StatisticsOptions statistics;
+  ExcitationInterpolation interpolation = ExcitationInterpolation::modulus_phase;
+  double min_rcond = 1e-13;  ///< as response::TransferOptions
+};
+
+/// Statistics of one quantity in one sea state (SI; rotations in rad).
+struct QuantitySeaStatistics {
+  double mean = 0;          ///< static value
+  double std = 0;           ///< sigma of the wave-frequency part
+  double significant = 0;   ///< 2 sigma (eq. 8.7)
+  double tz_s = 0;
+  double max_3h = 0;        ///< expected maximum over the duration, deviation from the mean (eq. 6.4/6.5)
+};
+
+/// What one evaluation of a mooring gives.
+struct MooringEvaluation {
+  Equilibrium equilibrium;
+  response::NaturalModes modes;
+  std::vector<response::Quantity> quantities;           ///< 6 motions, manifold x/y/z, lines, fenders
+  /// stats[s][q]: sea state s, quantity q (same order as `quantities`)
+  std::vector<std::vector<QuantitySeaStatistics>> stats;
+  std::vector<double> line_wll_N;                       ///< per line, MEG4 working load limit
+  std::vector<double> fender_rated_reaction_N;          ///< per fender, rated reaction x units (0: unknown)
+  int manifold_x = -1, manifold_y = -1;                 ///< indices of manifold.x/.y in `quantities`
+};
+
+/// Precomputed hydrodynamics of one berth condition and a set of design sea states.
+class SpectralEvaluator {
+ public:
+  /// `baseline` (line lengths set) fixes the mass, hydrostatics, CoG and damping; the database
+  /// must cover the sea states (ModelError otherwise, as response::analyse). InputError for an
+  /// empty sea-state set.
+  SpectralEvaluator(const Design& baseline, const BerthCondition& condition, const HydroDatabase& db,
+                    std::vector<DesignSeaState> seas, const EvaluatorOptions& options = {});
+
+  /// Statics of `design` (its line lengths set) at the condition, natural periods, and the
+  /// spectral statistics of every quantity in every sea state. Throws ModelError when the statics
+  /// fail (e.g. a line that cannot reach its hook).
+  MooringEvaluation evaluate(const Design& design) const;
+
+  /// The hot path: moments (m0, m1, m2, m4) of rows L (n_q x 6) per sea state for a mooring
+  /// stiffness K [SI about the CoG]; moments[s * n_q + q]. No allocation after the first call with
+  /// the same sizes (buffers are members: not thread-safe).
+  void solve_moments(const Mat6& mooring_stiffness, const Eigen::MatrixXd& rows,
+                     std::vector<statistics::SpectralMoments>& moments) const;
+
+  /// Natural periods and damping ratios with the database's A(w) for a mooring stiffness.
+  response::NaturalModes natural_modes(const Mat6& mooring_stiffness) const;
+
+  const Eigen::VectorXd& omega_rad_s() const { return omega_; }
+  const std::vector<DesignSeaState>& sea_states() const { return seas_; }
+  const BerthCondition& condition() const { return condition_; }
+  const response::MotionSystem& baseline_system() const { return system_; }
+  const HydroDatabase& database() const { return db_; }
+  /// Frequency band [rad/s] holding the central `fraction` of the energy of each sea state,
+  /// united over the set (the swell band of the natural-period margin).
+  std::pair<double, double> energy_band_rad_s(double fraction) const;
+  const EvaluatorOptions& options() const { return options_; }
+
+ private:
+  EvaluatorOptions options_;
+  BerthCondition condition_;
+  HydroDatabase db_;                    // headings completed by symmetry
+  response::MotionSystem system_;       // baseline: mass, C, damping, transport
+  std::vector<DesignSeaState> seas_;
+  Eigen::VectorXd omega_;
+  std::vector<Mat6> real_part_;         // -w^2 (M + A) + C per frequency
+  std::vector<Mat6> imag_part_;         // w (B + B_visc)
+  std::vector<double> headings_;        // unique component headings [rad]
+  std::vector<Eigen::Matrix<Complex, 6, Eigen::Dynamic>> excitation_;  // per frequency: X_G (6 x n_heading)
+  struct Term { int sea; int heading; };
+  std::vector<Term> terms_;             // one per (sea, component)
+  Eigen::MatrixXd weights_;             // (n_terms x n_omega): S_k(w_f) dw_f
+  // buffers of solve_moments
+  mutable Eigen::Matrix<Complex, 6, Eigen::Dynamic> rhs_, sol_;
+  mutable Eigen::MatrixXcd out_;
+};
+
+}  // namespace moorspec::optimise

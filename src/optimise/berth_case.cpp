@@ -1,0 +1,32 @@
+// Shared set-up of the optimise commands (berth_case.hpp).
+#include "moorspec/optimise/berth_case.hpp"
+
+#include <sstream>
+
+#include "moorspec/core/json_input.hpp"
+
+namespace moorspec::optimise {
+
+void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const std::vector<std::string>& from) {
+  for (const auto& w : from) to.push_back(prefix + w);
+}
+
+BerthCase load_berth_case(const std::string& design_file, const std::string& hydro, const BerthCondition& condition) {
+  BerthCase c;
+  c.design_file = design_file;
+  c.design_json = parse_json_file(design_file);
+  c.design = design_from_json(c.design_json, design_file);
+  const PretensionResult pre = set_lengths_from_pretension(c.design);
+  forward_warnings(c.warnings, "pretension: ", pre.warnings);
+  c.condition = condition;
+  const LoadingCondition loading = c.design.ship.at_loading(condition.loading_pct);
+  c.water_depth_m = condition.water_level_m - c.design.jetty.bottom_level_m;
+  if (!(c.water_depth_m > loading.draft_m))
+    throw InputError(design_file, "jetty/bottom_level_m", "water depth at the berth condition is not above the draft");
+  c.database = response::choose_database(hydro, loading.draft_m, c.water_depth_m);
+  c.warnings.insert(c.warnings.begin(), "hydro database used: " + c.database.description);
+  forward_warnings(c.warnings, "", c.database.warnings);
+  return c;
+}
+
+}  // namespace moorspec::optimise

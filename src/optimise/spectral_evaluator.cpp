@@ -1,0 +1,229 @@
+// Precomputed hydrodynamics and the per-evaluation re-solve with a new mooring stiffness
+// (spectral_evaluator.hpp). The linear algebra repeats response::compute_transfer (same scaling,
+// same heading interpolation) so that both give the same transfer functions; the test compares them.
+#include "moorspec/optimise/spectral_evaluator.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace moorspec::optimise {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * units::pi;
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+/// Frequency [rad/s] below which `q` of the sea state's m0 lies (trapezoid on a fine grid).
+double energy_quantile(const waves::DirectionalSeaState& sea, double q, double lo, double hi) {
+  const int n = 4000;
+  std::vector<double> cum(n + 1, 0.0);
+  double prev = sea.density_m2s_rad(lo);
+  const double h = (hi - lo) / n;
+  for (int i = 1; i <= n; ++i) {
+    const double s = sea.density_m2s_rad(lo + i * h);
+    cum[i] = cum[i - 1] + 0.5 * h * (prev + s);
+    prev = s;
+  }
+  const double target = q * cum[n];
+  for (int i = 1; i <= n; ++i)
+    if (cum[i] >= target) {
+      const double d = cum[i] - cum[i - 1];
+      const double t = d > 0 ? (target - cum[i - 1]) / d : 0.0;
+      return lo + (i - 1 + t) * h;
+    }
+  return hi;
+}
+
+}  // namespace
+
+SpectralEvaluator::SpectralEvaluator(const Design& baseline, const BerthCondition& condition, const HydroDatabase& db,
+                                     std::vector<DesignSeaState> seas, const EvaluatorOptions& options)
+    : options_(options), condition_(condition), db_(response::prepare_headings(db)), seas_(std::move(seas)) {
+  if (seas_.empty()) throw InputError("<optimisation>", "sea_states", "the set of design sea states is empty");
+  if (!(options_.omega_step_rad_s > 0 && options_.omega_step_rad_s < 0.1))
+    throw InputError("<optimisation>", "frequency_step_rad_s", "expected a step in (0, 0.1) rad/s");
+  db_.validate();
+  if (db_.excitation.empty()) throw ModelError("hydro database has no excitation (.3) for the response");
+  double psum = 0;
+  for (const auto& s : seas_) {
+    if (!(s.probability >= 0) || !std::isfinite(s.probability))
+      throw InputError("<optimisation>", "sea_states." + s.name + ".probability", "expected a probability >= 0");
+    if (s.sea.components.empty())
+      throw InputError("<optimisation>", "sea_states." + s.name, "sea state has no wave components");
+    psum += s.probability;
+  }
+  if (!(psum > 0)) throw InputError("<optimisation>", "sea_states", "the probabilities sum to zero");
+  for (auto& s : seas_) s.probability /= psum;
+
+  // Baseline system: mass, hydrostatics, damping and transport (only K changes later).
+  const MooringModel model(baseline, condition_);
+  const Equilibrium eq = solve_equilibrium(model);
+  system_ = response::make_motion_system(baseline, eq, db_, options_.system);
+
+  // Fixed grid: the union of the energetic ranges inside the database range.
+  const double lo_db = db_.omega_rad_s.front(), hi_db = db_.omega_rad_s.back();
+  double lo = hi_db, hi = lo_db;
+  for (const auto& s : seas_) {
+    waves::require_energy_in_range(s.sea, lo_db, hi_db);
+    lo = std::min(lo, energy_quantile(s.sea, options_.energy_tail, lo_db, hi_db));
+    hi = std::max(hi, energy_quantile(s.sea, 1.0 - options_.energy_tail, lo_db, hi_db));
+  }
+  lo = std::max(lo, lo_db);
+  hi = std::min(hi, hi_db);
+  const int nf = std::max(3, static_cast<int>(std::ceil((hi - lo) / options_.omega_step_rad_s)) + 1);
+  omega_ = Eigen::VectorXd::LinSpaced(nf, lo, hi);
+
+  // Unique headings of all components; one excitation per heading.
+  for (std::size_t s = 0; s < seas_.size(); ++s)
+    for (const auto& c : seas_[s].sea.components) {
+      int h = -1;
+      for (std::size_t k = 0; k < headings_.size(); ++k)
+        if (std::abs(headings_[k] - c.heading_rad) < 1e-12) h = static_cast<int>(k);
+      if (h < 0) {
+        h = static_cast<int>(headings_.size());
+        headings_.push_back(c.heading_rad);
+      }
+      terms_.push_back({static_cast<int>(s), h});
+    }
+  // Heading brackets exactly as response::compute_transfer (linear in complex H = linear in X).
+  response::TransferTable bracket_table;
+  bracket_table.heading_rad = db_.heading_rad;
+  bracket_table.periodic = db_.headings_cover_circle();
+  std::vector<FrequencyBracket> hb;
+  for (double b : headings_) hb.push_back(bracket_table.heading_bracket(b));
+
+  const Mat6 Tt = system_.transport.transpose();
+  std::vector<Vec6c> x(db_.heading_count());
+  Mat6 a, b;
+  real_part_.resize(nf);
+  imag_part_.resize(nf);
+  excitation_.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    const double w = omega_[f];
+    response::radiation_at_cog(db_, system_.transport, w, a, b);
+    real_part_[f] = -w * w * (system_.mass + a) + system_.hydrostatic_stiffness;
+    imag_part_[f] = w * (b + system_.linear_damping);
+    db_.excitation_all_headings(w, std::span<Vec6c>(x), options_.interpolation);
+    excitation_[f].resize(6, static_cast<Eigen::Index>(headings_.size()));
+    for (std::size_t h = 0; h < headings_.size(); ++h)
+      excitation_[f].col(static_cast<Eigen::Index>(h)) =
+          Tt * ((1.0 - hb[h].weight_upper) * x[hb[h].lower] + hb[h].weight_upper * x[hb[h].upper]);
+  }
+  // Spectral weights S_k(w_f) dw_f (trapezoid).
+  weights_.resize(static_cast<Eigen::Index>(terms_.size()), nf);
+  std::size_t t = 0;
+  for (const auto& s : seas_)
+    for (const auto& c : s.sea.components) {
+      for (int f = 0; f < nf; ++f) {
+        const double dw = (f == 0)        ? 0.5 * (omega_[1] - omega_[0])
+                          : (f == nf - 1) ? 0.5 * (omega_[f] - omega_[f - 1])
+                                          : 0.5 * (omega_[f + 1] - omega_[f - 1]);
+        weights_(static_cast<Eigen::Index>(t), f) = c.spectrum->density_m2s_rad(omega_[f]) * dw;
+      }
+      ++t;
+    }
+}
+
+std::pair<double, double> SpectralEvaluator::energy_band_rad_s(double fraction) const {
+  const double tail = 0.5 * (1.0 - fraction);
+  const double lo_db = db_.omega_rad_s.front(), hi_db = db_.omega_rad_s.back();
+  double lo = hi_db, hi = lo_db;
+  for (const auto& s : seas_) {
+    lo = std::min(lo, energy_quantile(s.sea, tail, lo_db, hi_db));
+    hi = std::max(hi, energy_quantile(s.sea, 1.0 - tail, lo_db, hi_db));
+  }
+  return {lo, hi};
+}
+
+void SpectralEvaluator::solve_moments(const Mat6& k, const Eigen::MatrixXd& rows,
+                                      std::vector<statistics::SpectralMoments>& moments) const {
+  const Eigen::Index nq = rows.rows(), nh = static_cast<Eigen::Index>(headings_.size());
+  const std::size_t ns = seas_.size();
+  moments.assign(ns * static_cast<std::size_t>(nq), statistics::SpectralMoments{});
+  rhs_.resize(6, nh);
+  sol_.resize(6, nh);
+  out_.resize(nq, nh);
+  const Eigen::MatrixXcd rows_c = rows.cast<Complex>();
+  Eigen::PartialPivLU<Mat6c> lu(6);
+  Mat6c z;
+  for (Eigen::Index f = 0; f < omega_.size(); ++f) {
+    const double w = omega_[f];
+    const Mat6 re = real_part_[static_cast<std::size_t>(f)] + k;
+    const Mat6& im = imag_part_[static_cast<std::size_t>(f)];
+    Vec6 d;  // symmetric scaling D Z D as in response::compute_transfer
+    for (int i = 0; i < 6; ++i) {
+      const double m = std::max(std::hypot(re(i, i), im(i, i)),
+                                1e-300 + std::max(re.row(i).cwiseAbs().maxCoeff(), im.row(i).cwiseAbs().maxCoeff()));
+      d[i] = 1.0 / std::sqrt(m);
+    }
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) z(i, j) = Complex(re(i, j), im(i, j)) * (d[i] * d[j]);
+    lu.compute(z);
+    const double rc = lu.rcond();
+    if (!(rc >= options_.min_rcond) || !z.allFinite())
+      throw ModelError("equation of motion is singular at " + num(w, 6) + " rad/s (period " + num(kTwoPi / w, 5) +
+                       " s): reciprocal condition " + num(rc, 3));
+    rhs_ = d.cast<Complex>().asDiagonal() * excitation_[static_cast<std::size_t>(f)];
+    sol_.noalias() = lu.solve(rhs_);
+    sol_ = d.cast<Complex>().asDiagonal() * sol_;
+    out_.noalias() = rows_c * sol_;
+    const double w2 = w * w, w4 = w2 * w2;
+    for (std::size_t t = 0; t < terms_.size(); ++t) {
+      const double wt = weights_(static_cast<Eigen::Index>(t), f);
+      if (wt == 0.0) continue;
+      statistics::SpectralMoments* m = &moments[static_cast<std::size_t>(terms_[t].sea) * static_cast<std::size_t>(nq)];
+      const Complex* h = out_.col(terms_[t].heading).data();
+      for (Eigen::Index q = 0; q < nq; ++q) {
+        const double s = wt * std::norm(h[q]);
+        m[q].m0 += s;
+        m[q].m1 += w * s;
+        m[q].m2 += w2 * s;
+        m[q].m4 += w4 * s;
+      }
+    }
+  }
+}
+
+response::NaturalModes SpectralEvaluator::natural_modes(const Mat6& k) const {
+  response::MotionSystem s = system_;
+  s.mooring_stiffness = k;
+  return response::natural_modes(db_, s);
+}
+
+MooringEvaluation SpectralEvaluator::evaluate(const Design& design) const {
+  MooringEvaluation e;
+  const MooringModel model(design, condition_);
+  e.equilibrium = solve_equilibrium(model);
+  e.modes = natural_modes(e.equilibrium.mooring_stiffness);
+  e.quantities = response::standard_quantities(design, e.equilibrium,
+                                               {response::manifold_point(design, e.equilibrium.loading)});
+  for (std::size_t q = 0; q < e.quantities.size(); ++q) {
+    if (e.quantities[q].name == "manifold.x") e.manifold_x = static_cast<int>(q);
+    if (e.quantities[q].name == "manifold.y") e.manifold_y = static_cast<int>(q);
+  }
+  const Eigen::MatrixXd rows = response::quantity_rows(e.quantities);
+  std::vector<statistics::SpectralMoments> m;
+  solve_moments(e.equilibrium.mooring_stiffness, rows, m);
+  const std::size_t nq = e.quantities.size();
+  e.stats.assign(seas_.size(), std::vector<QuantitySeaStatistics>(nq));
+  for (std::size_t s = 0; s < seas_.size(); ++s)
+    for (std::size_t q = 0; q < nq; ++q) {
+      const response::QuantityStatistics st =
+          response::quantity_statistics(m[s * nq + q], e.quantities[q].mean, options_.statistics);
+      e.stats[s][q] = {st.mean, st.std, st.significant, st.tz_s, st.max_duration};
+    }
+  for (const auto& l : design.lines) e.line_wll_N.push_back(l.working_load_limit_N());
+  for (const auto& f : design.jetty.fenders)
+    e.fender_rated_reaction_N.push_back(f.type ? f.type->rated_reaction_N * f.units : 0.0);
+  return e;
+}
+
+}  // namespace moorspec::optimise
