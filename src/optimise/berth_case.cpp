@@ -11,13 +11,23 @@ void forward_warnings(std::vector<std::string>& to, const std::string& prefix, c
   for (const auto& w : from) to.push_back(prefix + w);
 }
 
+void set_line_lengths(Design& design, std::vector<std::string>* warnings) {
+  StaticOptions o;
+  o.check_line_lengths = false;
+  const PretensionResult pre = set_lengths_from_pretension(design, o);
+  if (warnings) forward_warnings(*warnings, "pretension: ", pre.warnings);
+  BerthCondition ref;
+  ref.water_level_m = design.pretension_reference.water_level_m;
+  ref.loading_pct = design.pretension_reference.loading_pct;
+  MooringModel(design, ref).check_line_lengths();
+}
+
 BerthCase load_berth_case(const std::string& design_file, const std::string& hydro, const BerthCondition& condition) {
   BerthCase c;
   c.design_file = design_file;
   c.design_json = parse_json_file(design_file);
   c.design = design_from_json(c.design_json, design_file);
-  const PretensionResult pre = set_lengths_from_pretension(c.design);
-  forward_warnings(c.warnings, "pretension: ", pre.warnings);
+  set_line_lengths(c.design, &c.warnings);
   c.condition = condition;
   const LoadingCondition loading = c.design.ship.at_loading(condition.loading_pct);
   c.water_depth_m = condition.water_level_m - c.design.jetty.bottom_level_m;

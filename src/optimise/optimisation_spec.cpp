@@ -19,6 +19,8 @@ std::string num(double v, int precision = 6) {
   return o.str();
 }
 
+constexpr const char* kAllLines = "*";  // target of "lines.stiffness_scale" / "lines.pretension_scale"
+
 std::vector<std::string> design_groups(const nlohmann::json& d) {
   std::vector<std::string> g;
   if (!d.contains("lines")) return g;
@@ -101,14 +103,16 @@ DesignVariable parse_variable_name(const std::string& name, const nlohmann::json
   if (dot == std::string::npos)
     fail("unknown variable \"" + name + "\": expected group:NAME.PROPERTY, fenders.type, fender:ID.type or dolphin:ID.X1_m|X2_m");
   const std::string head = name.substr(0, dot), prop = name.substr(dot + 1);
-  if (head.rfind("group:", 0) == 0) {
-    v.target = head.substr(6);
+  if (head == "lines" && prop != "stiffness_scale" && prop != "pretension_scale")
+    fail("\"lines.\" (every line) takes stiffness_scale or pretension_scale, not \"" + prop + "\"");
+  if (head.rfind("group:", 0) == 0 || head == "lines") {
+    v.target = head == "lines" ? std::string(kAllLines) : head.substr(6);
     const auto groups = design_groups(d);
-    if (std::find(groups.begin(), groups.end(), v.target) == groups.end())
+    if (v.target != kAllLines && std::find(groups.begin(), groups.end(), v.target) == groups.end())
       fail("unknown line group \"" + v.target + "\" (the design's groups: " + joined(groups) + ")");
     std::vector<const nlohmann::json*> lines;
     for (const auto& l : d["lines"])
-      if (l.value("group", "") == v.target) lines.push_back(&l);
+      if (v.target == kAllLines || l.value("group", "") == v.target) lines.push_back(&l);
     const nlohmann::json* tail = nullptr;
     for (const auto& s : (*lines.front())["segments"])
       if (s.contains("length_m")) { tail = &s; break; }
@@ -494,7 +498,7 @@ nlohmann::json apply_design_point(const nlohmann::json& design, const Optimisati
   auto group_lines = [&](const std::string& g) {
     std::vector<nlohmann::json*> l;
     for (auto& line : d["lines"])
-      if (line.value("group", "") == g) l.push_back(&line);
+      if (g == kAllLines || line.value("group", "") == g) l.push_back(&line);
     return l;
   };
   // Order: line counts, tail types, tail lengths, stiffness scales, pretensions, fenders, dolphins.
@@ -546,7 +550,7 @@ nlohmann::json apply_design_point(const nlohmann::json& design, const Optimisati
     for (auto* l : group_lines(v.target))
       for (auto& s : (*l)["segments"]) {
         const std::string base = s["type"].get<std::string>();
-        const std::string scaled = base + "@" + v.target;
+        const std::string scaled = base + "@" + (v.target == kAllLines ? std::string("all lines") : v.target);
         const nlohmann::json& def = d["line_types"].contains(base) ? d["line_types"][base] : spec.catalogue_line_types.at(base);
         nlohmann::json t = def;
         for (auto& e : t["strain_pct"]) e = e.get<double>() / x[i];

@@ -27,6 +27,12 @@ struct BerthCase {
 BerthCase load_berth_case(const std::string& design_file, const std::string& hydro_stem_or_directory,
                           const BerthCondition& condition);
 
+/// Free segment lengths from the pretension targets (set_lengths_from_pretension) without the
+/// line-reach check inside the Gauss-Newton iterations (for stiff lines its first guesses can
+/// overstretch a line that the converged lengths do not), then the check on the converged lengths
+/// at the pretension reference state (InputError naming the line, as load_design).
+void set_line_lengths(Design& design, std::vector<std::string>* warnings = nullptr);
+
 /// Appends library warnings with a prefix: the one place warnings are forwarded (their type will
 /// change to a structured diagnostic).
 void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const std::vector<std::string>& from);

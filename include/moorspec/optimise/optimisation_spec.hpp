@@ -20,6 +20,7 @@ namespace moorspec::optimise {
 
 enum class VariableKind {
   stiffness_scale,   ///< group:G.stiffness_scale [-]: every segment type of the group's lines, strain / s
+                     ///< ("lines.stiffness_scale": every line; likewise lines.pretension_scale)
   tail_length,       ///< group:G.tail_length_m [m]: the fixed-length segments (tails) of the group
   tail_type,         ///< group:G.tail_type (discrete): line type of the tails, from the design or the catalogue
   pretension_t,      ///< group:G.pretension_t [t]: every line of the group gets this target

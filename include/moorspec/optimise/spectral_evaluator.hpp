@@ -41,9 +41,13 @@ struct EvaluatorOptions {
   /// Uniform step of the fixed frequency grid [rad/s]. The grid spans the union of the sea states'
   /// energetic ranges (quantiles `energy_tail`, 1 - `energy_tail` of m0) inside the database range.
   /// 0.004 rad/s resolves the moored Withnell Bay modes (damping ratios 18-25 %, half-power width
-  /// 2 zeta w_n >= 0.07 rad/s) with < 0.1 % change on halving (tests/optimise/test_spectral_evaluator).
+  /// 2 zeta w_n >= 0.07 rad/s): halving it changes sigma by 6.5e-5 at most
+  /// (tests/optimise/test_spectral_evaluator).
   double omega_step_rad_s = 0.004;
-  double energy_tail = 1e-4;
+  /// The tail is small because the moored surge resonance (~37 s) lies below the swell band: with
+  /// 1e-4 the grid stopped above it and surge sigma was 0.66 % low against response::analyse
+  /// (which refines at the resonances); with 1e-7 the largest difference is 1.8e-4.
+  double energy_tail = 1e-7;
   response::SystemOptions system;
   response::StatisticsOptions statistics;
   ExcitationInterpolation interpolation = ExcitationInterpolation::modulus_phase;
