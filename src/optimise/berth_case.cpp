@@ -23,9 +23,14 @@ void set_line_lengths(Design& design, std::vector<std::string>* warnings) {
 }
 
 BerthCase load_berth_case(const std::string& design_file, const std::string& hydro, const BerthCondition& condition) {
+  return berth_case_from_json(parse_json_file(design_file), design_file, hydro, condition);
+}
+
+BerthCase berth_case_from_json(const nlohmann::json& design_json, const std::string& design_file, const std::string& hydro,
+                               const BerthCondition& condition) {
   BerthCase c;
   c.design_file = design_file;
-  c.design_json = parse_json_file(design_file);
+  c.design_json = design_json;
   c.design = design_from_json(c.design_json, design_file);
   set_line_lengths(c.design, &c.warnings);
   c.condition = condition;

@@ -27,6 +27,10 @@ struct BerthCase {
 BerthCase load_berth_case(const std::string& design_file, const std::string& hydro_stem_or_directory,
                           const BerthCondition& condition);
 
+/// Same from an already parsed (possibly modified) design; `source` names it in messages.
+BerthCase berth_case_from_json(const nlohmann::json& design_json, const std::string& source,
+                               const std::string& hydro_stem_or_directory, const BerthCondition& condition);
+
 /// Free segment lengths from the pretension targets (set_lengths_from_pretension) without the
 /// line-reach check inside the Gauss-Newton iterations (for stiff lines its first guesses can
 /// overstretch a line that the converged lengths do not), then the check on the converged lengths

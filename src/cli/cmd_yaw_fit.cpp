@@ -1,0 +1,90 @@
+// moorspec yaw-fit DESIGN [--depths ..] [--directions ..] [--tp ..]: C_yaw of eq. 8.6 re-derived
+// for the design's own ship and mooring from spectral runs over the validity box.
+#include <iostream>
+
+#include "common.hpp"
+#include "moorspec/optimise/yaw_fit.hpp"
+#include "moorspec/response/yaw.hpp"
+#include "registry.hpp"
+#include "source_dir.hpp"
+
+namespace moorspec::cli {
+namespace {
+
+using namespace moorspec::optimise;
+
+struct YawFitArgs {
+  std::string design, hydro, depths, directions, tp;
+  YawFitOptions options;
+  bool json = false, quiet = false;
+};
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+CommandRegistration reg([](CLI::App& app) {
+  auto a = std::make_shared<YawFitArgs>();
+  CLI::App* sub = app.add_subcommand("yaw-fit", "Re-derive C_yaw of the quick yaw expression (eq. 8.6) for this ship and mooring");
+  sub->add_option("design", a->design, "berth design file (JSON)")->required();
+  sub->add_option("--hydro", a->hydro, "hydro database directory (default: hydro/ in the repository)");
+  sub->add_option("--depths", a->depths, "water depths [m], comma-separated (default 15,16.5,17.7,20)");
+  sub->add_option("--directions", a->directions, "wave directions [deg], comma-separated (default 140..170, 190..220)");
+  sub->add_option("--tp", a->tp, "JONSWAP peak periods [s], comma-separated (default 12..22)");
+  sub->add_option("--hs", a->options.hs_m, "significant wave height [m] (response linear in Hs; default 0.5)");
+  sub->add_option("--gamma", a->options.gamma, "JONSWAP gamma [-] (default 3.3)");
+  sub->add_option("--loading", a->options.loading_pct, "loading condition [%] (default 100, the report's loaded carrier)");
+  sub->add_option("--fail-threshold-pct", a->options.failure_threshold, "flag axis values whose mean C departs more [fraction, default 0.25]");
+  sub->add_flag("--json", a->json, "print one JSON object");
+  sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->callback([a] {
+    if (!a->depths.empty()) a->options.depths_m = parse_number_list(a->depths, "--depths");
+    if (!a->directions.empty()) a->options.directions_deg = parse_number_list(a->directions, "--directions");
+    if (!a->tp.empty()) a->options.tp_s = parse_number_list(a->tp, "--tp");
+    if (!(a->options.failure_threshold > 0 && a->options.failure_threshold < 10))
+      throw InputError("<command line>", "--fail-threshold-pct", "expected a fraction in (0, 10)");
+    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
+    if (!a->quiet)
+      std::cerr << "yaw-fit: " << a->options.depths_m.size() * a->options.directions_deg.size() * a->options.tp_s.size()
+                << " spectral runs over " << a->options.depths_m.size() << " depths\n";
+    const YawFitResult r = fit_yaw_expression(a->design, hydro, a->options);
+    if (a->json) {
+      nlohmann::json out;
+      out["design"] = a->design;
+      out["expression"] = "X6,s = C_yaw d |theta - 180| Tp (Tp - 8 s) Hs (eq. 8.6), X6,s = 2 sigma_yaw in deg (eq. 8.7)";
+      out["c_yaw"] = {{"mean", r.c_mean}, {"std", r.c_std}, {"min", r.c_min}, {"max", r.c_max},
+                      {"least_squares", r.c_least_squares}, {"report", yaw::kCyawReport},
+                      {"coefficient_of_variation", r.c_std / r.c_mean}};
+      out["log_fit"] = {{"exponent_depth", number_or_null(r.exponent_depth)},
+                        {"exponent_direction", number_or_null(r.exponent_direction)},
+                        {"exponent_tp_tp_minus_8", number_or_null(r.exponent_tp)},
+                        {"rms_log_residual", r.log_fit_rms},
+                        {"form_requires", "all three exponents 1"}};
+      nlohmann::json axes = nlohmann::json::array();
+      for (const auto& m : r.axis_means)
+        axes.push_back({{"axis", m.axis}, {"value", m.value}, {"c_mean", m.c_mean}, {"ratio_to_overall", m.ratio_to_overall},
+                        {"form_fails", m.fails}});
+      out["axis_means"] = axes;
+      nlohmann::json runs = nlohmann::json::array();
+      for (const auto& x : r.runs)
+        runs.push_back({{"depth_m", x.depth_m}, {"direction_deg", x.direction_deg}, {"tp_s", x.tp_s},
+                        {"yaw_significant_deg", x.yaw_significant_deg}, {"c_yaw", x.c_yaw},
+                        {"yaw_natural_period_s", x.yaw_natural_period_s}});
+      out["runs"] = runs;
+      out["use"] = "moorspec yaw-estimate ... --c-yaw " + std::to_string(r.c_mean);
+      out["warnings"] = r.warnings;
+      print_json(out);
+      return;
+    }
+    std::cout << "C_yaw mean " << r.c_mean << " m^-2 s^-2 (std " << r.c_std << ", min " << r.c_min << ", max " << r.c_max
+              << ", least squares " << r.c_least_squares << "; report " << yaw::kCyawReport << ") over " << r.runs.size() << " runs\n";
+    std::cout << "log fit exponents (form: 1): depth " << fixed(r.exponent_depth, 3) << ", |theta-180| "
+              << fixed(r.exponent_direction, 3) << ", Tp(Tp-8) " << fixed(r.exponent_tp, 3) << "; rms log residual "
+              << fixed(r.log_fit_rms, 3) << "\n";
+    for (const auto& m : r.axis_means)
+      std::cout << "  " << m.axis << " " << fixed(m.value, 2) << ": C/C_mean " << fixed(m.ratio_to_overall, 3)
+                << (m.fails ? "  <- the form fails here" : "") << "\n";
+    std::cout << "use: moorspec yaw-estimate ... --c-yaw " << r.c_mean << "\n";
+  });
+});
+
+}  // namespace
+}  // namespace moorspec::cli
