@@ -83,6 +83,7 @@ CommandRegistration reg([](CLI::App& app) {
           pts.push_back({{"value", p.value}, {"failure", p.failure}});
         else
         pts.push_back({{"value", p.value}, {"k66_GN_m_rad", p.k66_GN_m_rad}, {"natural_periods_s", periods_json(p.natural_periods_s)},
+                       {"damping_ratio", periods_json(p.damping_ratio)},
                        {"yaw_significant_deg", p.yaw_significant_deg}, {"yaw_max_3h_deg", p.yaw_max_3h_deg},
                        {"sway_significant_m", p.sway_significant_m}, {"sway_max_3h_m", p.sway_max_3h_m},
                        {"manifold_surge_max_3h_m", p.manifold_surge_max_3h_m}, {"manifold_sway_max_3h_m", p.manifold_sway_max_3h_m},

@@ -43,7 +43,8 @@ std::string wll_source(const MooringLine& line) {
 DesignAssessor::DesignAssessor(nlohmann::json design_json, std::string design_file, const OptimisationSpec& spec,
                                const SpectralEvaluator& evaluator)
     : design_json_(std::move(design_json)), design_file_(std::move(design_file)), spec_(&spec), evaluator_(&evaluator),
-      term_scales_(spec.objective.size(), 1.0) {}
+      term_scales_(spec.objective.size(), 1.0),
+      band_rad_s_(evaluator.energy_band_rad_s(spec.constraints.band_energy_fraction)) {}
 
 Design DesignAssessor::design_at(const std::vector<double>& point) const {
   Design d = design_from_json(apply_design_point(design_json_, *spec_, point), design_file_ + " (optimisation point)");
@@ -55,7 +56,7 @@ DesignAssessment DesignAssessor::assess(const std::vector<double>& point) const 
   DesignAssessment a;
   const auto& seas = evaluator_->sea_states();
   const auto& c = spec_->constraints;
-  const std::pair<double, double> band = evaluator_->energy_band_rad_s(c.band_energy_fraction);
+  const std::pair<double, double>& band = band_rad_s_;
   a.band_period_s = {kTwoPi / band.second, kTwoPi / band.first};
   Design design;
   MooringEvaluation e;

@@ -73,6 +73,7 @@ class DesignAssessor {
   const OptimisationSpec* spec_;
   const SpectralEvaluator* evaluator_;
   std::vector<double> term_scales_;
+  std::pair<double, double> band_rad_s_;  // energy band of the sea states (computed once)
 };
 
 struct OptimisationProgress {

@@ -1,0 +1,71 @@
+// Benchmark of the optimisation's objective evaluation (issue 9): the precomputed hydrodynamics
+// against the full response chain, on the Withnell Bay berth with the six design swell states of
+// designs/withnell-bay/swell-seas.json and the optimisation file optimisation-swell.json.
+//   build/bench_optimise [repetitions]
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "moorspec/core/json_input.hpp"
+#include "moorspec/optimise/berth_case.hpp"
+#include "moorspec/optimise/design_optimiser.hpp"
+#include "source_dir.hpp"
+
+using namespace moorspec;
+using namespace moorspec::optimise;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int reps = argc > 1 ? std::atoi(argv[1]) : 20;
+  const std::string root = moorspec::configured_source_dir();
+  const std::string design_file = root + "/designs/withnell-bay/design.json";
+  const nlohmann::json design_json = parse_json_file(design_file);
+  OptimisationSpec spec = read_optimisation_spec(root + "/designs/withnell-bay/optimisation-swell.json", design_json, design_file);
+  spec.seas = read_design_sea_states_file(root + "/designs/withnell-bay/swell-seas.json");
+  const BerthCase c = load_berth_case(design_file, root + "/hydro", spec.berth);
+
+  auto t0 = Clock::now();
+  const SpectralEvaluator ev(c.design, c.condition, c.database.database, spec.seas);
+  const double t_setup = seconds_since(t0);
+  const DesignAssessor assessor(c.design_json, design_file, spec, ev);
+  const std::vector<double> x = baseline_point(spec);
+
+  const MooringEvaluation e = ev.evaluate(c.design);
+  const Eigen::MatrixXd rows = response::quantity_rows(e.quantities);
+  std::vector<statistics::SpectralMoments> m;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) ev.solve_moments(e.equilibrium.mooring_stiffness, rows, m);
+  const double t_solve = seconds_since(t0) / reps;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)ev.natural_modes(e.equilibrium.mooring_stiffness);
+  const double t_modes = seconds_since(t0) / reps;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)assessor.design_at(x);
+  const double t_design = seconds_since(t0) / reps;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)assessor.assess(x);
+  const double t_assess = seconds_since(t0) / reps;
+
+  // The same statistics from the full chain: one response::analyse per sea state (WF only).
+  response::ResponseOptions o;
+  o.low_frequency = false;
+  o.mean_drift_in_statics = false;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i)
+    for (const auto& s : spec.seas) (void)response::analyse(c.design, c.condition, c.database.database, s.sea, o);
+  const double t_analyse = seconds_since(t0) / reps;
+
+  std::cout << "Withnell Bay, " << spec.seas.size() << " sea states, " << ev.omega_rad_s().size() << " frequencies, "
+            << e.quantities.size() << " quantities (" << reps << " repetitions)\n"
+            << "  set-up (M+A, B, X, sea-state weights once):      " << t_setup * 1e3 << " ms\n"
+            << "  hot path: LU per frequency with new K + moments:  " << t_solve * 1e3 << " ms\n"
+            << "  natural periods (fixed point on A(w)):            " << t_modes * 1e3 << " ms\n"
+            << "  design file -> Design + pretension lengths:       " << t_design * 1e3 << " ms\n"
+            << "  one objective evaluation (all of it + tide study): " << t_assess * 1e3 << " ms\n"
+            << "  response::analyse per sea state x " << spec.seas.size() << " (for comparison): " << t_analyse * 1e3 << " ms\n";
+  return 0;
+}

@@ -1,0 +1,169 @@
+// moorspec optimise / sweep / yaw-fit end to end with small budgets, and their bad input (exit 2).
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+
+namespace {
+
+const std::string kDesign = test::source_path("designs/withnell-bay/design.json");
+const std::string kSeas = test::source_path("designs/withnell-bay/swell-seas.json");
+
+std::string write_temp(const std::string& name, const nlohmann::json& j) {
+  const std::string path = "/tmp/moorspec_test_optimise_" + name + ".json";
+  std::ofstream(path) << j.dump(1);
+  return path;
+}
+
+nlohmann::json small_spec() {
+  return nlohmann::json::parse(R"({
+    "variables": [{"name": "group:breast fwd.stiffness_scale", "lower": 0.5, "upper": 2.0},
+                  {"name": "group:breast aft.stiffness_scale", "lower": 0.5, "upper": 2.0}],
+    "objective": {"terms": [{"quantity": "line_max_3h_t", "groups": ["breast fwd", "breast aft"]}]},
+    "constraints": {"working_load_limit": true,
+                    "static_offsets": {"water_levels_m": [-1.89, 1.78], "loadings_pct": [0, 100],
+                                       "manifold_sway_m": 1.0, "source": "test allowance"}},
+    "algorithm": {"global": "direct-l", "local": "cobyla", "max_evaluations": 40, "seed": 3}})");
+}
+
+std::string optimise(const nlohmann::json& spec, const std::string& name, std::string* out, std::string* err,
+                     const std::string& extra = "") {
+  const std::string path = write_temp(name, spec);
+  return std::to_string(test::run_cli("optimise " + kDesign + " --spec " + path + " --seas " + kSeas + " --out /tmp/moorspec_test_optimised_" +
+                                          name + ".json --json --quiet " + extra,
+                                      out, err));
+}
+
+}  // namespace
+
+TEST_CASE("optimise lowers the worst breast-line maximum, meets every constraint, and writes a design that response reads") {
+  std::string out, err;
+  REQUIRE(optimise(small_spec(), "ok", &out, &err) == "0");
+  const auto j = nlohmann::json::parse(out);
+  const double before = j["baseline"]["objective"]["terms"][0]["value"];
+  const double after = j["optimised"]["objective"]["terms"][0]["value"];
+  INFO("worst breast-line expected 3-h max " << before << " -> " << after << " t");
+  CHECK(after < before);
+  for (const auto& c : j["optimised"]["constraints"]) CHECK(c["satisfied"].get<bool>());
+  CHECK(j["evaluations"].get<int>() <= 40);
+  CHECK(j["history"].size() == static_cast<std::size_t>(j["evaluations"].get<int>() - 1));
+  CHECK(j["optimised"]["natural_periods_s"].contains("yaw"));
+
+  // The written design is an ordinary design: response (full chain) reproduces the breast maximum.
+  std::string rout;
+  REQUIRE(test::run_cli("response /tmp/moorspec_test_optimised_ok.json --hs 0.5 --tp 18 --direction 200 --json", &rout) == 0);
+  const auto r = nlohmann::json::parse(rout);
+  double breast = 0;
+  for (std::size_t i = 0; i < r["lines"].size(); ++i) {
+    const std::string group = j["optimised"]["lines_worst_over_sea_states"][i]["group"];
+    if (group.find("breast") != std::string::npos) breast = std::max(breast, r["lines"][i]["max_3h_t"].get<double>());
+  }
+  // The optimiser's worst sea state is one of the six; this one (Tp 18 s, 200 deg) cannot exceed it
+  // by more than the first-order-only difference (slow drift and mean drift, < 1 % here).
+  CHECK(breast <= after * 1.01);
+  REQUIRE(test::run_cli("tide /tmp/moorspec_test_optimised_ok.json --json") == 0);
+}
+
+TEST_CASE("optimise bad input: clear messages, exit 2") {
+  std::string out, err;
+  auto spec = small_spec();
+  spec["variables"][0]["lower"] = 2.0;  // lower >= upper
+  CHECK(optimise(spec, "bounds", &out, &err) == "2");
+  CHECK(err.find("infeasible bounds") != std::string::npos);
+
+  spec = small_spec();
+  spec["variables"][0]["name"] = "group:breast middle.stiffness_scale";
+  CHECK(optimise(spec, "group", &out, &err) == "2");
+  CHECK(err.find("unknown line group \"breast middle\"") != std::string::npos);
+
+  spec = small_spec();
+  spec["variables"][0]["name"] = "group:head.colour";
+  CHECK(optimise(spec, "property", &out, &err) == "2");
+  CHECK(err.find("unknown property \"colour\"") != std::string::npos);
+
+  spec = small_spec();
+  spec["variables"].push_back({{"name", "group:head.tail_type"}, {"choices", {"tail-64mm", "tail-96mm"}}});
+  CHECK(optimise(spec, "catalogue", &out, &err) == "2");
+  CHECK(err.find("no line type \"tail-96mm\"") != std::string::npos);
+
+  // A constraint no design within the bounds can meet: says which and by how much.
+  spec = small_spec();
+  spec["constraints"]["static_offsets"]["manifold_sway_m"] = 0.01;
+  CHECK(optimise(spec, "impossible", &out, &err) == "2");
+  CHECK(err.find("no design found within the bounds meets \"static manifold sway offset") != std::string::npos);
+  CHECK(err.find("against the limit 0.01 m") != std::string::npos);
+
+  // Empty sea-state set.
+  const std::string empty = write_temp("empty_seas", nlohmann::json{{"sea_states", nlohmann::json::array()}});
+  const std::string sp = write_temp("spec_for_empty", small_spec());
+  CHECK(test::run_cli("optimise " + kDesign + " --spec " + sp + " --seas " + empty + " --out /tmp/x.json --quiet", &out, &err) == 2);
+  CHECK(err.find("empty") != std::string::npos);
+
+  // Unknown algorithm.
+  spec = small_spec();
+  spec["algorithm"]["global"] = "simulated-annealing";
+  CHECK(optimise(spec, "algorithm", &out, &err) == "2");
+  CHECK(err.find("expected none, direct-l, crs2 or isres") != std::string::npos);
+}
+
+TEST_CASE("discrete choices are enumerated: a catalogue tail and the line count") {
+  std::string out, err;
+  auto spec = nlohmann::json::parse(R"({
+    "catalogue": {"line_types": {"tail-80mm": {"material": "synthetic", "mbl_t": 240,
+                   "load_pct_mbl": [0, 10, 20, 40, 60, 80, 100], "strain_pct": [0, 2.5, 4.2, 6.0, 7.8, 9.5, 11.0]}}},
+    "variables": [{"name": "group:breast aft.tail_type", "choices": ["tail-64mm", "tail-80mm"]},
+                  {"name": "group:breast aft.line_count", "lower": 2, "upper": 3},
+                  {"name": "group:breast aft.tail_length_m", "lower": 8, "upper": 20}],
+    "objective": {"terms": [{"quantity": "line_max_3h_t", "groups": ["breast aft"], "over_sea_states": "expected"}]},
+    "algorithm": {"global": "none", "local": "bobyqa", "max_evaluations": 41}})");
+  REQUIRE(optimise(spec, "discrete", &out, &err) == "0");
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["algorithm"]["discrete_combinations"] == 4);
+  CHECK(j["variables"][1]["baseline"] == 3);
+  // The written design has the chosen count of breast aft lines and the chosen tail type.
+  const auto d = nlohmann::json::parse(test::slurp("/tmp/moorspec_test_optimised_discrete.json"));
+  int count = 0;
+  for (const auto& l : d["lines"])
+    if (l["group"] == "breast aft") {
+      ++count;
+      CHECK(l["segments"][1]["type"] == j["variables"][0]["optimised"]);
+    }
+  CHECK(count == j["variables"][1]["optimised"].get<int>());
+}
+
+TEST_CASE("sweep shows the yaw resonance moving to softer k66 for longer swell") {
+  double previous_peak = 1e9;
+  for (int tp : {14, 16, 18}) {
+    std::string out;
+    REQUIRE(test::run_cli("sweep " + kDesign + " --vary k66 --from 40 --to 200 --steps 33 --hs 0.5 --tp " + std::to_string(tp) +
+                              " --direction 198 --json",
+                          &out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    const double k_peak = j["yaw_peak"]["value"];
+    INFO("Tp " << tp << " s: yaw maximum at k66 " << k_peak << " GN m/rad, yaw period there " << j["yaw_peak"]["yaw_period_s"]);
+    CHECK(k_peak > 40);   // an interior maximum: the resonance, not an end of the range
+    CHECK(k_peak < 200);
+    CHECK(k_peak < previous_peak);
+    previous_peak = k_peak;
+  }
+  std::string out, err;
+  CHECK(test::run_cli("sweep " + kDesign + " --vary group:nowhere.stiffness_scale --from 0.5 --to 2 --steps 3 --hs 0.5 --tp 16", &out, &err) == 2);
+  CHECK(err.find("unknown line group") != std::string::npos);
+  CHECK(test::run_cli("sweep " + kDesign + " --vary k66 --from 50 --to 150 --steps 1 --hs 0.5 --tp 16", &out, &err) == 2);
+}
+
+TEST_CASE("yaw-fit on a small box gives a finite C_yaw and rejects Tp <= 8 s") {
+  std::string out, err;
+  REQUIRE(test::run_cli("yaw-fit " + kDesign + " --depths 15,20 --directions 150,200 --tp 14,18 --json --quiet", &out, &err) == 0);
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["runs"].size() == 8);
+  CHECK(j["c_yaw"]["mean"].get<double>() > 0);
+  CHECK(j["c_yaw"]["min"].get<double>() <= j["c_yaw"]["mean"].get<double>());
+  CHECK(test::run_cli("yaw-fit " + kDesign + " --tp 8 --quiet", &out, &err) == 2);
+  CHECK(err.find("Tp > 8 s") != std::string::npos);
+}
