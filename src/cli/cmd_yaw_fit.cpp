@@ -32,7 +32,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--hs", a->options.hs_m, "significant wave height [m] (response linear in Hs; default 0.5)");
   sub->add_option("--gamma", a->options.gamma, "JONSWAP gamma [-] (default 3.3)");
   sub->add_option("--loading", a->options.loading_pct, "loading condition [%] (default 100, the report's loaded carrier)");
-  sub->add_option("--fail-threshold-pct", a->options.failure_threshold, "flag axis values whose mean C departs more [fraction, default 0.25]");
+  sub->add_option("--fail-threshold", a->options.failure_threshold, "flag axis values whose mean C departs more [fraction, default 0.25]");
   sub->add_flag("--json", a->json, "print one JSON object");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->callback([a] {
@@ -40,7 +40,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (!a->directions.empty()) a->options.directions_deg = parse_number_list(a->directions, "--directions");
     if (!a->tp.empty()) a->options.tp_s = parse_number_list(a->tp, "--tp");
     if (!(a->options.failure_threshold > 0 && a->options.failure_threshold < 10))
-      throw InputError("<command line>", "--fail-threshold-pct", "expected a fraction in (0, 10)");
+      throw InputError("<command line>", "--fail-threshold", "expected a fraction in (0, 10)");
     const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
     if (!a->quiet)
       std::cerr << "yaw-fit: " << a->options.depths_m.size() * a->options.directions_deg.size() * a->options.tp_s.size()
