@@ -18,6 +18,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
@@ -284,10 +285,147 @@ Eigen::Matrix3d DriftForceSpectrum::quadrature_at(double mu) const {
   return interpolate_samples(quadrature, mu_step_rad_s, mu);
 }
 
+namespace {
+
+/// Second-order interaction between directional components (docs/response.md §5). Within one
+/// spread wave system (cos-2s, cos-n, wrapped normal) every pair of directions (k, l) interacts:
+/// the difference-frequency force of components at (w + mu, beta_k) and (w, beta_l) is taken at the
+/// pair's mean heading, T(w + mu, w; beta_k, beta_l) ~ T(w + mu, w; (beta_k + beta_l)/2) (Newman:
+/// D(w + mu/2, (beta_k + beta_l)/2)), the stored equal-heading coefficients standing in for the
+/// bidirectional ones. The components of one system share its spectrum shape, S_k = p_k S_sys with
+/// sum p_k = 1, so the pair sum collapses onto the distinct mean headings g:
+///     S_F(mu) = 8 sum_g W_g int S_sys(w) S_sys(w + mu) T_g T_g^H dw,  W_g = sum_{(k,l) in g} p_k p_l,
+/// sum_g W_g = 1 (a heading-independent T gives the long-crested spectrum for any N). Separate
+/// wave systems (swell + wind sea) and the two directions of a two-direction split are independent
+/// wave trains without cross terms (TERMSIM, report §6.4.4).
+struct PairGroup {
+  double heading_rad = 0;  ///< mean heading of the pairs
+  double weight = 0;       ///< W_g [-]
+};
+struct InteractingSystem {
+  std::vector<std::size_t> components;
+  std::vector<PairGroup> groups;
+};
+
+/// Which components belong to which system: the systems' own discretisation, in the order
+/// make_sea_state lays them out. Nullopt when the components do not map onto the systems.
+std::optional<std::vector<std::vector<std::size_t>>> components_by_system(const waves::DirectionalSeaState& sea) {
+  std::vector<std::vector<std::size_t>> out;
+  std::size_t next = 0;
+  for (const auto& s : sea.systems) {
+    const auto headings = waves::discretise_spreading(s.spreading, s.direction_rad);
+    std::vector<std::size_t> idx;
+    for (const auto& h : headings) {
+      if (next >= sea.components.size() || std::abs(sea.components[next].heading_rad - h.heading_rad) > 1e-9)
+        return std::nullopt;
+      idx.push_back(next++);
+    }
+    // The two directions of a two-direction split are independent wave trains.
+    if (s.spreading.type == waves::SpreadingType::two_direction)
+      for (std::size_t i : idx) out.push_back({i});
+    else
+      out.push_back(std::move(idx));
+  }
+  if (next != sea.components.size()) return std::nullopt;
+  return out;
+}
+
+/// The interacting systems of the sea with their pair groups. A system whose component spectra
+/// are not proportional on the grid (not built by make_sea_state) is split into single components.
+std::vector<InteractingSystem> interacting_systems(const waves::DirectionalSeaState& sea, const UniformGrid& g,
+                                                   std::vector<std::string>& notes) {
+  std::vector<std::vector<std::size_t>> sets;
+  if (const auto by_system = components_by_system(sea)) {
+    sets = *by_system;
+  } else {
+    for (std::size_t k = 0; k < sea.components.size(); ++k) sets.push_back({k});
+    notes.push_back("slow drift: the directional components do not map onto the sea's wave systems: no "
+                    "cross-directional pairs");
+  }
+  std::vector<InteractingSystem> out;
+  for (const auto& set : sets) {
+    // Relative weights p_k from the densities themselves (S_k = p_k S_sys), checked on the grid.
+    std::vector<double> energy(set.size(), 0.0);
+    double total = 0.0;
+    for (std::size_t a = 0; a < set.size(); ++a) {
+      for (int i = 0; i < g.n; ++i) energy[a] += sea.components[set[a]].spectrum->density_m2s_rad(g.start + i * g.step);
+      total += energy[a];
+    }
+    bool proportional = total > 0;
+    for (std::size_t a = 0; a < set.size() && proportional; ++a)
+      for (int i = 0; i < g.n && proportional; i += std::max(1, g.n / 64)) {
+        const double w = g.start + i * g.step;
+        double sys = 0.0;
+        for (std::size_t b = 0; b < set.size(); ++b) sys += sea.components[set[b]].spectrum->density_m2s_rad(w);
+        const double sk = sea.components[set[a]].spectrum->density_m2s_rad(w);
+        proportional = std::abs(sk - energy[a] / total * sys) <= 1e-9 * std::max(sys, 1e-300) + 1e-300;
+      }
+    if (set.size() > 1 && !proportional) {
+      notes.push_back("slow drift: components of one wave system have different spectrum shapes: no "
+                      "cross-directional pairs between them");
+      for (std::size_t k : set) out.push_back({{k}, {{sea.components[k].heading_rad, 1.0}}});
+      continue;
+    }
+    InteractingSystem sys;
+    sys.components = set;
+    std::vector<PairGroup> pairs;
+    for (std::size_t a = 0; a < set.size(); ++a)
+      for (std::size_t b = 0; b < set.size(); ++b) {
+        const double pa = total > 0 ? energy[a] / total : 0.0, pb = total > 0 ? energy[b] / total : 0.0;
+        if (pa * pb == 0.0) continue;
+        pairs.push_back({0.5 * (sea.components[set[a]].heading_rad + sea.components[set[b]].heading_rad), pa * pb});
+      }
+    std::sort(pairs.begin(), pairs.end(), [](const PairGroup& x, const PairGroup& y) { return x.heading_rad < y.heading_rad; });
+    for (const auto& p : pairs) {
+      if (!sys.groups.empty() && std::abs(p.heading_rad - sys.groups.back().heading_rad) < 1e-9)
+        sys.groups.back().weight += p.weight;
+      else
+        sys.groups.push_back(p);
+    }
+    out.push_back(std::move(sys));
+  }
+  return out;
+}
+
+/// S_sys(w_i) = sum of the system's component densities on the grid.
+void system_density(const waves::DirectionalSeaState& sea, const InteractingSystem& sys, const UniformGrid& g,
+                    std::vector<double>& s) {
+  for (int i = 0; i < g.n; ++i) {
+    double v = 0.0;
+    for (std::size_t k : sys.components) v += sea.components[k].spectrum->density_m2s_rad(g.start + i * g.step);
+    s[static_cast<std::size_t>(i)] = v;
+  }
+}
+
+std::string pairs_note(const std::vector<InteractingSystem>& systems) {
+  std::size_t pairs = 0, groups = 0, spread = 0;
+  for (const auto& s : systems) {
+    pairs += s.components.size() * s.components.size();
+    groups += s.groups.size();
+    if (s.components.size() > 1) ++spread;
+  }
+  if (spread == 0) return "one direction per wave train, no cross-directional pairs";
+  return "cross-directional pairs within each spread wave system at the pair's mean heading (" + std::to_string(pairs) +
+         " direction pairs on " + std::to_string(groups) +
+         " mean headings); separate wave systems and two-direction splits without cross terms";
+}
+
+}  // namespace
+
 DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, const waves::DirectionalSeaState& sea,
                                         const DriftOptions& o) {
+  const UniformGrid g = energetic_grid(sea, o);
+  DriftForceSpectrum out;
+  const std::vector<InteractingSystem> systems = interacting_systems(sea, g, out.notes);
   std::string why_not;
-  const bool qtf_ok = full_qtf_applies(db, sea, &why_not);
+  bool qtf_ok = full_qtf_applies(db, sea, &why_not);
+  for (const auto& sys : systems)
+    for (const auto& grp : sys.groups)
+      if (qtf_ok && !db.qtf_difference.covers_heading(grp.heading_rad, db.port_starboard_symmetric)) {
+        qtf_ok = false;
+        why_not = "the difference QTF has no equal-heading pair for the mean heading " +
+                  num(units::to_deg(grp.heading_rad), 5) + " deg of two wave directions";
+      }
   bool use_qtf = false;
   switch (o.slow_drift_method) {
     case SlowDriftMethod::newman: use_qtf = false; break;
@@ -297,8 +435,6 @@ DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, 
       break;
     case SlowDriftMethod::automatic: use_qtf = qtf_ok; break;
   }
-  const UniformGrid g = energetic_grid(sea, o);
-  DriftForceSpectrum out;
   out.mu_step_rad_s = g.step;
   out.s.assign(static_cast<std::size_t>(g.n), Eigen::Matrix3d::Zero());
   std::vector<double> s(static_cast<std::size_t>(g.n));
@@ -309,30 +445,30 @@ DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, 
     out.method = SlowDriftMethod::full_qtf;
     out.quadrature.assign(static_cast<std::size_t>(g.n), Eigen::Matrix3d::Zero());
     out.notes.push_back("slow drift: full difference-frequency QTF from " + q.source +
-                        ", S_F(mu) = 8 int S(w) S(w + mu) T(w + mu, w) T*(w + mu, w) dw per directional component "
-                        "(equal-heading pairs, no cross-directional interaction)");
+                        ", S_F(mu) = 8 int S(w) S(w + mu) T(w + mu, w) T*(w + mu, w) dw; equal-heading pairs; " +
+                        pairs_note(systems));
     if (w_lo < q.omega_rad_s.front() || w_hi > q.omega_rad_s.back())
       out.notes.push_back("slow drift: wave frequencies " + num(w_lo) + ".." + num(w_hi) + " rad/s extend beyond the QTF " +
                           num(q.omega_rad_s.front()) + ".." + num(q.omega_rad_s.back()) +
                           " rad/s (T held above it, scaled by sqrt(w1 w2)/w_min below it)");
     std::vector<HeadingQtf::Position> pos(static_cast<std::size_t>(g.n));
-    std::vector<Eigen::Vector3cd> t(static_cast<std::size_t>(g.n));  // T(w_{i+m}, w_i), one m at a time
-    for (const auto& c : sea.components) {
-      const HeadingQtf table(q, db.port_starboard_symmetric, c.heading_rad, r);
-      for (int i = 0; i < g.n; ++i) {
-        s[i] = c.spectrum->density_m2s_rad(g.start + i * g.step);
-        pos[i] = table.locate(g.start + i * g.step);
-      }
-      for (int m = 0; m < g.n; ++m) {
-        Eigen::Matrix3cd acc = Eigen::Matrix3cd::Zero();
-        for (int i = 0; i + m < g.n; ++i) {
-          const double ss = s[i] * s[i + m];
-          if (ss == 0.0) continue;
-          const Eigen::Vector3cd tv = table.at(pos[i + m], pos[i]);  // T(w + mu, w)
-          acc.noalias() += ss * (tv * tv.adjoint());
+    for (const auto& sys : systems) {
+      system_density(sea, sys, g, s);
+      for (const auto& grp : sys.groups) {
+        const HeadingQtf table(q, db.port_starboard_symmetric, grp.heading_rad, r);
+        for (int i = 0; i < g.n; ++i) pos[i] = table.locate(g.start + i * g.step);
+        const double scale = 8.0 * g.step * grp.weight;
+        for (int m = 0; m < g.n; ++m) {
+          Eigen::Matrix3cd acc = Eigen::Matrix3cd::Zero();
+          for (int i = 0; i + m < g.n; ++i) {
+            const double ss = s[i] * s[i + m];
+            if (ss == 0.0) continue;
+            const Eigen::Vector3cd tv = table.at(pos[i + m], pos[i]);  // T(w + mu, w)
+            acc.noalias() += ss * (tv * tv.adjoint());
+          }
+          out.s[m] += scale * acc.real();
+          out.quadrature[m] += scale * acc.imag();
         }
-        out.s[m] += 8.0 * g.step * acc.real();
-        out.quadrature[m] += 8.0 * g.step * acc.imag();
       }
     }
     return out;
@@ -341,7 +477,7 @@ DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, 
   const DriftTable table(db, r);
   out.method = SlowDriftMethod::newman;
   out.notes.push_back("slow drift: Newman's approximation with the mean drift coefficients from " + table.source() +
-                      ", directional components without cross-directional interaction" +
+                      "; " + pairs_note(systems) +
                       (o.slow_drift_method == SlowDriftMethod::newman || db.qtf_difference.empty()
                            ? std::string()
                            : " (full QTF not used: " + why_not + ")"));
@@ -349,18 +485,24 @@ DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, 
     out.notes.push_back("slow drift: wave frequencies " + num(w_lo) + ".." + num(w_hi) +
                         " rad/s extend beyond the drift table " + num(table.omega_min()) + ".." +
                         num(table.omega_max()) + " rad/s (D taken linearly to 0 below it, held above it)");
-  std::vector<Eigen::Vector3d> d(static_cast<std::size_t>(2 * g.n - 1));
-  for (const auto& c : sea.components) {
-    const HeadingRef hb = table.heading(c.heading_rad);
-    for (int i = 0; i < g.n; ++i) s[i] = c.spectrum->density_m2s_rad(g.start + i * g.step);
-    for (int j = 0; j < 2 * g.n - 1; ++j) d[j] = table.at(g.start + 0.5 * j * g.step, hb);
+  // Pair-weighted D D^T on the half-step grid, E(w) = sum_g W_g D(w, beta_g) D(w, beta_g)^T.
+  std::vector<Eigen::Matrix3d> e(static_cast<std::size_t>(2 * g.n - 1));
+  for (const auto& sys : systems) {
+    system_density(sea, sys, g, s);
+    std::fill(e.begin(), e.end(), Eigen::Matrix3d::Zero());
+    for (const auto& grp : sys.groups) {
+      const HeadingRef hb = table.heading(grp.heading_rad);
+      for (int j = 0; j < 2 * g.n - 1; ++j) {
+        const Eigen::Vector3d d = table.at(g.start + 0.5 * j * g.step, hb);
+        e[j].noalias() += grp.weight * d * d.transpose();
+      }
+    }
     for (int m = 0; m < g.n; ++m) {
       Eigen::Matrix3d acc = Eigen::Matrix3d::Zero();
       for (int i = 0; i + m < g.n; ++i) {
         const double ss = s[i] * s[i + m];
         if (ss == 0.0) continue;
-        const Eigen::Vector3d& dm = d[2 * i + m];  // D at w_i + mu/2
-        acc.noalias() += ss * dm * dm.transpose();
+        acc.noalias() += ss * e[2 * i + m];  // at w_i + mu/2
       }
       out.s[m] += 8.0 * g.step * acc;
     }

@@ -93,6 +93,112 @@ TEST_CASE("Newman slow-drift spectrum: mean and variance against a synthesised f
   CHECK(mean[0] == Approx(exact_mean).epsilon(2e-3));
 }
 
+namespace {
+
+/// Drift database on 0..180 deg every 10 deg (symmetric hull): D_surge = d0 w^2 cos(beta) + d0 w^2 / 2
+/// (heading dependent) or d0 w^2 (heading independent), D_sway = d0 w^2 sin(beta).
+HydroDatabase heading_drift_database(double d0, bool heading_dependent) {
+  HydroDatabase db = drift_database(d0);
+  db.heading_rad.clear();
+  for (int b = 0; b <= 18; ++b) db.heading_rad.push_back(units::to_rad(10.0 * b));
+  const std::size_t nh = db.heading_rad.size(), n = db.omega_rad_s.size() * nh;
+  db.excitation.values.assign(n, Vec6c::Zero());
+  db.mean_drift_pressure.values.assign(n, Vec6c::Zero());
+  for (std::size_t f = 0; f < db.omega_rad_s.size(); ++f)
+    for (std::size_t h = 0; h < nh; ++h) {
+      const double w2 = std::pow(db.omega_rad_s[f], 2), b = db.heading_rad[h];
+      Vec6c& v = db.mean_drift_pressure.values[f * nh + h];
+      v[0] = heading_dependent ? d0 * w2 * (0.5 + std::cos(b)) : d0 * w2;
+      v[1] = heading_dependent ? d0 * w2 * std::sin(b) : 0.0;
+    }
+  return db;
+}
+
+/// Difference QTF on 0..350 deg every 10 deg, T_surge(w1, w2) = t0 w1 w2 (heading independent).
+HydroDatabase heading_independent_qtf_database(double t0) {
+  HydroDatabase db = drift_database(1.0);
+  db.mean_drift_pressure = ModeTable{};
+  QuadraticTransferFunction& q = db.qtf_difference;
+  q.source = "synthetic QTF";
+  for (int i = 0; i < 30; ++i) q.omega_rad_s.push_back(0.2 + 0.05 * i);
+  for (int b = 0; b < 36; ++b) {
+    q.heading_rad.push_back(units::to_rad(10.0 * b));
+    q.heading_pairs.push_back({static_cast<std::size_t>(b), static_cast<std::size_t>(b)});
+  }
+  const std::size_t n = q.omega_rad_s.size();
+  q.values.assign(q.heading_pairs.size() * n * n, Vec6c::Zero());
+  q.stored.assign(q.values.size(), true);
+  q.mode_present.fill(true);
+  for (std::size_t p = 0; p < q.heading_pairs.size(); ++p)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) q.values[q.flat_index(p, i, j)][0] = t0 * q.omega_rad_s[i] * q.omega_rad_s[j];
+  return db;
+}
+
+waves::DirectionalSeaState spread_sea(const std::string& spreading, double direction_deg = 162.0) {
+  return waves::sea_state_from_parameters(1.0, 16.0, 3.3, direction_deg, spreading);
+}
+
+Eigen::Matrix3d force_variance(const DriftForceSpectrum& sf) {
+  Eigen::Matrix3d v = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j + 1 < sf.s.size(); ++j) v += 0.5 * (sf.s[j] + sf.s[j + 1]) * sf.mu_step_rad_s;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("slow drift in a spread sea: pairs of directions, independent of the number of headings",
+          "[response][drift][spreading]") {
+  const Vec3 r(-3.0, 0.0, 2.0);
+  SECTION("heading-independent D: every spread sea has the long-crested force spectrum (Newman)") {
+    // With T independent of heading, the pair sum is (sum_k p_k)^2 = 1 times the long-crested
+    // spectrum whatever the spreading and N: per-component sums gave sum_k p_k^2 (1/N-like).
+    const HydroDatabase db = heading_drift_database(1.0e5, false);
+    const double v1 = force_variance(drift_force_spectrum(db, r, spread_sea("none")))(0, 0);
+    for (const char* sp : {"cos2s:10:15", "cos2s:10:61", "cosn:4:31", "wrapped-normal:25:9"}) {
+      INFO(sp);
+      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp)))(0, 0) == Approx(v1).epsilon(1e-9));
+    }
+    // Two-direction split (report §6.4.4): two independent wave trains, no cross terms, so the
+    // variance is (1/2)^2 + (1/2)^2 = 1/2 of the long-crested one (TERMSIM's model, kept).
+    CHECK(force_variance(drift_force_spectrum(db, r, spread_sea("two-direction:20")))(0, 0) ==
+          Approx(0.5 * v1).epsilon(1e-9));
+  }
+  SECTION("heading-independent QTF: the full-QTF spectrum too") {
+    const HydroDatabase db = heading_independent_qtf_database(2.0e5);
+    DriftOptions o;
+    o.slow_drift_method = SlowDriftMethod::full_qtf;
+    const DriftForceSpectrum one = drift_force_spectrum(db, r, spread_sea("none", 150.0), o);
+    REQUIRE(one.method == SlowDriftMethod::full_qtf);
+    const double v1 = force_variance(one)(0, 0);
+    REQUIRE(v1 > 0);
+    for (const char* sp : {"cos2s:10:15", "cos2s:10:41"}) {
+      INFO(sp);
+      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp, 150.0), o))(0, 0) == Approx(v1).epsilon(1e-9));
+    }
+  }
+  SECTION("heading-dependent D: converges in N (cos-2s s = 10, N = 15, 31, 61, 121)") {
+    const HydroDatabase db = heading_drift_database(1.0e5, true);
+    std::vector<Eigen::Matrix3d> v;
+    for (int n : {15, 31, 61, 121}) v.push_back(force_variance(drift_force_spectrum(db, r, spread_sea("cos2s:10:" + std::to_string(n)))));
+    for (int p = 0; p < 2; ++p) {
+      INFO("mode " << p << ": N=15 " << v[0](p, p) << ", 31 " << v[1](p, p) << ", 61 " << v[2](p, p) << ", 121 " << v[3](p, p));
+      // Stated tolerances against N = 121: 1 % at 15, 0.2 % at 31, 0.05 % at 61; and the error
+      // falls at least ~1/N^2-like (factor 3 per doubling; measured 0.54 / 0.10 / 0.02 % in sway).
+      CHECK(v[0](p, p) == Approx(v[3](p, p)).epsilon(1e-2));
+      CHECK(v[1](p, p) == Approx(v[3](p, p)).epsilon(2e-3));
+      CHECK(v[2](p, p) == Approx(v[3](p, p)).epsilon(5e-4));
+      CHECK(std::abs(v[1](p, p) - v[3](p, p)) < std::abs(v[0](p, p) - v[3](p, p)) / 3.0);
+    }
+    // Without pairs the variance would fall like sum_k p_k^2: check it is far from that scaling.
+    const auto sea = spread_sea("cos2s:10:61");
+    double p2 = 0;
+    for (const auto& c : sea.components) p2 += c.weight * c.weight;
+    const double v_long = force_variance(drift_force_spectrum(db, r, spread_sea("none")))(0, 0);
+    CHECK(v[2](0, 0) > 3.0 * p2 * v_long);
+  }
+}
+
 TEST_CASE("eq. 6.3 maxima table matches the exact integrals", "[response][statistics]") {
   for (double n : {2.5, 10.0, 47.0, 350.0, 1e4, 3e5}) {
     const statistics::RayleighMaximaDistribution d(1.7, n);

@@ -263,8 +263,10 @@ bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState&
 Vec6 mean_drift_force(const HydroDatabase& db, const Vec3& cog_from_origin_m,
                       const waves::DirectionalSeaState& sea, const DriftOptions& options = {});
 
-/// Slow-drift force cross-spectra (one-sided, per directional component without cross-directional
-/// interaction) for p, r in (surge, sway, yaw about the CoG) [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]:
+/// Slow-drift force cross-spectra (one-sided) for p, r in (surge, sway, yaw about the CoG)
+/// [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]. Every pair of directions of one spread wave system
+/// interacts, with T (or D) at the pair's mean heading; separate wave systems and the two
+/// directions of a two-direction split do not (docs/response.md §5). Per pair of directions:
 /// full QTF S_pr(mu) = 8 int S(w) S(w + mu) T_p(w + mu, w) conj(T_r(w + mu, w)) dw (Hermitian:
 /// co-spectrum `s` + i quadrature), or Newman S_pr = 8 int S S D_p(w + mu/2) D_r(w + mu/2) dw (real).
 /// The factor 8 follows from |A|^2 = 2 S dw and the amplitude convention of
