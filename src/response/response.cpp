@@ -282,6 +282,16 @@ Eigen::MatrixXd quantity_rows(const std::vector<Quantity>& quantities) {
 
 // --- transfer functions ------------------------------------------------------------------------
 
+Eigen::VectorXd snap_to_range(const Eigen::VectorXd& omega, double lo, double hi) {
+  const double tol = 1e-12 * std::max(std::abs(lo), std::abs(hi));
+  Eigen::VectorXd out = omega;
+  for (Eigen::Index i = 0; i < out.size(); ++i) {
+    if (out[i] < lo && out[i] >= lo - tol) out[i] = lo;
+    if (out[i] > hi && out[i] <= hi + tol) out[i] = hi;
+  }
+  return out;
+}
+
 HydroDatabase prepare_headings(const HydroDatabase& db) {
   if (db.heading_count() == 0) throw ModelError(db_label(db) + ": no headings");
   if (!db.headings_cover_circle() && db.port_starboard_symmetric) return complete_headings_by_symmetry(db);
@@ -312,18 +322,22 @@ FrequencyBracket TransferTable::heading_bracket(double beta) const {
                    " deg (missing headings; the hull is not declared port/starboard symmetric)");
 }
 
-TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s, const Eigen::VectorXd& omega,
+TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s, const Eigen::VectorXd& omega_in,
                                const Eigen::MatrixXd& rows, const TransferOptions& options) {
   if (rows.cols() != 6) throw ModelError("compute_transfer: quantity rows must have 6 columns");
   if (db_in.excitation.empty()) throw ModelError(db_label(db_in) + ": no excitation (.3) for the response");
   const HydroDatabase db = prepare_headings(db_in);
   TransferTable t;
-  t.omega_rad_s = omega;
   t.heading_rad = db.heading_rad;
   t.periodic = db.headings_cover_circle();
   const std::size_t nh = db.heading_count();
-  const Eigen::Index nf = omega.size(), nq = rows.rows();
+  const Eigen::Index nf = omega_in.size(), nq = rows.rows();
   const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
+  // A grid computed to end at the database's end points may miss them by a few ulps (issue 15:
+  // lo + (hi - lo) * n / n > hi): such frequencies are the end points; only a real excursion is
+  // an error.
+  t.omega_rad_s = snap_to_range(omega_in, lo, hi);
+  const Eigen::VectorXd& omega = t.omega_rad_s;
   for (Eigen::Index f = 0; f < nf; ++f)
     if (!(omega[f] >= lo && omega[f] <= hi))
       throw ModelError("response frequency " + num(omega[f], 6) + " rad/s (period " + num(kTwoPi / omega[f], 5) +
@@ -543,7 +557,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     g.resonance_frequencies_rad_s.push_back(wn);
     g.resonance_damping_ratios.push_back(std::clamp(r.modes.damping_ratio[i], 0.002, 0.5));
   }
-  r.omega_rad_s = waves::integration_frequencies(sea, g);
+  r.omega_rad_s = snap_to_range(waves::integration_frequencies(sea, g), lo, hi);
 
   std::vector<NamedPoint> points = o.points;
   points.insert(points.begin(), manifold_point(design, r.equilibrium.loading));

@@ -408,3 +408,43 @@ TEST_CASE("bad input gives clear errors", "[response][errors]") {
     REQUIRE_THROWS_WITH(analyse(design, BerthCondition{}, dbc, sea), Catch::Contains("energy") || Catch::Contains("range"));
   }
 }
+
+TEST_CASE("grids ending on the database's end points are accepted for any period set (issue 15)", "[response][grid]") {
+  // Issue 15: periods 3.2-60 s gave "frequency 1.9635 rad/s is outside 0.10472..1.9635": the grid
+  // computed to end at omega_max overshot it by an ulp. Random period sets (end points random in
+  // [2, 8] s and [25, 200] s, 5-40 periods), seas with energy across the range, grid clipped to the
+  // database: the transfer must be computed and stay inside the table.
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> t_short(2.0, 8.0), t_long(25.0, 200.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> count(5, 40);
+  int overshooting_grids = 0;
+  const MotionSystem s = sdof_system(2.0e6, 8.0e6, 2.0e5);
+  for (int trial = 0; trial < 400; ++trial) {
+    const double ta = t_short(rng), tb = t_long(rng);
+    const int n = count(rng);
+    std::vector<double> periods = {ta, tb};
+    for (int i = 0; i < n - 2; ++i) periods.push_back(ta + (tb - ta) * unit(rng));
+    std::vector<double> omega;
+    for (double t : periods) omega.push_back(2 * kPi / t);
+    std::sort(omega.begin(), omega.end());
+    omega.erase(std::unique(omega.begin(), omega.end()), omega.end());
+    const HydroDatabase db = synthetic_database(omega, {0.0, kPi}, 2, 1.0e5);
+    waves::FrequencyGridOptions g;
+    g.omega_min_rad_s = omega.front();
+    g.omega_max_rad_s = omega.back();
+    const auto sea = waves::sea_state_from_parameters(1.0, 2 * kPi / (0.5 * (omega.front() + omega.back())), 1.0, 180.0, "none");
+    const Eigen::VectorXd raw = waves::integration_frequencies(sea, g);
+    if (raw.maxCoeff() > omega.back() || raw.minCoeff() < omega.front()) ++overshooting_grids;
+    const Eigen::VectorXd w = snap_to_range(raw, omega.front(), omega.back());
+    REQUIRE(w.maxCoeff() <= omega.back());
+    REQUIRE(w.minCoeff() >= omega.front());
+    REQUIRE_NOTHROW(compute_transfer(db, s, raw, Eigen::MatrixXd::Zero(0, 6)));
+  }
+  INFO("grids overshooting the table by rounding: " << overshooting_grids << " of 400");
+  CHECK(overshooting_grids > 0);  // the case of the issue is exercised
+  // A real excursion is still an error.
+  const HydroDatabase db = synthetic_database(linspace(0.2, 2.0, 10), {0.0, kPi}, 2, 1.0e5);
+  Eigen::VectorXd w(2);
+  w << 0.5, 2.0 * (1 + 1e-9);
+  CHECK_THROWS_AS(compute_transfer(db, s, w, Eigen::MatrixXd::Zero(0, 6)), ModelError);
+}

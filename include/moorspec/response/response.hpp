@@ -172,6 +172,10 @@ TransferTable compute_transfer(const HydroDatabase& db, const MotionSystem& syst
                                const Eigen::VectorXd& omega_rad_s, const Eigen::MatrixXd& quantity_rows,
                                const TransferOptions& options = {});
 
+/// Frequencies [rad/s] within 1e-12 (relative to the range) outside [lo, hi] moved onto the end
+/// point: a grid computed to end at lo or hi may miss it by an ulp. Farther ones are left as they are.
+Eigen::VectorXd snap_to_range(const Eigen::VectorXd& omega_rad_s, double lo_rad_s, double hi_rad_s);
+
 /// Heading set used by compute_transfer: the database's, completed by port/starboard symmetry.
 HydroDatabase prepare_headings(const HydroDatabase& db);
 
