@@ -1,5 +1,6 @@
 // Choosing the hydrodynamic database of a berth condition: one file stem, or a directory of
-// databases with JSON sidecars picked (or interpolated linearly in draft) by draft and depth.
+// databases with JSON sidecars picked by draft and depth, interpolated linearly in draft and in
+// depth between stored ones (bilinear when both bracket the ship's).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -134,6 +135,108 @@ void mismatch_warnings(DatabaseChoice& c, std::optional<double> db_draft, double
 
 }  // namespace
 
+namespace {
+
+/// The database of one stored depth at the ship's draft: the two drafts that bracket it
+/// interpolated linearly when their grids agree, else the nearest draft.
+struct AtDepth {
+  HydroDatabase database;
+  std::string description;
+  std::optional<double> draft_m;  ///< the database's draft (the ship's when interpolated)
+  double depth_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+AtDepth database_at_depth(const std::vector<const Entry*>& group, double draft_m, std::vector<std::string>& warnings) {
+  const Entry* below = nullptr;
+  const Entry* above = nullptr;
+  const Entry* nearest = group.front();
+  for (const Entry* e : group) {
+    if (!e->sidecar.draft_m) continue;
+    const double d = *e->sidecar.draft_m;
+    if (d <= draft_m && (!below || d > *below->sidecar.draft_m)) below = e;
+    if (d >= draft_m && (!above || d < *above->sidecar.draft_m)) above = e;
+    if (!nearest->sidecar.draft_m || std::abs(d - draft_m) < std::abs(*nearest->sidecar.draft_m - draft_m))
+      nearest = e;
+  }
+  AtDepth out;
+  out.depth_m = nearest->sidecar.water_depth_m;
+  if (below && above && below != above) {
+    HydroDatabase a = wamit::read_database(below->stem), b = wamit::read_database(above->stem);
+    if (same_grid(a, b)) {
+      const double t = (draft_m - *below->sidecar.draft_m) / (*above->sidecar.draft_m - *below->sidecar.draft_m);
+      out.database = interpolate(std::move(a), b, t);
+      out.description = "interpolated in draft between " + below->stem + " (draft " + num(*below->sidecar.draft_m) +
+                        " m) and " + above->stem + " (draft " + num(*above->sidecar.draft_m) + " m), weight " +
+                        num(t, 3) + ", depth " + depth_text(below->sidecar.water_depth_m);
+      out.draft_m = draft_m;
+      return out;
+    }
+    warnings.push_back("databases " + below->stem + " and " + above->stem +
+                       " have different grids: not interpolated, nearest draft used");
+  }
+  out.database = wamit::read_database(nearest->stem);
+  out.description = nearest->stem + " (draft " +
+                    (nearest->sidecar.draft_m ? num(*nearest->sidecar.draft_m) + " m" : std::string("unknown")) +
+                    ", depth " + depth_text(nearest->sidecar.water_depth_m) + ")";
+  out.draft_m = nearest->sidecar.draft_m;
+  return out;
+}
+
+std::vector<const Entry*> entries_at_depth(const std::vector<Entry>& entries, double depth_m) {
+  std::vector<const Entry*> group;
+  auto same = [&](const Entry& e) { return depth_distance(e.sidecar.water_depth_m, depth_m) <= 1e-9; };
+  for (const auto& e : entries)
+    if (same(e) && e.sidecar.draft_m) group.push_back(&e);
+  if (group.empty())
+    for (const auto& e : entries)
+      if (same(e)) group.push_back(&e);
+  return group;
+}
+
+/// Picks from a directory: at a stored depth that depth; between two stored (finite) depths the
+/// two, each at the ship's draft, interpolated linearly in depth when their grids agree; outside
+/// the stored depths the nearest (log scale).
+DatabaseChoice choose_from_directory(const std::string& path, const std::vector<Entry>& entries, double draft_m,
+                                     double depth_m) {
+  DatabaseChoice c;
+  double best = std::numeric_limits<double>::infinity(), nearest_depth = std::numeric_limits<double>::quiet_NaN();
+  double below = -std::numeric_limits<double>::infinity(), above = std::numeric_limits<double>::infinity();
+  for (const auto& e : entries) {
+    const double d = e.sidecar.water_depth_m;
+    if (depth_distance(d, depth_m) < best) {
+      best = depth_distance(d, depth_m);
+      nearest_depth = d;
+    }
+    if (!std::isfinite(d) || !std::isfinite(depth_m)) continue;
+    if (d <= depth_m) below = std::max(below, d);
+    if (d >= depth_m) above = std::min(above, d);
+  }
+  const std::string of = ", of " + std::to_string(entries.size()) + " in " + path;
+  if (best > 1e-9 && std::isfinite(below) && std::isfinite(above) && below < above) {
+    AtDepth a = database_at_depth(entries_at_depth(entries, below), draft_m, c.warnings);
+    AtDepth b = database_at_depth(entries_at_depth(entries, above), draft_m, c.warnings);
+    if (same_grid(a.database, b.database) && a.draft_m && b.draft_m && std::abs(*a.draft_m - *b.draft_m) < 1e-9) {
+      // Linear in depth, as in draft (hydro/ stores every depth on the same grid).
+      const double t = (depth_m - below) / (above - below);
+      c.database = interpolate(std::move(a.database), b.database, t);
+      c.database.water_depth_m = depth_m;
+      c.description = "interpolated in depth between " + num(below) + " m [" + a.description + "] and " + num(above) +
+                      " m [" + b.description + "], weight " + num(t, 3) + " on the deeper" + of;
+      mismatch_warnings(c, a.draft_m, depth_m, draft_m, depth_m);
+      return c;
+    }
+    c.warnings.push_back("databases at depths " + num(below) + " and " + num(above) +
+                         " m have different grids or drafts: not interpolated in depth, nearest depth used");
+  }
+  AtDepth n = database_at_depth(entries_at_depth(entries, nearest_depth), draft_m, c.warnings);
+  c.database = std::move(n.database);
+  c.description = n.description + ", nearest depth" + of;
+  mismatch_warnings(c, n.draft_m, n.depth_m, draft_m, depth_m);
+  return c;
+}
+
+}  // namespace
+
 DatabaseChoice choose_database(const std::string& path, double draft_m, double depth_m) {
   DatabaseChoice c;
   if (fs::is_directory(path)) {
@@ -149,47 +252,7 @@ DatabaseChoice choose_database(const std::string& path, double draft_m, double d
       throw InputError(path, "",
                        "no hydro databases in the directory (expected STEM.1 with a STEM.json sidecar); the berth "
                        "databases come from the BEM (moorspec bem), or pass --hydro STEM");
-    // Nearest depth first, then the drafts around the ship's.
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& e : entries) best = std::min(best, depth_distance(e.sidecar.water_depth_m, depth_m));
-    std::vector<const Entry*> group;
-    for (const auto& e : entries)
-      if (depth_distance(e.sidecar.water_depth_m, depth_m) <= best + 1e-9 && e.sidecar.draft_m) group.push_back(&e);
-    if (group.empty())
-      for (const auto& e : entries)
-        if (depth_distance(e.sidecar.water_depth_m, depth_m) <= best + 1e-9) group.push_back(&e);
-    const Entry* below = nullptr;
-    const Entry* above = nullptr;
-    const Entry* nearest = group.front();
-    for (const Entry* e : group) {
-      if (!e->sidecar.draft_m) continue;
-      const double d = *e->sidecar.draft_m;
-      if (d <= draft_m && (!below || d > *below->sidecar.draft_m)) below = e;
-      if (d >= draft_m && (!above || d < *above->sidecar.draft_m)) above = e;
-      if (!nearest->sidecar.draft_m || std::abs(d - draft_m) < std::abs(*nearest->sidecar.draft_m - draft_m))
-        nearest = e;
-    }
-    if (below && above && below != above) {
-      HydroDatabase a = wamit::read_database(below->stem), b = wamit::read_database(above->stem);
-      if (same_grid(a, b)) {
-        const double t = (draft_m - *below->sidecar.draft_m) / (*above->sidecar.draft_m - *below->sidecar.draft_m);
-        c.database = interpolate(std::move(a), b, t);
-        c.description = "interpolated in draft between " + below->stem + " (draft " + num(*below->sidecar.draft_m) +
-                        " m) and " + above->stem + " (draft " + num(*above->sidecar.draft_m) + " m), weight " +
-                        num(t, 3) + ", depth " + depth_text(below->sidecar.water_depth_m);
-        mismatch_warnings(c, draft_m, below->sidecar.water_depth_m, draft_m, depth_m);
-        return c;
-      }
-      c.warnings.push_back("databases " + below->stem + " and " + above->stem +
-                           " have different grids: not interpolated, nearest draft used");
-    }
-    c.database = wamit::read_database(nearest->stem);
-    c.description = nearest->stem + " (draft " +
-                    (nearest->sidecar.draft_m ? num(*nearest->sidecar.draft_m) + " m" : std::string("unknown")) +
-                    ", depth " + depth_text(nearest->sidecar.water_depth_m) + "), nearest of " +
-                    std::to_string(entries.size()) + " in " + path;
-    mismatch_warnings(c, nearest->sidecar.draft_m, nearest->sidecar.water_depth_m, draft_m, depth_m);
-    return c;
+    return choose_from_directory(path, entries, draft_m, depth_m);
   }
   if (!fs::exists(path + ".1"))
     throw InputError(path, "", "neither a directory of hydro databases nor a database stem (no " + path + ".1)");

@@ -360,9 +360,12 @@ struct DatabaseChoice {
 };
 
 /// Reads STEM, or picks from a directory of databases with JSON sidecars (stem.json) by draft and
-/// depth: the two databases of the nearest depth that bracket the draft are interpolated linearly
-/// in draft when their grids agree, else the nearest is used. InputError for an empty directory or
-/// a path that is neither.
+/// depth [m]: at each depth the two databases that bracket the draft are interpolated linearly in
+/// draft when their grids agree (else the nearest draft); between two stored finite depths the
+/// two results are interpolated linearly in depth (same grid and draft required, else the nearest
+/// depth); a stored depth is read exactly; outside the stored depths the nearest (log scale), with
+/// a mismatch warning. `description` says which (the CLI's first warning). InputError for an
+/// empty directory or a path that is neither.
 DatabaseChoice choose_database(const std::string& stem_or_directory, double draft_m, double water_depth_m);
 
 }  // namespace moorspec::response

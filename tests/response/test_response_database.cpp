@@ -1,0 +1,136 @@
+// Choosing the database of a berth condition from hydro/: a stored depth (and draft) is read
+// exactly; between stored depths the databases are interpolated linearly in depth (issue 13 item
+// 2), so coefficients and responses vary continuously as the water level moves.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "moorspec/response/response.hpp"
+#include "moorspec/hydro/wamit.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::response;
+
+namespace {
+
+const std::string kHydro = test::source_path("hydro");
+constexpr double kLaden = 10.95;
+
+double max_abs_difference(const HydroDatabase& a, const HydroDatabase& b) {
+  double d = 0;
+  REQUIRE(a.added_mass.size() == b.added_mass.size());
+  for (std::size_t i = 0; i < a.added_mass.size(); ++i) {
+    d = std::max(d, (a.added_mass[i] - b.added_mass[i]).cwiseAbs().maxCoeff());
+    d = std::max(d, (a.radiation_damping[i] - b.radiation_damping[i]).cwiseAbs().maxCoeff());
+  }
+  REQUIRE(a.excitation.values.size() == b.excitation.values.size());
+  for (std::size_t i = 0; i < a.excitation.values.size(); ++i)
+    d = std::max(d, (a.excitation.values[i] - b.excitation.values[i]).cwiseAbs().maxCoeff());
+  for (std::size_t i = 0; i < a.mean_drift_momentum.values.size(); ++i)
+    d = std::max(d, (a.mean_drift_momentum.values[i] - b.mean_drift_momentum.values[i]).cwiseAbs().maxCoeff());
+  return d;
+}
+
+/// a66 at 16 s, X6 (real, imaginary) at 16 s and 150 deg, sway drift at 10 s and 90 deg: three coefficients that
+/// depend strongly on depth (docs/default-database.md §3.4-3.5).
+Eigen::Vector4d sample(const HydroDatabase& db) {
+  const double w = 2 * units::pi / 16.0, w10 = 2 * units::pi / 10.0;
+  const FrequencyBracket b = db.bracket(w), b10 = db.bracket(w10);
+  const std::size_t h150 = 15, h90 = 9;
+  REQUIRE(std::abs(db.heading_rad[h150] - units::to_rad(150.0)) < 1e-9);
+  const auto x = db.excitation.values[db.flat_index(b.lower, h150)][5];
+  return {db.added_mass[b.lower](5, 5), x.real(), x.imag(), db.mean_drift_momentum.values[db.flat_index(b10.lower, h90)][1].real()};
+}
+
+}  // namespace
+
+TEST_CASE("database choice: stored depths are exact, depths between them interpolated", "[response][database]") {
+  SECTION("a stored depth and draft reproduce the stored database exactly") {
+    for (double depth : {15.0, 16.5, 17.7, 20.0}) {
+      const std::string stem = kHydro + "/nw-laden-t10.95-h" + (depth == 15.0 ? std::string("15.0") : depth == 16.5 ? "16.5" : depth == 17.7 ? "17.7" : "20.0");
+      const DatabaseChoice c = choose_database(kHydro, kLaden, depth);
+      INFO(c.description);
+      CHECK(c.description.find("interpolated") == std::string::npos);
+      CHECK(max_abs_difference(c.database, wamit::read_database(stem)) == 0.0);
+    }
+  }
+  SECTION("between stored depths: linear in depth, said in the description") {
+    const HydroDatabase a = wamit::read_database(kHydro + "/nw-laden-t10.95-h15.0");
+    const HydroDatabase b = wamit::read_database(kHydro + "/nw-laden-t10.95-h16.5");
+    const DatabaseChoice c = choose_database(kHydro, kLaden, 16.0);
+    INFO(c.description);
+    CHECK(c.description.find("interpolated in depth between 15 m") != std::string::npos);
+    CHECK(c.database.water_depth_m == 16.0);
+    const double t = (16.0 - 15.0) / 1.5;
+    const Eigen::Vector4d expect = (1 - t) * sample(a) + t * sample(b), got = sample(c.database);
+    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(1e-12));
+    for (const auto& w : c.warnings) CHECK(w.find("differs from the berth") == std::string::npos);
+  }
+  SECTION("continuous across the stored depths and where the nearest-depth choice used to step") {
+    // 15.73 m is the log-midpoint of 15 and 16.5 m, where the nearest-depth rule switched sets.
+    for (double h : {15.0, 15.7321, 16.5, 17.7}) {
+      const Eigen::Vector4d lo = sample(choose_database(kHydro, kLaden, h - 1e-6).database);
+      const Eigen::Vector4d hi = sample(choose_database(kHydro, kLaden, h + 1e-6).database);
+      const Eigen::Vector4d across = sample(choose_database(kHydro, kLaden, 15.0).database) -
+                                     sample(choose_database(kHydro, kLaden, 16.5).database);
+      INFO("depth " << h);
+      // A step would be of the size of the 15 -> 16.5 m change; continuity leaves ~2e-6 / 1.5 of it.
+      for (int i = 0; i < 4; ++i) CHECK(std::abs(hi[i] - lo[i]) < 1e-5 * std::abs(across[i]));
+    }
+  }
+  SECTION("between drafts and depths: bilinear") {
+    const DatabaseChoice c = choose_database(kHydro, 10.0, 16.0);
+    INFO(c.description);
+    CHECK(c.description.find("interpolated in depth") != std::string::npos);
+    CHECK(c.description.find("interpolated in draft") != std::string::npos);
+    auto at = [&](const char* stem) { return sample(wamit::read_database(kHydro + "/" + stem)); };
+    const double u = (10.0 - 9.0) / 1.95, t = 1.0 / 1.5;
+    const Eigen::Vector4d expect = (1 - t) * ((1 - u) * at("nw-ballast-t9.00-h15.0") + u * at("nw-laden-t10.95-h15.0")) +
+                                   t * ((1 - u) * at("nw-ballast-t9.00-h16.5") + u * at("nw-laden-t10.95-h16.5"));
+    const Eigen::Vector4d got = sample(c.database);
+    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(1e-12));
+  }
+  SECTION("outside the stored depths: the nearest, with the mismatch warning") {
+    const DatabaseChoice c = choose_database(kHydro, kLaden, 25.0);
+    INFO(c.description);
+    CHECK(c.description.find("nearest depth") != std::string::npos);
+    CHECK(c.database.water_depth_m == 20.0);
+    bool warned = false;
+    for (const auto& w : c.warnings) warned |= w.find("differs from the berth") != std::string::npos;
+    CHECK(warned);
+  }
+}
+
+TEST_CASE("response varies continuously with the water level across stored depths", "[response][database]") {
+  // Withnell design, laden, bed at -16.5 m: water level 0 is the stored 16.5 m; -0.7679 m is where
+  // the nearest-depth rule used to switch from 16.5 to 15 m. Line std and yaw std either side.
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const auto sea = waves::sea_state_from_parameters(0.5, 14.0, 3.3, 162.0, "none");
+  ResponseOptions o;
+  o.low_frequency = false;
+  const double bed = design.jetty.bottom_level_m;
+  auto run = [&](double level) {
+    BerthCondition c;
+    c.loading_pct = 100;
+    c.water_level_m = level;
+    const LoadingCondition loading = design.ship.at_loading(100);
+    const DatabaseChoice db = choose_database(kHydro, loading.draft_m, level - bed);
+    const ResponseResult r = analyse(design, c, db.database, sea, o);
+    Eigen::VectorXd out(r.quantities.size());
+    for (std::size_t i = 0; i < r.quantities.size(); ++i) out[static_cast<Eigen::Index>(i)] = r.quantities[i].combined.std;
+    return out;
+  };
+  for (double level : {16.5 + bed, 15.7321 + bed}) {
+    const double delta = 0.01;
+    const Eigen::VectorXd a = run(level - delta), m = run(level), b = run(level + delta);
+    // Smooth: the second difference is far below the change itself; a step as the nearest-depth
+    // rule gave (4-9 % in yaw, sway and lines, issue 13) would put one side off the line.
+    for (Eigen::Index q = 0; q < a.size(); ++q) {
+      if (!(m[q] > 0)) continue;
+      INFO("level " << level << " quantity " << q << ": " << a[q] << " " << m[q] << " " << b[q]);
+      CHECK(std::abs(a[q] - 2 * m[q] + b[q]) < 1e-3 * m[q]);
+    }
+  }
+}
