@@ -112,11 +112,19 @@ nlohmann::json result_json(const ResponseArgs& a, const DatabaseChoice& choice, 
     zeta[kModeNames[i]] = r.modes.damping_ratio[i];
   }
   out["natural_periods_s"] = periods;
+  nlohmann::json shapes;  // what each labelled mode is: kinetic-energy share per degree of freedom
+  for (int i = 0; i < 6; ++i) {
+    nlohmann::json share;
+    for (int j = 0; j < 6; ++j) share[kModeNames[j]] = 100.0 * r.modes.energy_fraction(j, i);
+    shapes[kModeNames[i]] = {{"energy_pct", share}};
+  }
+  out["natural_mode_energy_pct"] = shapes;
   out["natural_periods_added_mass"] = "hydro database A(2 pi/T) at the CoG";
   out["damping_ratio"] = zeta;
   out["mean_drift"] = {{"surge_kN", r.mean_drift[0] / units::kN}, {"sway_kN", r.mean_drift[1] / units::kN},
                        {"yaw_kNm", r.mean_drift[5] / units::kN}};
   out["energy_fraction_in_database_range"] = r.energy_fraction_in_range;
+  out["energy_fraction_above_database_range"] = r.energy_fraction_above_range;  // high-frequency tail left out
   out["frequencies"] = {{"wave_frequency_count", r.omega_rad_s.size()}, {"low_frequency_count", r.mu_rad_s.size()}};
   if (a.spectra) {
     nlohmann::json s;

@@ -4,10 +4,14 @@
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
+
+#include "moorspec/waves/dispersion.hpp"
 
 namespace moorspec::response {
 
@@ -183,34 +187,135 @@ void radiation_at_cog(const HydroDatabase& db, const Mat6& T, double w, Mat6& a,
   b = congruent(T, b);
 }
 
+namespace {
+
+/// Eigenmodes of (M + A) x'' + K x = 0: omega^2 and shapes, unlabelled.
+struct Eigenmodes {
+  Vec6 omega2 = Vec6::Zero();
+  Mat6 shape = Mat6::Zero();  ///< columns
+};
+
+Eigenmodes eigenmodes(const Mat6& inertia, const Mat6& stiffness) {
+  const Eigen::GeneralizedEigenSolver<Mat6> ges(stiffness, inertia);
+  Eigenmodes e;
+  for (int k = 0; k < 6; ++k) {
+    e.omega2[k] = ges.eigenvalues()[k].real();
+    Vec6 v = ges.eigenvectors().col(k).real();
+    const double n = v.norm();
+    e.shape.col(k) = n > 0 ? Vec6(v / n) : v;
+  }
+  return e;
+}
+
+/// Kinetic-energy fractions of a shape per degree of freedom, (M+A)_jj v_j^2 / sum (SI, about
+/// the CoG, so translations and rotations compare as energies).
+Vec6 energy_fractions(const Mat6& inertia, const Vec6& v) {
+  Vec6 e;
+  for (int j = 0; j < 6; ++j) e[j] = std::abs(inertia(j, j)) * v[j] * v[j];
+  const double sum = e.sum();
+  return sum > 0 ? Vec6(e / sum) : e;
+}
+
+/// Labels: modes taken in decreasing order of their largest energy fraction (the most clearly
+/// identified first), each given its largest-energy degree of freedom not yet taken. The order
+/// does not depend on the eigen-solver's (arbitrary) output order, which the greedy pass before
+/// did: a coupled mode that came first could take the label of a purer one.
+std::array<int, 6> assign_labels(const Mat6& fractions /* (dof, mode) */) {
+  std::array<int, 6> order = {0, 1, 2, 3, 4, 5}, label{};  // label[dof] = mode
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int x, int y) { return fractions.col(x).maxCoeff() > fractions.col(y).maxCoeff(); });
+  std::array<bool, 6> taken{};
+  for (int m : order) {
+    int best = -1;
+    for (int d = 0; d < 6; ++d)
+      if (!taken[d] && (best < 0 || fractions(d, m) > fractions(best, m))) best = d;
+    taken[best] = true;
+    label[best] = m;
+  }
+  return label;
+}
+
+/// One-to-one matching of labelled shapes (rows) to modes (columns) with the largest total MAC
+/// (all 720 permutations).
+std::array<int, 6> match_shapes(const Mat6& macs) {
+  std::array<int, 6> perm = {0, 1, 2, 3, 4, 5}, best = perm;  // perm[label] = mode
+  double best_score = -1;
+  do {
+    double score = 0;
+    for (int d = 0; d < 6; ++d) score += macs(d, perm[d]);
+    if (score > best_score + 1e-12) {
+      best_score = score;
+      best = perm;
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+/// Modal assurance criterion between two shapes with the inertia as the metric [-].
+double mac(const Mat6& inertia, const Vec6& a, const Vec6& b) {
+  const double ab = a.dot(inertia * b), aa = a.dot(inertia * a), bb = b.dot(inertia * b);
+  return aa > 0 && bb > 0 ? ab * ab / (aa * bb) : 0.0;
+}
+
+}  // namespace
+
 NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& s) {
   NaturalModes out;
   const Mat6 k = s.stiffness();
-  // Start from the lowest tabulated frequency's added mass, then per mode a fixed point on A(2 pi/T_i).
+  // Start from the lowest tabulated frequency's added mass. Per mode a fixed point on A(2 pi/T),
+  // each mode followed by its shape (one-to-one largest MAC with the previous iterates), never by
+  // a label: re-labelling every eigen-analysis made a period jump where two coupled modes traded
+  // labels between iterations. The labels are given once, at the end, to the converged modes.
   Mat6 a, b;
   radiation_at_cog(db, s.transport, db.omega_rad_s.front(), a, b);
-  Vec6 periods = natural_periods_s(s.mass + a, k, &out.notes);
-  for (int it = 0; it < 30; ++it) {
-    Vec6 next = periods;
-    for (int i = 0; i < 6; ++i) {
-      if (!std::isfinite(periods[i]) || periods[i] <= 0) continue;
-      radiation_at_cog(db, s.transport, kTwoPi / periods[i], a, b);
-      const Vec6 p = natural_periods_s(s.mass + a, k);
-      next[i] = p[i];
+  const Eigenmodes e0 = eigenmodes(s.mass + a, k);
+  Vec6 omega2 = e0.omega2;
+  Mat6 shape = e0.shape;
+  for (int it = 0; it < 40; ++it) {
+    double change = 0.0;
+    for (int d = 0; d < 6; ++d) {
+      if (!(omega2[d] > 0)) continue;
+      radiation_at_cog(db, s.transport, std::sqrt(omega2[d]), a, b);
+      const Mat6 inertia = s.mass + a;
+      const Eigenmodes e = eigenmodes(inertia, k);
+      Mat6 macs;
+      for (int l = 0; l < 6; ++l)
+        for (int m = 0; m < 6; ++m) macs(l, m) = mac(inertia, shape.col(l), e.shape.col(m));
+      const int best = match_shapes(macs)[d];
+      const double w2 = e.omega2[best];
+      if (w2 > 0) change = std::max(change, std::abs(std::sqrt(w2 / omega2[d]) - 1.0));
+      omega2[d] = w2;
+      Vec6 v = e.shape.col(best);
+      if (v.dot(inertia * shape.col(d)) < 0) v = -v;  // keep the sign for the next MAC
+      shape.col(d) = v;
     }
-    const double change = ((next - periods).cwiseAbs().array() / periods.cwiseAbs().array().max(1e-9))
-                              .unaryExpr([](double x) { return std::isfinite(x) ? x : 0.0; })
-                              .maxCoeff();
-    periods = next;
-    if (change < 1e-6) break;
+    if (change < 1e-7) break;
   }
-  out.period_s = periods;
+  // Labels from the converged modes' kinetic-energy fractions, each with its own M + A(2 pi/T).
+  Mat6 fractions;
+  for (int m = 0; m < 6; ++m) {
+    if (omega2[m] > 0) radiation_at_cog(db, s.transport, std::sqrt(omega2[m]), a, b);
+    fractions.col(m) = energy_fractions(s.mass + a, shape.col(m));
+  }
+  const std::array<int, 6> label = assign_labels(fractions);
   for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(periods[i]) || periods[i] <= 0) continue;
-    const double w = kTwoPi / periods[i];
+    const int m = label[i];
+    if (!(omega2[m] > 0)) {
+      out.notes.push_back(std::string(kModeNames[i]) + " has no restoring stiffness");
+      continue;
+    }
+    out.period_s[i] = kTwoPi / std::sqrt(omega2[m]);
+    const double w = std::sqrt(omega2[m]);
     radiation_at_cog(db, s.transport, w, a, b);
     const double inertia = s.mass(i, i) + a(i, i);
     out.damping_ratio[i] = (b(i, i) + s.linear_damping(i, i)) / (2.0 * w * inertia);
+    // Shape scaled to 1 in its largest-energy degree of freedom (m or rad per unit of it).
+    Vec6 v = shape.col(m);
+    out.energy_fraction.col(i) = fractions.col(m);
+    Eigen::Index dom = 0;
+    out.energy_fraction.col(i).maxCoeff(&dom);
+    if (v[dom] != 0) v /= v[dom];
+    out.shape.col(i) = v;
   }
   return out;
 }
@@ -509,6 +614,68 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
 
 // --- the whole analysis -------------------------------------------------------------------------
 
+namespace {
+
+/// The high-frequency tail (waves shorter than the database's shortest period): the ship is taken
+/// not to respond there. A long hull averages the pressure of waves much shorter than itself and
+/// its inertia dominates above its heave/pitch/roll resonances, so the transfer functions fall with
+/// frequency at the top of a database that reaches below those periods. The check holds each
+/// transfer function at its value at the database's highest frequency over the whole tail, which
+/// bounds the omitted variance, sum_k |H_q(w_max, beta_k)|^2 m0_k(w > w_max) (conservative: the
+/// transfer functions keep falling), which is stated; the sea state is refused when that bound
+/// exceeds `high_frequency_tail_tolerance` of a quantity's wave-frequency variance.
+void high_frequency_tail_check(const Design& design, const BerthCondition& condition, const HydroDatabase& db,
+                               const waves::DirectionalSeaState& sea, const TransferTable& table,
+                               const std::vector<Quantity>& quantities, const ResponseOptions& o, ResponseResult& r) {
+  const double hi = db.omega_rad_s.back();
+  const Eigen::Index last = table.omega_rad_s.size() - 1;
+  if (last < 0 || table.omega_rad_s[last] < hi) return;  // cannot happen: the grid's coarse cover ends at hi
+  const Eigen::Index nh = static_cast<Eigen::Index>(table.heading_count());
+  const Eigen::Index nq = table.output.rows();
+  Eigen::VectorXd tail_bound = Eigen::VectorXd::Zero(nq);
+  for (const auto& c : sea.components) {
+    const waves::DirectionalSeaState one{sea.name, {}, {c}};
+    const double m0_total = 0.0625 * std::pow(one.significant_wave_height_m(), 2);
+    const double m0_tail = m0_total * waves::energy_fraction_in_range(one, hi, std::numeric_limits<double>::infinity());
+    if (!(m0_tail > 0)) continue;
+    const FrequencyBracket hb = table.heading_bracket(c.heading_rad);
+    for (Eigen::Index q = 0; q < nq; ++q) {
+      const Complex h = (1 - hb.weight_upper) * table.output(q, last * nh + static_cast<Eigen::Index>(hb.lower)) +
+                        hb.weight_upper * table.output(q, last * nh + static_cast<Eigen::Index>(hb.upper));
+      tail_bound[q] += std::norm(h) * m0_tail;
+    }
+  }
+  double worst = 0.0;
+  std::string worst_name;
+  for (Eigen::Index q = 0; q < nq; ++q) {
+    const double m0 = row_moments(r.omega_rad_s, r.wave_spectra, q).m0;
+    if (!(tail_bound[q] > 0)) continue;
+    const double ratio = m0 > 0 ? tail_bound[q] / m0 : std::numeric_limits<double>::infinity();
+    if (ratio > worst) {
+      worst = ratio;
+      worst_name = quantities[static_cast<std::size_t>(q)].name;
+    }
+  }
+  r.high_frequency_tail_bound = worst;
+  const double t_min = kTwoPi / hi;
+  const double depth = condition.water_level_m - design.jetty.bottom_level_m;
+  const double lambda = kTwoPi / waves::wavenumber_rad_m(hi, depth > 0 ? depth : waves::kDeepWater);
+  const std::string what = num(100.0 * r.energy_fraction_above_range, 4) + " % of the wave energy lies at periods below " +
+                           num(t_min, 4) + " s, the database's shortest (wavelength " + num(lambda, 4) + " m, " +
+                           num(lambda / design.ship.lpp_m, 3) + " Lpp)";
+  if (worst > o.high_frequency_tail_tolerance)
+    throw ModelError("sea state '" + sea.name + "': " + what + ", and the ship's response there cannot be neglected: " +
+                     "holding the transfer functions at " + num(t_min, 4) + " s, the omitted variance of " + worst_name +
+                     " could reach " + num(100.0 * worst, 3) + " % of the computed one (tolerance " +
+                     num(100.0 * o.high_frequency_tail_tolerance, 3) + " %); use a database with shorter periods");
+  r.warnings.push_back("high-frequency tail left out: " + what +
+                       "; the ship is taken not to respond there (holding each transfer function at its " +
+                       num(t_min, 4) + " s value bounds the omitted variance at " + num(100.0 * worst, 3) +
+                       " % of the computed one (upper bound), largest for " + (worst_name.empty() ? std::string("none") : worst_name) + ")");
+}
+
+}  // namespace
+
 ResponseResult analyse(const Design& design, const BerthCondition& condition_in, const HydroDatabase& db,
                        const waves::DirectionalSeaState& sea, const ResponseOptions& o) {
   db.validate();
@@ -516,10 +683,24 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   if (sea.components.empty()) throw ModelError("sea state has no components");
   const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
 
-  // Energy inside the database range (bad input: a spectrum with no energy in range).
+  // Energy inside the database range. Long waves beyond the table must be covered (the moored
+  // ship responds to them). Short waves above its highest frequency (the high-frequency tail) are
+  // taken, by default, as giving no response: checked below by bounding their contribution.
   r.energy_fraction_in_range = waves::energy_fraction_in_range(sea, lo, hi);
-  waves::require_energy_in_range(sea, lo, hi, o.min_energy_fraction);
-  if (r.energy_fraction_in_range < o.clip_warning_fraction)
+  r.energy_fraction_above_range = waves::energy_fraction_in_range(sea, hi, std::numeric_limits<double>::infinity());
+  const bool tail_as_no_response = o.high_frequency_tail_without_response && r.energy_fraction_above_range > 0.0;
+  if (tail_as_no_response) {
+    const double covered = r.energy_fraction_in_range + r.energy_fraction_above_range;
+    if (!(covered >= o.min_energy_fraction))
+      throw ModelError("sea state '" + sea.name + "': only " + num(100.0 * r.energy_fraction_in_range, 5) +
+                       " % of the wave energy lies in the database range " + num(lo, 4) + ".." + num(hi, 4) +
+                       " rad/s and " + num(100.0 * (1.0 - covered), 4) + " % at periods longer than " +
+                       num(kTwoPi / lo, 5) + " s, where the ship responds: at least " +
+                       num(100.0 * o.min_energy_fraction, 4) + " % must be covered; extend the database to longer periods");
+  } else {
+    waves::require_energy_in_range(sea, lo, hi, o.min_energy_fraction);
+  }
+  if (r.energy_fraction_in_range < o.clip_warning_fraction && !tail_as_no_response)
     r.warnings.push_back("frequency range clipped to the database's " + num(lo, 4) + ".." + num(hi, 4) + " rad/s (" +
                          num(kTwoPi / hi, 4) + ".." + num(kTwoPi / lo, 5) + " s): " +
                          num(100.0 * r.energy_fraction_in_range, 5) + " % of the wave energy is inside");
@@ -568,6 +749,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   SpectrumWorkspace ws;
   response_spectra(table, sea, ws);
   r.wave_spectra = ws.spectra;
+  if (tail_as_no_response) high_frequency_tail_check(design, condition_in, db, sea, table, quantities, o, r);
 
   if (drift) {
     const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
+
 #include "moorspec/response/response.hpp"
 #include "moorspec/hydro/wamit.hpp"
 #include "test_paths.hpp"
@@ -447,4 +449,105 @@ TEST_CASE("grids ending on the database's end points are accepted for any period
   Eigen::VectorXd w(2);
   w << 0.5, 2.0 * (1 + 1e-9);
   CHECK_THROWS_AS(compute_transfer(db, s, w, Eigen::MatrixXd::Zero(0, 6)), ModelError);
+}
+
+TEST_CASE("natural modes: labelled by energy, followed by shape through the fixed point", "[response][modes]") {
+  // Decoupled modes with a frequency-dependent added mass a_i(w) = a0_i (1 + 0.5 w): each period
+  // solves T = 2 pi sqrt((m_i + a_i(2 pi / T)) / k_i) (the fixed point), labels exact.
+  const auto omega = linspace(0.05, 3.0, 120);
+  HydroDatabase db = synthetic_database(omega, {0.0, kPi}, 2, 0.0);
+  const Vec6 m = (Vec6() << 1e8, 1.2e8, 1.1e8, 3e10, 4e12, 4.5e12).finished();
+  const Vec6 a0 = (Vec6() << 1e7, 6e7, 9e7, 5e9, 3e12, 2e12).finished();
+  const Vec6 k = (Vec6() << 4e6, 2e7, 2.5e7, 6e9, 3.2e12, 1.1e11).finished();
+  for (std::size_t f = 0; f < omega.size(); ++f) db.added_mass[f] = Mat6((a0 * (1 + 0.5 * omega[f])).asDiagonal());
+  MotionSystem s;
+  s.mass = Mat6(m.asDiagonal());
+  s.hydrostatic_stiffness = Mat6(k.asDiagonal());
+  const NaturalModes nm = natural_modes(db, s);
+  for (int i = 0; i < 6; ++i) {
+    const double t = nm.period_s[i], w = 2 * kPi / t;
+    INFO("mode " << i << " T " << t);
+    CHECK(t == Approx(2 * kPi * std::sqrt((m[i] + a0[i] * (1 + 0.5 * w)) / k[i])).epsilon(1e-6));
+    CHECK(nm.energy_fraction(i, i) == Approx(1.0).epsilon(1e-12));
+    CHECK(nm.shape(i, i) == 1.0);
+  }
+  SECTION("coupled sway-roll-yaw: labels follow the dominant energy, fractions sum to 1") {
+    s.hydrostatic_stiffness(1, 3) = s.hydrostatic_stiffness(3, 1) = 0.6 * std::sqrt(k[1] * k[3]);
+    s.hydrostatic_stiffness(1, 5) = s.hydrostatic_stiffness(5, 1) = 0.3 * std::sqrt(k[1] * k[5]);
+    const NaturalModes c = natural_modes(db, s);
+    for (int i = 0; i < 6; ++i) {
+      CHECK(c.energy_fraction.col(i).sum() == Approx(1.0).epsilon(1e-12));
+      Eigen::Index dom = 0;
+      c.energy_fraction.col(i).maxCoeff(&dom);
+      CHECK(c.shape(dom, i) == 1.0);
+      // Each labelled period is a fixed point of its own eigen-problem at A(2 pi / T).
+      Mat6 a, b;
+      radiation_at_cog(db, s.transport, 2 * kPi / c.period_s[i], a, b);
+      const Eigen::GeneralizedEigenSolver<Mat6> ges(s.stiffness(), s.mass + a);
+      double nearest = 1e300;
+      for (int j = 0; j < 6; ++j)
+        nearest = std::min(nearest, std::abs(2 * kPi / std::sqrt(ges.eigenvalues()[j].real()) - c.period_s[i]));
+      CHECK(nearest < 1e-5 * c.period_s[i]);
+    }
+  }
+}
+
+TEST_CASE("high-frequency tail: short waves left out when the ship provably does not respond", "[response][tail]") {
+  // Issue 15: a Tp 6 s wind sea needs periods below the database's shortest. The tail above the
+  // database is taken as giving no response, with its energy fraction and an upper bound of the
+  // omitted variance (transfer functions held at the highest frequency) stated; refused only when
+  // the bound exceeds the tolerance (default: the omitted part could match the computed one).
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
+  BerthCondition c;
+  c.loading_pct = 100;
+  ResponseOptions o;
+  o.low_frequency = false;
+  const auto sea = waves::sea_state_from_parameters(1.0, 6.0, 3.3, 90.0, "none");
+  const ResponseResult r = analyse(design, c, db, sea, o);
+  INFO("inside " << r.energy_fraction_in_range << ", above " << r.energy_fraction_above_range);
+  CHECK(r.energy_fraction_in_range < 0.95);  // the old rule refused this sea
+  CHECK(r.energy_fraction_above_range > 0.05);
+  CHECK(r.high_frequency_tail_bound > 0);
+  CHECK(r.high_frequency_tail_bound < o.high_frequency_tail_tolerance);
+  bool stated = false;
+  for (const auto& w : r.warnings) stated |= w.find("high-frequency tail left out") != std::string::npos;
+  CHECK(stated);
+  SECTION("the bound holds against the database's own 5-6 s band") {
+    // Independent check: drop the 5 s row, so the database ends at 6 s. Its tail bound (RAOs held
+    // at 6 s) must cover what the full database computes in the 5-6 s band for every quantity.
+    HydroDatabase cut = db;
+    const std::size_t nf = cut.omega_rad_s.size(), nh = cut.heading_count();
+    REQUIRE(2 * kPi / cut.omega_rad_s.back() == Approx(5.0));
+    cut.omega_rad_s.pop_back();
+    cut.added_mass.pop_back();
+    cut.radiation_damping.pop_back();
+    for (ModeTable* t : {&cut.excitation, &cut.excitation_haskind, &cut.mean_drift_momentum})
+      if (t->values.size() == nf * nh) t->values.resize((nf - 1) * nh);
+    // Tp 8 s: the 6 s database answers it too (with a Tp 6 s sea its bound reaches ~100 %).
+    const auto sea8 = waves::sea_state_from_parameters(1.0, 8.0, 3.3, 90.0, "none");
+    const ResponseResult r = analyse(design, c, db, sea8, o);
+    const ResponseResult rc = analyse(design, c, cut, sea8, o);
+    INFO("bound from 6 s: " << rc.high_frequency_tail_bound);
+    REQUIRE(rc.high_frequency_tail_bound > 0);
+    CHECK(rc.high_frequency_tail_bound < o.high_frequency_tail_tolerance);
+    double worst = 0;
+    for (std::size_t q = 0; q < r.quantities.size(); ++q) {
+      const double full = std::pow(r.quantities[q].wave_frequency.std, 2), part = std::pow(rc.quantities[q].wave_frequency.std, 2);
+      if (part > 0) worst = std::max(worst, (full - part) / part);
+    }
+    INFO("largest 5-6 s band share of the 6 s database's variance: " << worst);
+    CHECK(worst <= rc.high_frequency_tail_bound);
+  }
+  SECTION("option: require the database to cover the sea (the old rule)") {
+    ResponseOptions strict = o;
+    strict.high_frequency_tail_without_response = false;
+    CHECK_THROWS_WITH(analyse(design, c, db, sea, strict), Catch::Contains("95"));
+  }
+  SECTION("refused when the response there cannot be neglected (tolerance below the bound)") {
+    ResponseOptions tight = o;
+    tight.high_frequency_tail_tolerance = 0.5 * r.high_frequency_tail_bound;
+    CHECK_THROWS_WITH(analyse(design, c, db, sea, tight), Catch::Contains("cannot be neglected"));
+  }
 }

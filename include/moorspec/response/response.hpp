@@ -103,11 +103,18 @@ void radiation_at_cog(const HydroDatabase& db, const Mat6& transport, double ome
                       Mat6& added_mass, Mat6& damping);
 
 /// Natural periods [s] of the moored system with the database's added mass: fixed point per
-/// mode, T_i from the eigen-analysis of (M + A(2 pi/T_i), C + K) (natural_periods_s of statics).
+/// mode, T_i from the eigen-analysis of (M + A(2 pi/T_i), C + K); each mode is followed through
+/// the fixed point by its shape (one-to-one MAC), and the converged modes are then labelled by
+/// kinetic energy: the most clearly identified mode first, each its largest untaken DOF.
 /// Also the modal damping ratios zeta_i = (B_ii + B_visc,ii) / (2 w_i (M + A)_ii) [-].
 struct NaturalModes {
   Vec6 period_s = Vec6::Constant(std::numeric_limits<double>::infinity());
   Vec6 damping_ratio = Vec6::Zero();
+  /// Mode shapes about the CoG (column i = the mode labelled i), 1 in the degree of freedom with
+  /// the largest kinetic energy [m or rad per unit of it].
+  Mat6 shape = Mat6::Zero();
+  /// Kinetic-energy fraction of each degree of freedom (row) in each mode (column) [-], columns sum to 1.
+  Mat6 energy_fraction = Mat6::Zero();
   std::vector<std::string> notes;
 };
 NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& system);
@@ -314,8 +321,20 @@ struct ResponseOptions {
   bool low_frequency = true;                 ///< slow drift when the database has drift coefficients
   bool mean_drift_in_statics = true;         ///< add the mean drift to the static equilibrium
   waves::FrequencyGridOptions grid;          ///< range filled from the database
-  double min_energy_fraction = 0.95;         ///< error below this fraction inside the database range
-  double clip_warning_fraction = 0.999;      ///< warn below this fraction
+  /// Error when less than this fraction of m0 is covered: inside the database range, plus the
+  /// high-frequency tail when `high_frequency_tail_without_response` (long waves beyond the table
+  /// always count as missing) [-].
+  double min_energy_fraction = 0.95;
+  double clip_warning_fraction = 0.999;      ///< warn below this fraction (when the tail is not treated)
+  /// Waves shorter than the database's shortest period are taken as giving no response; the
+  /// warning states their energy fraction and an upper bound of what is left out: every transfer
+  /// function held at its value at the database's highest frequency over the whole tail. ModelError
+  /// when that bound exceeds `high_frequency_tail_tolerance` of a quantity's wave-frequency
+  /// variance. false: the strict rule, the tail counts against min_energy_fraction.
+  bool high_frequency_tail_without_response = true;
+  /// [-] of the variance. Default 1: refuse only when the omitted part could match the computed
+  /// one (the answer is then not determined); set e.g. 0.01 to require the tail to be provably small.
+  double high_frequency_tail_tolerance = 1.0;
   std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
   /// Combination used for the combined maxima (both are reported).
   statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
@@ -341,6 +360,10 @@ struct ResponseResult {
   Eigen::VectorXd mu_rad_s;           ///< LF grid (empty without drift)
   Eigen::MatrixXd low_frequency_spectra;
   double energy_fraction_in_range = 1.0;
+  double energy_fraction_above_range = 0.0;  ///< high-frequency tail left out (periods below the database's) [-]
+  /// Largest over the quantities of the omitted tail variance bound / computed WF variance [-]
+  /// (transfer functions held at the database's highest frequency; 0 without a tail).
+  double high_frequency_tail_bound = 0.0;
   std::vector<std::string> warnings;
 };
 
