@@ -106,11 +106,18 @@ void radiation_at_cog(const HydroDatabase& db, const Mat6& transport, double ome
                       Mat6& added_mass, Mat6& damping);
 
 /// Natural periods [s] of the moored system with the database's added mass: fixed point per
-/// mode, T_i from the eigen-analysis of (M + A(2 pi/T_i), C + K) (natural_periods_s of statics).
+/// mode, T_i from the eigen-analysis of (M + A(2 pi/T_i), C + K); each mode is followed through
+/// the fixed point by its shape (one-to-one MAC), and the converged modes are then labelled by
+/// kinetic energy: the most clearly identified mode first, each its largest untaken DOF.
 /// Also the modal damping ratios zeta_i = (B_ii + B_visc,ii) / (2 w_i (M + A)_ii) [-].
 struct NaturalModes {
   Vec6 period_s = Vec6::Constant(std::numeric_limits<double>::infinity());
   Vec6 damping_ratio = Vec6::Zero();
+  /// Mode shapes about the CoG (column i = the mode labelled i), 1 in the degree of freedom with
+  /// the largest kinetic energy [m or rad per unit of it].
+  Mat6 shape = Mat6::Zero();
+  /// Kinetic-energy fraction of each degree of freedom (row) in each mode (column) [-], columns sum to 1.
+  Mat6 energy_fraction = Mat6::Zero();
   std::vector<std::string> notes;
 };
 NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& system);
@@ -174,6 +181,10 @@ struct TransferOptions {
 TransferTable compute_transfer(const HydroDatabase& db, const MotionSystem& system,
                                const Eigen::VectorXd& omega_rad_s, const Eigen::MatrixXd& quantity_rows,
                                const TransferOptions& options = {});
+
+/// Frequencies [rad/s] within 1e-12 (relative to the range) outside [lo, hi] moved onto the end
+/// point: a grid computed to end at lo or hi may miss it by an ulp. Farther ones are left as they are.
+Eigen::VectorXd snap_to_range(const Eigen::VectorXd& omega_rad_s, double lo_rad_s, double hi_rad_s);
 
 /// Heading set used by compute_transfer: the database's, completed by port/starboard symmetry.
 HydroDatabase prepare_headings(const HydroDatabase& db);
@@ -266,8 +277,10 @@ bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState&
 Vec6 mean_drift_force(const HydroDatabase& db, const Vec3& cog_from_origin_m,
                       const waves::DirectionalSeaState& sea, const DriftOptions& options = {});
 
-/// Slow-drift force cross-spectra (one-sided, per directional component without cross-directional
-/// interaction) for p, r in (surge, sway, yaw about the CoG) [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]:
+/// Slow-drift force cross-spectra (one-sided) for p, r in (surge, sway, yaw about the CoG)
+/// [N^2 s/rad, N^2 m s/rad, N^2 m^2 s/rad]. Every pair of directions of one spread wave system
+/// interacts, with T (or D) at the pair's mean heading; separate wave systems and the two
+/// directions of a two-direction split do not (docs/response.md §5). Per pair of directions:
 /// full QTF S_pr(mu) = 8 int S(w) S(w + mu) T_p(w + mu, w) conj(T_r(w + mu, w)) dw (Hermitian:
 /// co-spectrum `s` + i quadrature), or Newman S_pr = 8 int S S D_p(w + mu/2) D_r(w + mu/2) dw (real).
 /// The factor 8 follows from |A|^2 = 2 S dw and the amplitude convention of
@@ -346,8 +359,20 @@ struct ResponseOptions {
   bool low_frequency = true;                 ///< slow drift when the database has drift coefficients
   bool mean_drift_in_statics = true;         ///< add the mean drift to the static equilibrium
   waves::FrequencyGridOptions grid;          ///< range filled from the database
-  double min_energy_fraction = 0.95;         ///< error below this fraction inside the database range
-  double clip_warning_fraction = 0.999;      ///< warn below this fraction
+  /// Error when less than this fraction of m0 is covered: inside the database range, plus the
+  /// high-frequency tail when `high_frequency_tail_without_response` (long waves beyond the table
+  /// always count as missing) [-].
+  double min_energy_fraction = 0.95;
+  double clip_warning_fraction = 0.999;      ///< warn below this fraction (when the tail is not treated)
+  /// Waves shorter than the database's shortest period are taken as giving no response; the
+  /// warning states their energy fraction and an upper bound of what is left out: every transfer
+  /// function held at its value at the database's highest frequency over the whole tail. ModelError
+  /// when that bound exceeds `high_frequency_tail_tolerance` of a quantity's wave-frequency
+  /// variance. false: the strict rule, the tail counts against min_energy_fraction.
+  bool high_frequency_tail_without_response = true;
+  /// [-] of the variance. Default 1: refuse only when the omitted part could match the computed
+  /// one (the answer is then not determined); set e.g. 0.01 to require the tail to be provably small.
+  double high_frequency_tail_tolerance = 1.0;
   std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
   /// Combination used for the combined maxima (both are reported).
   statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
@@ -376,6 +401,10 @@ struct ResponseResult {
   Eigen::MatrixXd wind_spectra;           ///< the wind-gust part on mu_rad_s (empty without gusts)
   EnvironmentSetup environment;
   double energy_fraction_in_range = 1.0;
+  double energy_fraction_above_range = 0.0;  ///< high-frequency tail left out (periods below the database's) [-]
+  /// Largest over the quantities of the omitted tail variance bound / computed WF variance [-]
+  /// (transfer functions held at the database's highest frequency; 0 without a tail).
+  double high_frequency_tail_bound = 0.0;
   std::vector<std::string> warnings;
 };
 
@@ -395,9 +424,12 @@ struct DatabaseChoice {
 };
 
 /// Reads STEM, or picks from a directory of databases with JSON sidecars (stem.json) by draft and
-/// depth: the two databases of the nearest depth that bracket the draft are interpolated linearly
-/// in draft when their grids agree, else the nearest is used. InputError for an empty directory or
-/// a path that is neither.
+/// depth [m]: at each depth the two databases that bracket the draft are interpolated linearly in
+/// draft when their grids agree (else the nearest draft); between two stored finite depths the
+/// two results are interpolated linearly in depth (same grid and draft required, else the nearest
+/// depth); a stored depth is read exactly; outside the stored depths the nearest (log scale), with
+/// a mismatch warning. `description` says which (the CLI's first warning). InputError for an
+/// empty directory or a path that is neither.
 DatabaseChoice choose_database(const std::string& stem_or_directory, double draft_m, double water_depth_m);
 
 }  // namespace moorspec::response
