@@ -427,7 +427,9 @@ Eigen::VectorXd integration_frequencies(const DirectionalSeaState& sea, const Fr
     lo = std::max(lo, a);
     hi = std::min(hi, b);
     if (!(hi > lo) || count < 1) return;
-    for (int i = 0; i <= count; ++i) grid.push_back(lo + (hi - lo) * i / count);
+    // The last point is hi itself: lo + (hi - lo) * n / n can exceed hi by an ulp.
+    for (int i = 0; i < count; ++i) grid.push_back(lo + (hi - lo) * i / count);
+    grid.push_back(hi);
   };
   // Energetic range: cumulative m0 of the total density on a fine uniform auxiliary grid.
   const int fine = 4000;
