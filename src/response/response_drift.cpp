@@ -234,6 +234,15 @@ bool has_drift(const HydroDatabase& db) {
          !db.qtf_difference.empty();
 }
 
+Eigen::MatrixXd mean_drift_coefficients(const HydroDatabase& db, const Vec3& r, const Eigen::VectorXd& omega,
+                                        double beta) {
+  const DriftTable table(db, r);
+  const HeadingRef h = table.heading(beta);
+  Eigen::MatrixXd d(omega.size(), 3);
+  for (Eigen::Index i = 0; i < omega.size(); ++i) d.row(i) = table.at(omega[i], h).transpose();
+  return d;
+}
+
 bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState& sea, std::string* why) {
   if (db.qtf_difference.empty()) {
     if (why) *why = "the database has no difference QTF (.12d/.11d/.10d)";

@@ -253,6 +253,12 @@ struct DriftOptions {
 /// .7, else the difference-QTF diagonal T(w, w)). False when the database has none of these.
 bool has_drift(const HydroDatabase& db);
 
+/// Those coefficients D(w, beta) (the same table and interpolation as the slow-drift spectrum) at
+/// each w of `omega_rad_s` for one heading: rows = frequencies, columns = surge, sway, yaw about the
+/// CoG [N/m^2, N m/m^2]. ModelError without drift data or for an uncovered heading.
+Eigen::MatrixXd mean_drift_coefficients(const HydroDatabase& db, const Vec3& cog_from_origin_m,
+                                        const Eigen::VectorXd& omega_rad_s, double beta_rad);
+
 /// True when the database's difference QTF can give the slow-drift spectrum of `sea` (it exists
 /// and its equal-heading pairs, with port/starboard reflection for a symmetric hull, cover every
 /// directional component); otherwise `why_not` (if given) says why.

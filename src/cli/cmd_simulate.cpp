@@ -1,0 +1,116 @@
+// moorspec simulate DESIGN --duration S --seed N [--csv OUT] --json: Cummins' equation with the
+// non-linear lines, fenders and dolphins for the case of `response` (same options), the record's
+// eq. 6.1-6.5 statistics in the keys of `response` (docs/timedomain.md).
+#include <iostream>
+
+#include "registry.hpp"
+#include "timedomain_common.hpp"
+#include "moorspec/timedomain/berth_case.hpp"
+#include "moorspec/timedomain/time_series.hpp"
+
+namespace moorspec::cli {
+namespace {
+
+struct SimulateArgs {
+  CaseArgs c;
+  double duration_s = 10800.0, time_step_s = 0.1, output_step_s = 0.5, transient_s = 600.0, memory_s = 60.0;
+  long seed = 1;
+  std::string csv;
+  bool linear = false, no_friction = false;
+};
+
+void positive(CLI::App* sub, const char* name, double v) {
+  if (sub->count(name) && !(v > 0 && std::isfinite(v)))
+    throw InputError("<command line>", name, "expected a positive number of seconds");
+}
+
+CommandRegistration reg([](CLI::App& app) {
+  auto a = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand("simulate", "Time-domain simulation (Cummins, non-linear mooring) with the statistics of response");
+  add_case_options(sub, a->c);
+  sub->add_option("--duration", a->duration_s, "recorded duration [s] (default 10800 = 3 h)");
+  sub->add_option("--seed", a->seed, "random seed of the wave realisation (default 1)");
+  sub->add_option("--csv", a->csv, "write the time series here (CSV, units in the column names)");
+  sub->add_option("--time-step", a->time_step_s, "integration step [s] (default 0.1, docs/timedomain.md)");
+  sub->add_option("--output-step", a->output_step_s, "record step [s] (default 0.5, report 6.3)");
+  sub->add_option("--transient", a->transient_s, "simulated start-up not recorded [s] (default 600)");
+  sub->add_option("--memory", a->memory_s, "retardation kernel length [s] (default 60)");
+  sub->add_flag("--linear", a->linear, "linearised restoring (C + K at the equilibrium) instead of the non-linear model");
+  sub->add_flag("--no-friction", a->no_friction, "no hull-fender friction");
+  sub->callback([a, sub] {
+    for (const char* o : {"--duration", "--time-step", "--output-step", "--memory"})
+      positive(sub, o, o == std::string("--duration") ? a->duration_s : o == std::string("--time-step") ? a->time_step_s
+                                                 : o == std::string("--output-step") ? a->output_step_s : a->memory_s);
+    if (!(a->transient_s >= 0 && std::isfinite(a->transient_s)))
+      throw InputError("<command line>", "--transient", "expected a non-negative number of seconds");
+    if (a->seed < 0) throw InputError("<command line>", "--seed", "expected a non-negative integer");
+    const double ratio = a->output_step_s / a->time_step_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+      throw InputError("<command line>", "--output-step", "must be a whole multiple of --time-step");
+    if (a->duration_s < 1200.0)
+      throw InputError("<command line>", "--duration", "at least 1200 s: the statistics need two 10-minute intervals");
+    const waves::DirectionalSeaState sea = case_sea_state(a->c, sub);
+    timedomain::BerthCase bc =
+        timedomain::load_berth_case(a->c.design, case_hydro_path(a->c), a->c.water_level_m, a->c.loading_pct);
+    timedomain::SimulationOptions o;
+    o.response = case_response_options(a->c);
+    o.integration.duration_s = a->duration_s;
+    o.integration.time_step_s = a->time_step_s;
+    o.integration.output_step_s = a->output_step_s;
+    o.integration.transient_s = a->transient_s;
+    o.retardation.memory_s = a->memory_s;
+    o.waves.seed = static_cast<std::uint64_t>(a->seed);
+    o.linear = a->linear;
+    o.mooring.fender_friction = !a->no_friction;
+    const timedomain::SimulationResult r = timedomain::simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
+    std::vector<std::string> warnings;
+    forward_warnings(warnings, bc.warnings);
+    forward_warnings(warnings, r.warnings);
+    if (!a->csv.empty()) timedomain::write_time_series_csv(a->csv, r.column_names, r.columns);
+    if (a->c.json) {
+      nlohmann::json out;
+      out["design"] = a->c.design;
+      out["hydro"] = bc.database.description;
+      out["hydrostatics"] = r.frequency_domain.system.hydrostatics_source;
+      out["sea"] = waves::sea_state_summary_json(sea);
+      out["water_level_m"] = a->c.water_level_m;
+      out["loading_pct"] = a->c.loading_pct;
+      out["draft_m"] = bc.loading.draft_m;
+      out["statistics"] = {{"interval_s", 600}, {"duration_s", 10800},
+                           {"maxima", "deviations from the interval average (eq. 6.1), from the record"},
+                           {"max_3h", "eq. 6.4 (bandwidth eps <= 0.6 from the record's crossing/peak counts) or eq. 6.5"}};
+      grouped_json(out, r.quantities, [](const timedomain::QuantityComparison& q) { return series_json(q.quantity, q.time_domain); });
+      out["time_domain"] = {
+          {"model", a->linear ? "linearised (C + K at the equilibrium)" : "non-linear lines, fenders, dolphins, friction"},
+          {"duration_s", a->duration_s}, {"time_step_s", a->time_step_s}, {"output_step_s", a->output_step_s},
+          {"transient_s", a->transient_s}, {"seed", a->seed}, {"steps", r.record.steps},
+          {"wall_s", r.time_domain_wall_s}, {"frequency_domain_wall_s", r.frequency_domain_wall_s},
+          {"simulated_s_per_wall_s", (a->duration_s + a->transient_s) / r.time_domain_wall_s},
+          {"retardation", {{"memory_s", a->memory_s}, {"added_mass_infinite", r.added_mass_infinite_source},
+                           {"max_damping_error", r.reconstruction.max_damping_error},
+                           {"max_added_mass_error", r.reconstruction.max_added_mass_error},
+                           {"worst_omega_rad_s", r.reconstruction.worst_omega_rad_s}}}};
+      if (!a->csv.empty()) out["csv"] = a->csv;
+      out["warnings"] = warnings;
+      print_json(out);
+    } else {
+      std::cout << "quantity              TD mean    TD std   FD std   TD mean max 10min  FD   TD max 3h  FD  [m, deg, t]\n";
+      for (const auto& q : r.quantities) {
+        const bool force = q.quantity.unit == "N";
+        const double c = force ? units::N_to_tonnef(1.0) : q.quantity.unit == "rad" ? 180.0 / units::pi : 1.0;
+        std::cout << "  " << std::left << std::setw(16) << q.quantity.name << std::right << std::setw(10)
+                  << fixed(c * q.time_domain.mean, 3) << std::setw(10) << fixed(c * q.time_domain.std, 3) << std::setw(9)
+                  << fixed(c * q.frequency_domain.combined.std, 3) << std::setw(12)
+                  << fixed(c * q.time_domain.mean_max_interval, 3) << std::setw(10)
+                  << fixed(c * q.frequency_domain.combined.mean_max_interval, 3) << std::setw(10)
+                  << fixed(c * q.time_domain.max_duration, 3) << std::setw(9)
+                  << fixed(c * q.frequency_domain.combined.max_duration, 3) << "\n";
+      }
+      std::cout << " simulated " << a->duration_s + a->transient_s << " s in " << fixed(r.time_domain_wall_s, 1) << " s wall\n";
+      for (const auto& w : warnings) std::cout << " warning: " << w << "\n";
+    }
+  });
+});
+
+}  // namespace
+}  // namespace moorspec::cli

@@ -1,0 +1,183 @@
+// One berth case in the time domain next to its frequency-domain prediction (issue 10).
+#include "moorspec/timedomain/simulation.hpp"
+
+#include "moorspec/timedomain/time_series.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+namespace moorspec::timedomain {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+SeriesStatisticsOptions options_for(const response::Quantity& q, const SeriesStatisticsOptions& base) {
+  SeriesStatisticsOptions o = base;
+  // slack lines and fenders out of contact: at or below zero force
+  o.threshold = (q.kind == response::QuantityKind::line || q.kind == response::QuantityKind::fender)
+                    ? 0.0
+                    : -std::numeric_limits<double>::infinity();
+  return o;
+}
+
+}  // namespace
+
+void check_resolution(const WaveRealisation& w, const IntegrationOptions& i, const SeriesStatisticsOptions& s) {
+  const double nyquist = units::pi / i.output_step_s;
+  if (nyquist < w.max_frequency_rad_s())
+    throw ModelError("output step " + std::to_string(i.output_step_s) + " s cannot resolve the sea state: its Nyquist frequency " +
+                     std::to_string(nyquist) + " rad/s is below the energetic upper frequency " +
+                     std::to_string(w.max_frequency_rad_s()) + " rad/s");
+  if (units::pi / i.time_step_s < 4.0 * w.max_frequency_rad_s())
+    throw ModelError("time step " + std::to_string(i.time_step_s) + " s is too coarse for wave components up to " +
+                     std::to_string(w.max_frequency_rad_s()) + " rad/s (need pi/dt >= 4 w_max)");
+  if (i.duration_s < 2.0 * s.interval_s)
+    throw ModelError("duration " + std::to_string(i.duration_s) + " s is shorter than two " + std::to_string(s.interval_s) +
+                     " s statistics intervals (eq. 6.1-6.5 need at least two interval maxima)");
+}
+
+std::vector<QuantityComparison> compare_records(const response::ResponseResult& fd, const std::vector<RecordColumn>& record,
+                                                double dt, const SeriesStatisticsOptions& base) {
+  std::vector<QuantityComparison> out;
+  for (const auto& q : fd.quantities)
+    for (const auto& c : record)
+      if (c.quantity == q.quantity.name) {
+        QuantityComparison r;
+        r.quantity = q.quantity;
+        r.frequency_domain = q;
+        r.series = c.values;
+        r.time_domain = series_statistics(c.values, dt, options_for(q.quantity, base));
+        out.push_back(std::move(r));
+      }
+  return out;
+}
+
+SimulationResult simulate_case(const Design& design, const BerthCondition& condition, const HydroDatabase& db,
+                               const waves::DirectionalSeaState& sea, const SimulationOptions& o) {
+  SimulationResult res;
+  auto t0 = std::chrono::steady_clock::now();
+  res.frequency_domain = response::analyse(design, condition, db, sea, o.response);
+  res.frequency_domain_wall_s = seconds_since(t0);
+  const response::ResponseResult& fd = res.frequency_domain;
+  t0 = std::chrono::steady_clock::now();
+
+  IntegrationOptions io = o.integration;
+  RetardationOptions ro = o.retardation;
+  ro.time_step_s = io.time_step_s;
+  const RetardationKernel kernel = make_retardation_kernel(db, fd.system.transport, ro);
+  res.reconstruction = check_reconstruction(kernel, db, fd.system.transport);
+  res.added_mass_infinite_source = kernel.added_mass_infinite_source;
+
+  WaveForcingOptions wo = o.waves;
+  wo.duration_s = io.duration_s + io.transient_s;
+  wo.slow_drift = o.response.low_frequency && response::has_drift(db);
+  wo.interpolation = o.response.transfer.interpolation;
+  const WaveRealisation waves(db, fd.system.cog_from_database_origin_m, sea, wo);
+  check_resolution(waves, io, o.statistics);
+  for (const auto& n : waves.notes()) res.warnings.push_back("waves: " + n);
+
+  // The mean drift is applied as a constant from the start (the statics already balance it), only
+  // the fluctuating part is ramped in: no slowly decaying start-up of the lightly damped LF modes.
+  Vec6 drift_mean = Vec6::Zero();
+  if (waves.has_slow_drift())
+    for (int m : {0, 1, 5}) drift_mean[m] = waves.mean_drift_check(m);
+  const ForceSampler sampler = [&](double ts, double h, Eigen::Index n, Eigen::MatrixXd& f, Eigen::VectorXd& eta) {
+    Eigen::MatrixXd drift;
+    waves.sample(ts, h, n, f, drift, eta);
+    f += drift;
+    f.colwise() -= drift_mean;
+  };
+
+  CumminsSystem sys;
+  sys.mass = fd.system.mass;
+  sys.kernel = kernel;
+  sys.linear_damping = fd.system.linear_damping;
+
+  const Vec6 x_eq = fd.equilibrium.displacement;
+  std::unique_ptr<RestoringForce> restoring;
+  std::unique_ptr<MooringModel> model;
+  if (o.linear) {
+    // the statics balance: F_mooring(x_eq) = -(mean drift of the statics), linearised about x_eq
+    const bool drift_in_statics = o.response.low_frequency && o.response.mean_drift_in_statics && response::has_drift(db);
+    const Vec6 f0 = drift_in_statics ? Vec6(-fd.mean_drift) : Vec6(Vec6::Zero());
+    restoring = std::make_unique<LinearRestoring>(fd.system.stiffness(), f0, x_eq);
+  } else {
+    model = std::make_unique<MooringModel>(design, condition);
+    restoring = std::make_unique<MooringRestoring>(*model, fd.system.hydrostatic_stiffness, fd.equilibrium.state, o.mooring);
+  }
+  // constant part of the wave forcing (mean drift) added to the restoring side
+  struct WithConstant final : RestoringForce {
+    RestoringForce* inner;
+    Vec6 constant;
+    Vec6 force(const Vec6& x, const Vec6& v) override { return inner->force(x, v) + constant; }
+    std::vector<std::string> channel_names() const override { return inner->channel_names(); }
+    void channels(const Vec6& x, const Vec6& v, std::span<double> out) override { inner->channels(x, v, out); }
+  } total;
+  total.inner = restoring.get();
+  total.constant = drift_mean;
+  res.record = integrate(sys, total, sampler, x_eq, io);
+  res.time_domain_wall_s = seconds_since(t0);
+
+  // Quantities under the response's names: motions absolute (mean = static displacement), points
+  // about the equilibrium, lines and fenders from the model's channels (or the linear functional).
+  const SimulationRecord& r = res.record;
+  const Eigen::Index n = r.time_s.size();
+  const Eigen::MatrixXd dx = r.motion.rowwise() - x_eq.transpose();
+  auto channel = [&](const std::string& name) -> Eigen::Index {
+    for (std::size_t c = 0; c < r.channel_names.size(); ++c)
+      if (r.channel_names[c] == name) return static_cast<Eigen::Index>(c);
+    return -1;
+  };
+  res.column_names = {"time_s", "wave_elevation_m"};
+  std::vector<Eigen::VectorXd> cols = {r.time_s, r.elevation_m};
+  for (const auto& q : fd.quantities) {
+    QuantityComparison c;
+    c.quantity = q.quantity;
+    c.frequency_domain = q;
+    std::string unit = q.quantity.unit;
+    double to_column = 1.0;
+    switch (q.quantity.kind) {
+      case response::QuantityKind::motion:
+        c.series = r.motion.col(q.quantity.index);
+        break;
+      case response::QuantityKind::point:
+        c.series = dx * q.quantity.row.transpose();
+        break;
+      case response::QuantityKind::line:
+      case response::QuantityKind::fender: {
+        const std::string base = column_name(q.quantity.name, "kN");
+        const Eigen::Index ch = channel(base);
+        if (ch >= 0)
+          c.series = units::kN * r.channels.col(ch);
+        else
+          c.series = (dx * q.quantity.row.transpose()).array() + q.quantity.mean;
+        break;
+      }
+    }
+    if (unit == "rad") {
+      unit = "deg";
+      to_column = 180.0 / units::pi;
+    } else if (unit == "N") {
+      unit = "kN";
+      to_column = 1.0 / units::kN;
+    }
+    res.column_names.push_back(column_name(q.quantity.name, unit));
+    cols.push_back(to_column * c.series);
+    c.time_domain = series_statistics(c.series, io.output_step_s, options_for(q.quantity, o.statistics));
+    res.quantities.push_back(std::move(c));
+  }
+  for (std::size_t ch = 0; ch < r.channel_names.size(); ++ch)
+    if (r.channel_names[ch].find("_friction_") != std::string::npos) {
+      res.column_names.push_back(r.channel_names[ch]);
+      cols.push_back(r.channels.col(static_cast<Eigen::Index>(ch)));
+    }
+  res.columns.resize(n, static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t c = 0; c < cols.size(); ++c) res.columns.col(static_cast<Eigen::Index>(c)) = cols[c];
+  for (const auto& w : fd.warnings) res.warnings.push_back(w);
+  return res;
+}
+
+}  // namespace moorspec::timedomain
