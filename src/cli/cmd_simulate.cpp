@@ -38,9 +38,10 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--linear", a->linear, "linearised restoring (C + K at the equilibrium) instead of the non-linear model");
   sub->add_flag("--no-friction", a->no_friction, "no hull-fender friction");
   sub->callback([a, sub] {
-    for (const char* o : {"--duration", "--time-step", "--output-step", "--memory"})
-      positive(sub, o, o == std::string("--duration") ? a->duration_s : o == std::string("--time-step") ? a->time_step_s
-                                                 : o == std::string("--output-step") ? a->output_step_s : a->memory_s);
+    positive(sub, "--duration", a->duration_s);
+    positive(sub, "--time-step", a->time_step_s);
+    positive(sub, "--output-step", a->output_step_s);
+    positive(sub, "--memory", a->memory_s);
     if (!(a->transient_s >= 0 && std::isfinite(a->transient_s)))
       throw InputError("<command line>", "--transient", "expected a non-negative number of seconds");
     if (a->seed < 0) throw InputError("<command line>", "--seed", "expected a non-negative integer");
