@@ -495,6 +495,10 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
 
 // --- the whole analysis -------------------------------------------------------------------------
 
+/// Line slack-cycle fraction above which `analyse` warns that the linearisation is not good
+/// enough (measured: docs/linearisation.md).
+constexpr double kSlackCycleWarningFraction = 0.02;
+
 ResponseResult analyse(const Design& design, const BerthCondition& condition_in, const HydroDatabase& db,
                        const waves::DirectionalSeaState& sea, const ResponseOptions& o) {
   db.validate();
@@ -600,6 +604,22 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
                            " kN < 0 (linearisation suspect)");
     r.quantities.push_back(std::move(res));
   }
+  // Where the linearisation stops being good enough (docs/linearisation.md, measured with the
+  // time domain): with Rayleigh amplitudes a line is slack in exp(-T0^2 / (2 sigma^2)) of its
+  // cycles; from 2 % on the time domain's 10-min mean maxima exceeded these by 9-21 %.
+  const QuantityResult* worst = nullptr;
+  double worst_p = 0;
+  for (const auto& q : r.quantities)
+    if (q.quantity.kind == QuantityKind::line && q.combined.std > 0) {
+      const double p = std::exp(-q.quantity.mean * q.quantity.mean / (2 * q.combined.std * q.combined.std));
+      if (p > worst_p) worst_p = p, worst = &q;
+    }
+  if (worst && worst_p > kSlackCycleWarningFraction)
+    r.warnings.push_back("frequency domain not reliable here: " + worst->quantity.name + " is slack in about " +
+                         num(100 * worst_p, 3) + " % of its cycles (Rayleigh estimate); above " +
+                         num(100 * kSlackCycleWarningFraction, 2) +
+                         " % the time domain gave 10-min mean maxima 9-21 % higher for the Withnell Bay swell "
+                         "(docs/linearisation.md): check with moorspec simulate");
   for (int i = 0; i < 6; ++i)
     if (std::isfinite(r.modes.period_s[i]) && r.modes.damping_ratio[i] < 0.01 && (i == 0 || i == 1 || i == 5))
       r.warnings.push_back(std::string("moored ") + kModeNames[i] + " mode (T = " + num(r.modes.period_s[i], 4) +

@@ -136,3 +136,20 @@ TEST_CASE("series statistics: bad records are errors", "[timedomain]") {
   CHECK_THROWS_WITH(series_statistics(bad, 0.5), Catch::Contains("sample 17"));
   CHECK_THROWS_AS(welch_spectrum(short_record, 0.5, 1200), ModelError);
 }
+
+TEST_CASE("response warns where the linearisation study found the frequency domain not good enough", "[timedomain]") {
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
+  BerthCondition condition;
+  condition.loading_pct = 100.0;
+  auto warned = [&](double hs) {
+    const auto r = response::analyse(design, condition, db, waves::sea_state_from_parameters(hs, 14.0, 3.3, 189.0, "cos2s:6.3:9"));
+    for (const auto& w : r.warnings)
+      if (std::string(w).find("frequency domain not reliable") != std::string::npos) return true;
+    return false;
+  };
+  // docs/linearisation.md: FD within 7 % of the non-linear time domain at Hs 0.1 m, 9-21 % low from 0.25 m
+  CHECK_FALSE(warned(0.1));
+  CHECK(warned(0.5));
+}
