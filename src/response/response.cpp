@@ -497,7 +497,7 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
 
 /// Line slack-cycle fraction above which `analyse` warns that the linearisation is not good
 /// enough (measured: docs/linearisation.md).
-constexpr double kSlackCycleWarningFraction = 0.02;
+constexpr double kSlackCycleWarningFraction = 0.01;
 
 ResponseResult analyse(const Design& design, const BerthCondition& condition_in, const HydroDatabase& db,
                        const waves::DirectionalSeaState& sea, const ResponseOptions& o) {
@@ -606,7 +606,8 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   }
   // Where the linearisation stops being good enough (docs/linearisation.md, measured with the
   // time domain): with Rayleigh amplitudes a line is slack in exp(-T0^2 / (2 sigma^2)) of its
-  // cycles; from 2 % on the time domain's 10-min mean maxima exceeded these by 9-21 %.
+  // cycles; at 2.0-2.4 % (Withnell Bay swell, Hs 0.25 m) the time domain's 10-min mean maxima
+  // exceeded these by 9-23 %, at 0 % (Hs 0.1 m) they agreed within 7 %: the threshold lies between.
   const QuantityResult* worst = nullptr;
   double worst_p = 0;
   for (const auto& q : r.quantities)
@@ -618,8 +619,8 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     r.warnings.push_back("frequency domain not reliable here: " + worst->quantity.name + " is slack in about " +
                          num(100 * worst_p, 3) + " % of its cycles (Rayleigh estimate); above " +
                          num(100 * kSlackCycleWarningFraction, 2) +
-                         " % the time domain gave 10-min mean maxima 9-21 % higher for the Withnell Bay swell "
-                         "(docs/linearisation.md): check with moorspec simulate");
+                         " % the linearisation is not good enough: at 2 % the time domain gave 10-min mean maxima 9-23 % "
+                         "higher for the Withnell Bay swell (docs/linearisation.md); check with moorspec simulate");
   for (int i = 0; i < 6; ++i)
     if (std::isfinite(r.modes.period_s[i]) && r.modes.damping_ratio[i] < 0.01 && (i == 0 || i == 1 || i == 5))
       r.warnings.push_back(std::string("moored ") + kModeNames[i] + " mode (T = " + num(r.modes.period_s[i], 4) +
