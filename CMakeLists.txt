@@ -48,6 +48,12 @@ add_executable(moorspec ${MOORSPEC_CLI_SOURCES})
 target_link_libraries(moorspec PRIVATE moorspec_lib moorspec_source_dir CLI11::CLI11)
 target_compile_options(moorspec PRIVATE -Wall -Wextra)
 
+# Installation: the binary and the default (Withnell Bay) hydro database, which the CLI finds as
+# <prefix>/share/moorspec/hydro beside its bin/ (response/berth_case.hpp: the search path).
+include(GNUInstallDirs)
+install(TARGETS moorspec RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/hydro/ DESTINATION ${CMAKE_INSTALL_DATADIR}/moorspec/hydro)
+
 # Tests: one Catch2 executable per tests/<domain>/test_*.cpp, each registered with CTest.
 enable_testing()
 add_library(moorspec_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/catch_main.cpp)
@@ -60,7 +66,7 @@ foreach(test_source ${MOORSPEC_TEST_SOURCES})
   target_link_libraries(${test_name} PRIVATE moorspec_lib moorspec_catch_main)
   add_test(NAME ${test_name} COMMAND ${test_name})
   set_tests_properties(${test_name} PROPERTIES
-    ENVIRONMENT "MOORSPEC_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;MOORSPEC_CLI=$<TARGET_FILE:moorspec>"
+    ENVIRONMENT "MOORSPEC_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data;MOORSPEC_CLI=$<TARGET_FILE:moorspec>;MOORSPEC_HYDRO=${PROJECT_SOURCE_DIR}/hydro"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 

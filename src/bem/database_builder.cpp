@@ -289,7 +289,7 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   co.min_wave_period_s = periods.back();
   co.gravity_m_s2 = options.gravity_m_s2;
   const MeshCheckReport report = require_valid_mesh(mesh, where, co);
-  for (const auto& issue : report.issues) result.warnings.push_back("mesh " + issue.code + ": " + issue.message);
+  for (const auto& issue : report.issues) result.warnings.push_back(warning(issue.code, "mesh", "mesh " + issue.code + ": " + issue.message));
   result.stored_panels = static_cast<int>(mesh.size());
   result.largest_panel_m = report.largest_panel_size_m;
   result.panels_per_wavelength = report.panels_per_wavelength;
@@ -308,14 +308,14 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   } else {
     cog = Vec3(hs.centre_of_buoyancy_m.x(), mesh.symmetric_y ? 0.0 : hs.centre_of_buoyancy_m.y(), 0.0);
     if (options.mass.kg_m) cog.z() = *options.mass.kg_m - result.draft_m;
-    else result.warnings.push_back("no KG given: centre of gravity taken on the waterline (z_G = 0)");
+    else result.warnings.push_back(warning("no_kg", "database", "no KG given: centre of gravity taken on the waterline (z_G = 0)"));
   }
   auto radius = [&](const std::optional<double>& r, double fallback, const char* name) {
     if (r) {
       if (!(*r >= 0) || !std::isfinite(*r)) throw InputError(where, name, "radius of gyration must be >= 0 m");
       return *r;
     }
-    result.warnings.push_back(std::string("no ") + name + " given: " + g4(fallback) + " m assumed");
+    result.warnings.push_back(warning("no_radius_of_gyration", "database", std::string("no ") + name + " given: " + g4(fallback) + " m assumed"));
     return fallback;
   };
   const double kxx = radius(options.mass.kxx_m, 0.35 * B, "kxx");
@@ -344,10 +344,10 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
       if (std::abs(p - q) / q < best) best = std::abs(p - q) / q, nearest = q;
     if (best < options.irregular_frequency_tolerance) flagged[ip] = true;
     if (best < options.irregular_frequency_tolerance)
-      result.warnings.push_back("period " + g4(p) + " s is within " + g4(100 * best) +
+      result.warnings.push_back(warning("near_irregular_frequency", "database", "period " + g4(p) + " s is within " + g4(100 * best) +
                                 " % of an irregular frequency of the equivalent box (" + g4(nearest) +
                                 " s): results there are unreliable" +
-                                (options.irregular_frequency_lid ? std::string(" without the lid (the lid is on: check the energy identity there)") : std::string(" (no lid)")));
+                                (options.irregular_frequency_lid ? std::string(" without the lid (the lid is on: check the energy identity there)") : std::string(" (no lid)"))));
   }
 
   // --- solve ---------------------------------------------------------------------------------
@@ -360,7 +360,7 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   result.full_panels = solver.full_panel_count();
   result.lid_panels = solver.full_lid_panel_count();
   if (!options.external_damping.allFinite()) throw InputError(where, "external_damping", "must be finite");
-  const std::size_t nf = periods.size();
+  std::size_t nf = periods.size();
   std::vector<FrequencyResult> solved(nf + (options.infinite_frequency_limit ? 1 : 0));
   std::vector<std::vector<MeanDrift>> drift(nf);
   // Energy integral k/(8 pi rho g c_g) int |X_j^Haskind|^2 dtheta on a 1-degree circle.
@@ -416,8 +416,49 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
 #else
   for (std::size_t i = 0; i < nf; ++i) solve_one(i);
 #endif
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // A frequency whose solve fails (ModelError, InputError) is kept as a failure naming its period
+  // and left out of the database; the build fails only when no frequency solved. Anything else is
+  // a bug and propagates.
+  {
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < nf; ++i) {
+      if (!errors[i]) {
+        kept.push_back(i);
+        continue;
+      }
+      const std::string subject = "period " + g4(periods[i]) + " s";
+      try {
+        std::rethrow_exception(errors[i]);
+      } catch (const ModelError& e) {
+        result.failed_frequencies.push_back(failure_from_exception(e, subject));
+      } catch (const InputError& e) {
+        result.failed_frequencies.push_back(failure_from_exception(e, subject));
+      }
+    }
+    if (kept.empty())
+      throw ModelError(ModelErrorCode::not_converged,
+                       where + ": every frequency failed; the first: " + result.failed_frequencies.front().message);
+    if (kept.size() < nf) {
+      auto compact = [&](auto& v) {
+        for (std::size_t k = 0; k < kept.size(); ++k) v[k] = std::move(v[kept[k]]);
+      };
+      compact(periods);
+      compact(solved);
+      compact(drift);
+      compact(fine_energy);
+      std::vector<bool> kept_flags(kept.size());
+      for (std::size_t k = 0; k < kept.size(); ++k) kept_flags[k] = flagged[kept[k]];
+      flagged = kept_flags;
+      if (options.infinite_frequency_limit) solved[kept.size()] = std::move(solved[nf]);
+      periods.resize(kept.size());
+      solved.resize(kept.size() + (options.infinite_frequency_limit ? 1 : 0));
+      drift.resize(kept.size());
+      fine_energy.resize(kept.size());
+      for (const auto& f : result.failed_frequencies)
+        result.warnings.push_back(warning("frequency_failed", f.subject, "left out of the database: " + f.message));
+      nf = kept.size();
+    }
+  }
   if (options.infinite_frequency_limit) {
     const RankineLimitGreenFunction g = std::isinf(depth) ? RankineLimitGreenFunction::infinite_frequency_deep()
                                                           : RankineLimitGreenFunction::infinite_frequency_finite_depth(depth);
@@ -517,22 +558,22 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   std::size_t n_flagged = 0;
   for (bool f : flagged) n_flagged += f ? 1 : 0;
   if (n_flagged > 0)
-    result.warnings.push_back(std::to_string(n_flagged) +
+    result.warnings.push_back(warning("irregular_frequencies_flagged", "database", std::to_string(n_flagged) +
                               " period(s) near irregular frequencies; the invariant warnings below include them (the "
-                              "build record also gives the maxima without them)");
+                              "build record also gives the maxima without them)"));
   if (inv.max_asymmetry_added_mass > options.asymmetry_tolerance)
-    result.warnings.push_back("A not symmetric: max |A_ij - A_ji| / sqrt(S_i S_j) = " + g4(inv.max_asymmetry_added_mass));
+    result.warnings.push_back(warning("added_mass_asymmetric", "database", "A not symmetric: max |A_ij - A_ji| / sqrt(S_i S_j) = " + g4(inv.max_asymmetry_added_mass)));
   if (inv.max_asymmetry_damping > options.asymmetry_tolerance)
-    result.warnings.push_back("B not symmetric: max |B_ij - B_ji| / sqrt(S_i S_j) = " + g4(inv.max_asymmetry_damping));
+    result.warnings.push_back(warning("damping_asymmetric", "database", "B not symmetric: max |B_ij - B_ji| / sqrt(S_i S_j) = " + g4(inv.max_asymmetry_damping)));
   if (!inv.energy_identity_checked) {
-    result.warnings.push_back("energy identity not checked: the headings (with symmetry) do not cover 0-360 deg");
+    result.warnings.push_back(warning("energy_identity_unchecked", "database", "energy identity not checked: the headings (with symmetry) do not cover 0-360 deg"));
   } else {
     for (int j = 0; j < 6; ++j)
       if (inv.energy_identity_max_relative_error[j] > options.energy_identity_tolerance)
-        result.warnings.push_back(std::string("Haskind-Newman energy identity, ") + kModeNames[j] + ": max error " +
+        result.warnings.push_back(warning("energy_identity", "database", std::string("Haskind-Newman energy identity, ") + kModeNames[j] + ": max error " +
                                   g4(100 * inv.energy_identity_max_relative_error[j]) + " % at T " +
                                   g4(inv.energy_identity_worst_period_s[j]) + " s (tolerance " +
-                                  g4(100 * options.energy_identity_tolerance) + " %)");
+                                  g4(100 * options.energy_identity_tolerance) + " %)"));
   }
   if (inv.energy_identity_checked) {
     // Data-driven hint: the box estimate is only approximate for a ship hull, so periods where
@@ -555,26 +596,26 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
         suspects += (suspects.empty() ? "" : ", ") + entry + ", 1-degree Haskind " + g4(100 * worst_fine) + " %)";
     }
     if (!suspects.empty())
-      result.warnings.push_back("energy identity off by more than 5 % at " + suspects +
-                                ": irregular frequencies of the hull or too coarse a mesh; do not use these periods");
+      result.warnings.push_back(warning("energy_identity_suspect_periods", "database", "energy identity off by more than 5 % at " + suspects +
+                                ": irregular frequencies of the hull or too coarse a mesh; do not use these periods"));
     if (!undersampled.empty())
-      result.warnings.push_back("energy identity with the stored headings off by more than 5 % at " + undersampled +
-                                ": the heading step undersamples |X|^2 there; the radiation solution passes");
+      result.warnings.push_back(warning("energy_identity_heading_undersampled", "database", "energy identity with the stored headings off by more than 5 % at " + undersampled +
+                                ": the heading step undersamples |X|^2 there; the radiation solution passes"));
   }
   for (int j = 0; j < 6; ++j)
     if (inv.energy_identity_fine_haskind_max_relative_error[j] > options.energy_identity_tolerance)
-      result.warnings.push_back(std::string("energy identity with 1-degree Haskind X, ") + kModeNames[j] + ": max error " +
+      result.warnings.push_back(warning("energy_identity_fine", "database", std::string("energy identity with 1-degree Haskind X, ") + kModeNames[j] + ": max error " +
                                 g4(100 * inv.energy_identity_fine_haskind_max_relative_error[j]) + " % at T " +
                                 g4(inv.energy_identity_fine_haskind_worst_period_s[j]) + " s (tolerance " +
-                                g4(100 * options.energy_identity_tolerance) + " %)");
+                                g4(100 * options.energy_identity_tolerance) + " %)"));
   for (int j = 0; j < 6; ++j)
     if (inv.haskind_max_relative_difference[j] > options.haskind_tolerance)
-      result.warnings.push_back(std::string("Haskind vs diffraction X, ") + kModeNames[j] + ": max difference " +
-                                g4(100 * inv.haskind_max_relative_difference[j]) + " % of max |X| over headings");
+      result.warnings.push_back(warning("haskind_diffraction_mismatch", "database", std::string("Haskind vs diffraction X, ") + kModeNames[j] + ": max difference " +
+                                g4(100 * inv.haskind_max_relative_difference[j]) + " % of max |X| over headings"));
   HydroCheckOptions hco;
   hco.asymmetry_tolerance = options.asymmetry_tolerance;
   hco.haskind_tolerance = options.haskind_tolerance;
-  for (const auto& w : check_database(db, hco)) result.warnings.push_back("check_database: " + w);
+  append(result.warnings, check_database(db, hco), "check_database: ");
 
   // --- sidecar -------------------------------------------------------------------------------
   wamit::Sidecar sc;
@@ -707,7 +748,9 @@ std::string build_record_json(const DatabaseBuildResult& r) {
   json irr = json::array();
   for (std::size_t i = 0; i < std::min<std::size_t>(5, r.irregular_periods_s.size()); ++i) irr.push_back(r.irregular_periods_s[i]);
   j["irregular_periods_box_estimate_s"] = irr;
-  j["warnings"] = r.warnings;
+  j["warnings"] = messages(r.warnings);
+  j["diagnostics"] = diagnostics_json(r.warnings);
+  j["failed_frequencies"] = diagnostics_json(r.failed_frequencies);
   return j.dump(1);
 }
 

@@ -133,7 +133,8 @@ void run(const InfoArgs& a) {
       np[kModeNames[i]] = {{"period_s", hydro::number_or_null(periods[i].period_s)}, {"note", periods[i].note}};
     j["natural_periods"] = np;
     j["notes"] = db.notes;
-    j["warnings"] = warnings;
+    j["warnings"] = messages(warnings);
+    j["diagnostics"] = diagnostics_json(warnings);
     print_json(j);
     return;
   }
@@ -199,7 +200,7 @@ void run(const InfoArgs& a) {
   for (int i = 0; i < 6; ++i)
     if (!periods[i].note.empty()) std::cout << "    " << kModeNames[i] << ": " << periods[i].note << "\n";
   for (const auto& n : db.notes) std::cout << "  note: " << n << "\n";
-  for (const auto& w : warnings) std::cout << "  warning: " << w << "\n";
+  for (const auto& w : warnings) std::cout << "  warning: " << w.message << "\n";
 }
 
 CommandRegistration reg([](CLI::App& app) {

@@ -112,7 +112,7 @@ void run(const SolveArgs& a) {
   std::cout << "; Haskind [%]:";
   for (int j = 0; j < 6; ++j) std::cout << " " << fixed(100 * inv.haskind_max_relative_difference_regular[j], 2);
   std::cout << "\n";
-  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+  for (const auto& w : r.warnings) std::cout << "  warning: " << w.message << "\n";
   std::cout << "  written " << a.out_stem << ".{1,2,3,hst,frc,json,build.json}\n";
 }
 

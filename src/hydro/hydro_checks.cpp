@@ -109,8 +109,8 @@ SymmetryMeasures measure_symmetry(const HydroDatabase& db) {
 
 using hydro_internal::fmt;
 
-std::vector<std::string> check_database(const HydroDatabase& db, const HydroCheckOptions& opt) {
-  std::vector<std::string> warnings;
+Diagnostics check_database(const HydroDatabase& db, const HydroCheckOptions& opt) {
+  Diagnostics warnings;
   db.validate();
 
   // Per-mode scale over the whole table, S_i = max_w |M_ii(w)| (floored, see mode_scales):
@@ -156,12 +156,12 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
     if (!bad.empty()) {
       const std::string ij = std::to_string(wi + 1) + std::to_string(wj + 1);
       const std::string ji = std::to_string(wj + 1) + std::to_string(wi + 1);
-      warnings.push_back(std::string(which == 0 ? "added mass" : "radiation damping") + " not symmetric at " +
+      warnings.push_back(warning("radiation_asymmetric", "database", std::string(which == 0 ? "added mass" : "radiation damping") + " not symmetric at " +
                          period_range(bad) + ": worst |M" + ij + " - M" + ji + "| = " + fmt(worst, 3) +
                          " of sqrt(max|M" + std::to_string(wi + 1) + std::to_string(wi + 1) + "| max|M" +
                          std::to_string(wj + 1) + std::to_string(wj + 1) + "|) at T = " +
                          fmt(2 * units::pi / worst_omega, 4) + " s (tolerance " + fmt(opt.asymmetry_tolerance, 3) +
-                         ")");
+                         ")"));
     }
   }
 
@@ -185,38 +185,38 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
       }
     }
     if (!bad.empty())
-      warnings.push_back("radiation damping not positive semi-definite at " + period_range(bad) +
+      warnings.push_back(warning("damping_not_psd", "database", "radiation damping not positive semi-definite at " + period_range(bad) +
                          ": worst scaled eigenvalue " + fmt(-worst, 3) + " at T = " +
                          fmt(2 * units::pi / worst_omega, 4) + " s (tolerance " +
-                         fmt(opt.damping_eigen_tolerance, 3) + "; such periods are not usable)");
+                         fmt(opt.damping_eigen_tolerance, 3) + "; such periods are not usable)"));
   }
 
   // 3. Limits: heave added mass at omega -> 0 exceeds the omega -> inf value for surface
   //    piercing hulls (notes/wamit-format.md §7 c).
   if (db.added_mass_zero_frequency && db.added_mass_infinite_frequency &&
       (*db.added_mass_zero_frequency)(2, 2) <= (*db.added_mass_infinite_frequency)(2, 2))
-    warnings.push_back("A33(omega=0) = " + fmt((*db.added_mass_zero_frequency)(2, 2)) +
+    warnings.push_back(warning("added_mass_limits_swapped", "database", "A33(omega=0) = " + fmt((*db.added_mass_zero_frequency)(2, 2)) +
                        " kg does not exceed A33(inf) = " + fmt((*db.added_mass_infinite_frequency)(2, 2)) +
-                       " kg (limit rows swapped? pitfall 1)");
+                       " kg (limit rows swapped? pitfall 1)"));
   if (db.added_mass_zero_frequency && !db.zero_frequency_is_true_limit)
-    warnings.push_back("A(omega=0) row in finite depth is not the omega -> 0 limit for heave, roll "
-                       "and pitch (logarithmic growth); use a long-period row instead");
+    warnings.push_back(warning("zero_frequency_not_limit", "database", "A(omega=0) row in finite depth is not the omega -> 0 limit for heave, roll "
+                       "and pitch (logarithmic growth); use a long-period row instead"));
 
   // 4. Port/starboard symmetry of the excitation.
   const auto sym = hydro_internal::measure_symmetry(db);
   if (db.port_starboard_symmetric) {
     if (sym.radiation_coupling > opt.asymmetry_tolerance)
-      warnings.push_back("hull declared symmetric but A/B couple symmetric and antisymmetric modes: "
+      warnings.push_back(warning("symmetry_radiation_coupling", "database", "hull declared symmetric but A/B couple symmetric and antisymmetric modes: "
                          "relative coupling " + fmt(sym.radiation_coupling, 3) + " at " +
-                         fmt(sym.radiation_worst_omega_rad_s, 5) + " rad/s");
+                         fmt(sym.radiation_worst_omega_rad_s, 5) + " rad/s"));
     if (sym.excitation_antisymmetric > opt.symmetric_excitation_tolerance)
-      warnings.push_back("hull declared symmetric but |X" + std::to_string(sym.excitation_worst_mode) +
+      warnings.push_back(warning("symmetry_excitation_antisymmetric", "database", "hull declared symmetric but |X" + std::to_string(sym.excitation_worst_mode) +
                          "| at beta 0/180 deg is " + fmt(sym.excitation_antisymmetric, 3) +
-                         " of its maximum (expected ~0)");
+                         " of its maximum (expected ~0)"));
     if (sym.excitation_mirror > opt.symmetric_excitation_tolerance)
-      warnings.push_back("hull declared symmetric but X" + std::to_string(sym.excitation_mirror_worst_mode) +
+      warnings.push_back(warning("symmetry_excitation_mirror", "database", "hull declared symmetric but X" + std::to_string(sym.excitation_mirror_worst_mode) +
                          "(beta) and its mirror at -beta differ by " + fmt(sym.excitation_mirror, 3) +
-                         " of max |X| at beta = " + fmt(sym.excitation_mirror_worst_beta_deg, 4) + " deg");
+                         " of max |X| at beta = " + fmt(sym.excitation_mirror_worst_beta_deg, 4) + " deg"));
   }
 
   // 5. Haskind (.2) vs diffraction (.3), per mode relative to that mode's largest |X|.
@@ -235,10 +235,10 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
         }
       }
       if (worst / max_mod > opt.haskind_tolerance)
-        warnings.push_back("Haskind and diffraction excitation disagree in mode " + std::to_string(i + 1) +
+        warnings.push_back(warning("haskind_diffraction_mismatch", "database", "Haskind and diffraction excitation disagree in mode " + std::to_string(i + 1) +
                            ": " + fmt(100 * worst / max_mod, 3) + " % of the largest |X| of its class at " +
                            fmt(db.omega_rad_s[worst_n / db.heading_count()], 5) + " rad/s, beta " +
-                           fmt(units::to_deg(db.heading_rad[worst_n % db.heading_count()]), 4) + " deg");
+                           fmt(units::to_deg(db.heading_rad[worst_n % db.heading_count()]), 4) + " deg"));
     }
   }
 
@@ -246,24 +246,24 @@ std::vector<std::string> check_database(const HydroDatabase& db, const HydroChec
   for (const QtfDiagonalCheck& c : check_qtf_diagonal(db))
     for (int i = 0; i < 6; ++i) {
       if (c.max_relative_difference[i] > opt.qtf_diagonal_tolerance)
-        warnings.push_back("difference QTF diagonal differs from the mean drift " + c.table + " in mode " +
+        warnings.push_back(warning("qtf_diagonal_mismatch", "database", "difference QTF diagonal differs from the mean drift " + c.table + " in mode " +
                            std::to_string(i + 1) + " by " + fmt(100 * c.max_relative_difference[i], 3) +
-                           " % of the largest |D| (" + std::to_string(c.compared) + " values compared)");
+                           " % of the largest |D| (" + std::to_string(c.compared) + " values compared)"));
       if (c.table.empty() && c.max_relative_imaginary[i] > opt.qtf_diagonal_tolerance)
-        warnings.push_back("difference QTF diagonal of mode " + std::to_string(i + 1) + " has |Im| up to " +
-                           fmt(100 * c.max_relative_imaginary[i], 3) + " % of its largest modulus (expected real)");
+        warnings.push_back(warning("qtf_diagonal_imaginary", "database", "difference QTF diagonal of mode " + std::to_string(i + 1) + " has |Im| up to " +
+                           fmt(100 * c.max_relative_imaginary[i], 3) + " % of its largest modulus (expected real)"));
     }
 
   // 7. Completeness.
-  if (std::isnan(db.water_depth_m)) warnings.push_back("water depth unknown (no sidecar, .pot or option)");
-  if (!db.mass_matrix) warnings.push_back("no mass matrix (.frc without IMASS): RAOs need one");
-  if (!db.has_hydrostatics) warnings.push_back("no hydrostatic restoring (.hst missing)");
-  if (db.excitation.empty()) warnings.push_back("no excitation table (.3 or .2 missing)");
+  if (std::isnan(db.water_depth_m)) warnings.push_back(warning("water_depth_unknown", "database", "water depth unknown (no sidecar, .pot or option)"));
+  if (!db.mass_matrix) warnings.push_back(warning("no_mass_matrix", "database", "no mass matrix (.frc without IMASS): RAOs need one"));
+  if (!db.has_hydrostatics) warnings.push_back(warning("no_hydrostatics", "database", "no hydrostatic restoring (.hst missing)"));
+  if (db.excitation.empty()) warnings.push_back(warning("no_excitation", "database", "no excitation table (.3 or .2 missing)"));
   for (int i : {3, 4})
     if (db.has_hydrostatics && db.hydrostatic_stiffness(i, i) < 0)
-      warnings.push_back(std::string("C") + std::to_string(i + 1) + std::to_string(i + 1) + " = " +
+      warnings.push_back(warning("negative_restoring", "database", std::string("C") + std::to_string(i + 1) + std::to_string(i + 1) + " = " +
                          fmt(db.hydrostatic_stiffness(i, i)) +
-                         " < 0: hydrostatics without (or with zero-VCG) gravity terms, kept as read");
+                         " < 0: hydrostatics without (or with zero-VCG) gravity terms, kept as read"));
   return warnings;
 }
 

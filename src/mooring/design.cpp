@@ -1,5 +1,7 @@
 #include "moorspec/mooring/design.hpp"
 
+#include <filesystem>
+
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -84,9 +86,9 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
   return c;
 }
 
-std::unique_ptr<LineType> read_line_type(const JsonView& v, const std::string& name) {
+std::shared_ptr<LineType> read_line_type(const JsonView& v, const std::string& name) {
   v.allow_only({"mbl_kN", "mbl_t", "strain_pct", "load_pct_mbl", "description", "material"});
-  auto t = std::make_unique<LineType>();
+  auto t = std::make_shared<LineType>();
   t->name = name;
   if (v.has("material")) {
     const std::string word = v.string("material");
@@ -112,10 +114,10 @@ std::unique_ptr<LineType> read_line_type(const JsonView& v, const std::string& n
   return t;
 }
 
-std::unique_ptr<FenderType> read_fender_type(const JsonView& v, const std::string& name) {
+std::shared_ptr<FenderType> read_fender_type(const JsonView& v, const std::string& name) {
   v.allow_only({"deflection_m", "reaction_kN", "reaction_t", "rated_deflection_m", "rated_reaction_kN",
-                "friction", "panel_area_m2", "description"});
-  auto f = std::make_unique<FenderType>();
+                "rating_source", "friction", "panel_area_m2", "description"});
+  auto f = std::make_shared<FenderType>();
   f->name = name;
   const auto defl = v.number_list("deflection_m", 2, "m", 0.0, 10.0);
   std::vector<double> reaction;
@@ -135,6 +137,9 @@ std::unique_ptr<FenderType> read_fender_type(const JsonView& v, const std::strin
   f->reaction_of_deflection = MonotoneCurve(defl, reaction);
   f->rated_deflection_m = v.number_or("rated_deflection_m", defl.back(), "m", 0.0, 10.0);
   f->rated_reaction_N = units::kN * v.number_or("rated_reaction_kN", reaction.back() / units::kN, "kN", 0.0, 1e6);
+  f->rating_source = v.string_or("rating_source", v.has("rated_reaction_kN") || v.has("rated_deflection_m")
+                                                      ? "design file (rated_reaction_kN, rated_deflection_m)"
+                                                      : "end of the design file's reaction table (no rating given)");
   f->friction_coefficient = v.number_or("friction", 0.0, "-", 0.0, 1.5);
   f->panel_area_m2 = v.number_or("panel_area_m2", 0.0, "m^2", 0.0, 1000.0);
   return f;
@@ -168,24 +173,23 @@ int Design::dolphin_index(const std::string& id) const {
   return -1;
 }
 
-Design Design::clone() const {
-  Design d;
-  d.file = file;
-  d.name = name;
-  d.water_density_kg_m3 = water_density_kg_m3;
-  d.ship = ship;
-  d.berth = berth;
-  d.jetty = jetty;
-  for (const auto& [k, v] : line_types) d.line_types[k] = std::make_unique<LineType>(*v);
-  for (const auto& [k, v] : fender_types) d.fender_types[k] = std::make_unique<FenderType>(*v);
-  d.lines = lines;
-  for (auto& l : d.lines)
-    for (auto& s : l.segments) s.type = d.line_types.at(s.type->name).get();
-  for (auto& f : d.jetty.fenders) f.type = d.fender_types.at(f.type->name).get();
-  d.pretension_reference = pretension_reference;
-  d.added_mass = added_mass;
-  d.viscous_damping = viscous_damping;
-  return d;
+void Design::replace_line_type(const std::string& name, LineType type) {
+  if (!line_types.count(name)) throw InputError(file, "/line_types", "no line type \"" + name + "\"");
+  type.name = name;
+  auto shared = std::make_shared<const LineType>(std::move(type));
+  for (auto& l : lines)
+    for (auto& s : l.segments)
+      if (s.type->name == name) s.type = shared;
+  line_types[name] = std::move(shared);
+}
+
+void Design::replace_fender_type(const std::string& name, FenderType type) {
+  if (!fender_types.count(name)) throw InputError(file, "/fender_types", "no fender type \"" + name + "\"");
+  type.name = name;
+  auto shared = std::make_shared<const FenderType>(std::move(type));
+  for (auto& f : jetty.fenders)
+    if (f.type->name == name) f.type = shared;
+  fender_types[name] = std::move(shared);
 }
 
 Design design_from_json(const nlohmann::json& j, const std::string& source) {
@@ -194,8 +198,12 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
   JsonView root(j, source);
   root.allow_only({"name", "description", "water_density_kg_m3", "ship", "berth", "jetty", "line_types",
                    "fender_types", "fairleads", "lines", "pretension_reference", "added_mass_factors",
-                   "viscous_damping", "notes"});
+                   "viscous_damping", "hydro", "notes"});
   d.name = root.string_or("name", source);
+  if (root.has("hydro")) {
+    const std::filesystem::path h(root.string("hydro"));
+    d.hydro_path = (h.is_absolute() ? h : std::filesystem::path(source).parent_path() / h).lexically_normal().string();
+  }
   d.water_density_kg_m3 = root.number_or("water_density_kg_m3", units::rho_seawater_kg_m3, "kg/m^3", 900, 1100);
 
   // --- ship
@@ -268,7 +276,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
         if (f.dolphin_index < 0) e.fail_at("dolphin", "no dolphin with id \"" + dol + "\"");
         const std::string type = e.string("type");
         if (!d.fender_types.count(type)) e.fail_at("type", "no fender type \"" + type + "\" in /fender_types");
-        f.type = d.fender_types.at(type).get();
+        f.type = d.fender_types.at(type);
         f.units = static_cast<int>(e.number_or("units", 1, "-", 1, 8));
         const auto p = e.numbers("face_position_m", 3, "m", -5000, 5000);
         f.face_position_m = Vec3(p[0], p[1], p[2]);
@@ -354,7 +362,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
         LineSegment seg;
         const std::string type = se.string("type");
         if (!d.line_types.count(type)) se.fail_at("type", "no line type \"" + type + "\" in /line_types");
-        seg.type = d.line_types.at(type).get();
+        seg.type = d.line_types.at(type);
         if (se.has("length_m")) {
           seg.unstretched_length_m = se.number("length_m", "m", 0.1, 2000.0);
         } else {

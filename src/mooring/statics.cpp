@@ -348,7 +348,7 @@ void check_restraint(const Mat6& K, const MooringModel& model) {
     const auto states = model.line_states(Eigen::VectorXd::Zero(model.dof_count()));
     for (const auto& s : states)
       if (s.slack) slack += (slack.empty() ? "" : ", ") + std::to_string(s.id);
-    throw ModelError("unrestrained degree(s) of freedom: " + names +
+    throw ModelError(ModelErrorCode::unrestrained, "unrestrained degree(s) of freedom: " + names +
                      ": no line, fender or hydrostatic stiffness acts there" +
                      (slack.empty() ? std::string("") : " (slack lines at the start: " + slack + ")"));
   }
@@ -368,7 +368,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
   Equilibrium eq;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
-    if (!F.allFinite()) throw ModelError("non-finite forces during the equilibrium iteration (iteration " + std::to_string(it) + ")");
+    if (!F.allFinite()) throw ModelError(ModelErrorCode::not_converged, "non-finite forces during the equilibrium iteration (iteration " + std::to_string(it) + ")");
     if (scaled_residual(F) < options.force_tolerance_N) break;
     // Newton step K du = F by condensation: the dolphin block by sparse Cholesky.
     Eigen::VectorXd du(n);
@@ -389,7 +389,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
         Eigen::FullPivLU<Mat6> lu(Kc);
         if (!lu.isInvertible()) {
           check_restraint(Kc, model);
-          throw ModelError("singular stiffness during the equilibrium iteration");
+          throw ModelError(ModelErrorCode::singular_system, "singular stiffness during the equilibrium iteration");
         }
         du.head<6>() = lu.solve(Fc);
         du.tail(nd) = X.col(6) - X.leftCols(6) * du.head<6>();
@@ -421,7 +421,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
       if (s.slack) slack += (slack.empty() ? "" : ", ") + std::to_string(s.id);
     for (const auto& s : model.fender_states(u))
       if (!s.in_contact) open += (open.empty() ? "" : ", ") + s.id;
-    throw ModelError("equilibrium did not converge after " + std::to_string(it) + " iterations (largest residual " +
+    throw ModelError(ModelErrorCode::not_converged, "equilibrium did not converge after " + std::to_string(it) + " iterations (largest residual " +
                      fmt(eq.residual_norm / 1000.0, 3) + " kN); slack lines: " + (slack.empty() ? "none" : slack) +
                      "; fenders out of contact: " + (open.empty() ? "none" : open));
   }
@@ -464,16 +464,20 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
     g.head<3>() = e;
     g.tail<3>() = (R * r).cross(e);
     eq.mooring_stiffness_b4 += s.axial_stiffness_N_m * g * g.transpose();
-    if (s.slack) eq.warnings.push_back("line " + std::to_string(s.id) + " (" + s.group + ") is slack");
+    const std::string line_name = "line " + std::to_string(s.id);
+    if (s.slack)
+      eq.warnings.push_back(warning("line_slack", line_name, line_name + " (" + s.group + ") is slack", s.tension_N, 0.0, "N"));
     // Working load limit per material of the governing segment (MEG4: 55 % steel wire, 50 % synthetic).
     const LineSegment* governing = nullptr;
     line.working_load_limit_N(&governing);
     if (governing && s.utilisation_pct_wll > 100.0) {
       const WorkingLoadLimit wll = working_load_limit(governing->type->material);
-      eq.warnings.push_back("line " + std::to_string(s.id) + " at " + fmt(s.utilisation_pct_mbl, 1) +
-                            " % MBL exceeds the working load limit of its " + governing->type->name + " (" +
-                            wll.material + ") segment, " + fmt(100.0 * wll.fraction_of_mbl, 0) +
-                            " % MBL (" + wll.source + ")");
+      eq.warnings.push_back(warning("line_over_wll", line_name,
+                                    line_name + " at " + fmt(s.utilisation_pct_mbl, 1) +
+                                        " % MBL exceeds the working load limit of its " + governing->type->name + " (" +
+                                        wll.material + ") segment, " + fmt(100.0 * wll.fraction_of_mbl, 0) +
+                                        " % MBL (" + wll.source + ")",
+                                    s.utilisation_pct_wll, 100.0, "% WLL"));
     }
   }
   const double sigma = model.design().berth.side == "port" ? 1.0 : -1.0;
@@ -492,11 +496,23 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
       g.tail<3>() = (pf - G).cross(nf);
       eq.mooring_stiffness_b4 += s.stiffness_N_m * g * g.transpose();
     } else {
-      eq.warnings.push_back("fender " + s.id + " is out of contact (gap " + fmt(-s.deflection_m, 3) + " m)");
+      eq.warnings.push_back(warning("fender_out_of_contact", "fender " + s.id,
+                                    "fender " + s.id + " is out of contact (gap " + fmt(-s.deflection_m, 3) + " m)",
+                                    s.deflection_m, 0.0, "m"));
     }
     if (s.deflection_m > fender.type->rated_deflection_m)
-      eq.warnings.push_back("fender " + s.id + " deflection " + fmt(s.deflection_m, 3) + " m exceeds its rated " +
-                            fmt(fender.type->rated_deflection_m, 3) + " m");
+      eq.warnings.push_back(warning("fender_over_rated_deflection", "fender " + s.id,
+                                    "fender " + s.id + " deflection " + fmt(s.deflection_m, 3) + " m exceeds its rated " +
+                                        fmt(fender.type->rated_deflection_m, 3) + " m (" + fender.type->rating_source + ")",
+                                    s.deflection_m, fender.type->rated_deflection_m, "m"));
+    // Rated reaction of the units behind the panel (criterion and its source: FenderType).
+    const double rated_N = fender.units * fender.type->rated_reaction_N;
+    if (rated_N > 0 && s.force_N > rated_N)
+      eq.warnings.push_back(warning("fender_over_rated_reaction", "fender " + s.id,
+                                    "fender " + s.id + " reaction " + fmt(s.force_N / 1000.0, 4) +
+                                        " kN exceeds its rated " + fmt(rated_N / 1000.0, 4) + " kN (" +
+                                        fender.type->rating_source + ")",
+                                    s.force_N, rated_N, "N"));
   }
   return eq;
 }
@@ -578,9 +594,12 @@ PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions
     for (int a = 0; a < m; ++a) lines[targeted[a]].free_segment()->unstretched_length_m += dl[a];
   }
   if (result.max_error_N >= 1.0) {
-    result.warnings.push_back("pretension targets not reached to 1 N (largest miss " + fmt(result.max_error_N / 1000, 3) +
-                              " kN): the targets may not be in equilibrium (the surge components of the line "
-                              "pretensions must balance: fender friction is not in the static model)");
+    result.warnings.push_back(warning("pretension_not_reached", "pretension",
+                                      "pretension targets not reached to 1 N (largest miss " +
+                                          fmt(result.max_error_N / 1000, 3) +
+                                          " kN): the targets may not be in equilibrium (the surge components of the "
+                                          "line pretensions must balance: fender friction is not in the static model)",
+                                      result.max_error_N, 1.0, "N"));
   }
   for (int i : targeted) {
     result.free_length_m[i] = lines[i].free_segment()->unstretched_length_m;
@@ -619,8 +638,8 @@ Vec6 natural_periods_s(const Mat6& mass, const Mat6& stiffness, std::vector<std:
   return periods;
 }
 
-std::vector<TideRow> tide_study(const Design& design, const std::vector<double>& levels,
-                                const std::vector<double>& loadings, const StaticOptions& options) {
+std::vector<CaseOutcome<TideRow>> tide_study(const Design& design, const std::vector<double>& levels,
+                                             const std::vector<double>& loadings, const StaticOptions& options) {
   BerthCondition ref;
   ref.water_level_m = design.pretension_reference.water_level_m;
   ref.loading_pct = design.pretension_reference.loading_pct;
@@ -629,22 +648,25 @@ std::vector<TideRow> tide_study(const Design& design, const std::vector<double>&
   // about), not bad input.
   StaticOptions study = options;
   study.check_line_lengths = false;
-  std::vector<TideRow> rows;
+  std::vector<CaseOutcome<TideRow>> rows;
   for (double level : levels)
     for (double loading : loadings) {
-      BerthCondition c = ref;
-      c.water_level_m = level;
-      c.loading_pct = loading;
-      const MooringModel model(design, c);
-      const Equilibrium eq = solve_equilibrium(model, study, &eq0.state);
-      TideRow row;
-      row.water_level_m = level;
-      row.loading_pct = loading;
-      row.displacement = eq.displacement;
-      for (std::size_t i = 0; i < eq.lines.size(); ++i)
-        row.delta_tension_N.push_back(eq.lines[i].tension_N - eq0.lines[i].tension_N);
-      row.warnings = eq.warnings;
-      rows.push_back(row);
+      const std::string subject = "water level " + fmt(level, 2) + " m, loading " + fmt(loading, 0) + " %";
+      rows.push_back(run_case<TideRow>(subject, [&] {
+        BerthCondition c = ref;
+        c.water_level_m = level;
+        c.loading_pct = loading;
+        const MooringModel model(design, c);
+        const Equilibrium eq = solve_equilibrium(model, study, &eq0.state);
+        TideRow row;
+        row.water_level_m = level;
+        row.loading_pct = loading;
+        row.displacement = eq.displacement;
+        for (std::size_t i = 0; i < eq.lines.size(); ++i)
+          row.delta_tension_N.push_back(eq.lines[i].tension_N - eq0.lines[i].tension_N);
+        row.warnings = eq.warnings;
+        return row;
+      }));
     }
   return rows;
 }
@@ -708,7 +730,7 @@ TideComparison compare_tide_table(const Design& design, const TideReferenceTable
       c.max_abs_error_t = std::max(c.max_abs_error_t, std::abs(e));
       ++count;
     }
-    for (const auto& w : eq.warnings) c.warnings.push_back(row.name + ": " + w);
+    append(c.warnings, eq.warnings, row.name + ": ");
     c.reference.push_back(row);
     c.model.push_back(m);
   }

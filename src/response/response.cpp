@@ -82,24 +82,28 @@ MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, con
   // Mass: design loading condition (diagonal about the CoG) or the database's (transported).
   const double m_db = database_displacement_kg(db);
   if (options.mass_from_database) {
-    if (!db.mass_matrix) throw ModelError(db_label(db) + ": mass_from_database needs a mass matrix (.frc)");
+    if (!db.mass_matrix) throw ModelError(ModelErrorCode::missing_data, db_label(db) + ": mass_from_database needs a mass matrix (.frc)");
     s.mass = congruent(T, *db.mass_matrix);
   } else {
     s.mass = eq.mass;
   }
   if (std::isfinite(m_db) && relative_difference(m_db, c.displacement_kg) > options.mass_tolerance)
-    s.warnings.push_back("database displacement " + num(m_db / 1000.0, 6) + " t differs from the design's " +
-                         num(c.displacement_kg / 1000.0, 6) + " t at " + num(eq.condition.loading_pct, 3) +
-                         " % loading by " + num(100 * relative_difference(m_db, c.displacement_kg), 3) +
-                         " %; mass from the " + (options.mass_from_database ? "database" : "design"));
+    s.warnings.push_back(warning("database_displacement_mismatch", "database",
+                                 "database displacement " + num(m_db / 1000.0, 6) + " t differs from the design's " +
+                                     num(c.displacement_kg / 1000.0, 6) + " t at " + num(eq.condition.loading_pct, 3) +
+                                     " % loading by " + num(100 * relative_difference(m_db, c.displacement_kg), 3) +
+                                     " %; mass from the " + (options.mass_from_database ? "database" : "design"),
+                                 relative_difference(m_db, c.displacement_kg), options.mass_tolerance, "-"));
   if (db.centre_of_gravity_m) {
     const double d = (*db.centre_of_gravity_m - s.cog_from_database_origin_m).norm();
     if (d > options.cog_tolerance_m)
-      s.warnings.push_back("database CoG (" + num((*db.centre_of_gravity_m)[0]) + ", " +
-                           num((*db.centre_of_gravity_m)[1]) + ", " + num((*db.centre_of_gravity_m)[2]) +
-                           ") m differs from the design's (" + num(s.cog_from_database_origin_m[0]) + ", 0, " +
-                           num(s.cog_from_database_origin_m[2]) + ") m by " + num(d, 3) +
-                           " m; A, B, X transported to the design's CoG");
+      s.warnings.push_back(warning("database_cog_mismatch", "database",
+                                   "database CoG (" + num((*db.centre_of_gravity_m)[0]) + ", " +
+                                       num((*db.centre_of_gravity_m)[1]) + ", " + num((*db.centre_of_gravity_m)[2]) +
+                                       ") m differs from the design's (" + num(s.cog_from_database_origin_m[0]) +
+                                       ", 0, " + num(s.cog_from_database_origin_m[2]) + ") m by " + num(d, 3) +
+                                       " m; A, B, X transported to the design's CoG",
+                                   d, options.cog_tolerance_m, "m"));
   }
 
   // Hydrostatics.
@@ -107,7 +111,7 @@ MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, con
   Mat6 c_db = Mat6::Zero();
   if (db.has_hydrostatics) c_db = congruent(T, db.hydrostatic_stiffness);
   if (options.hydrostatics == HydrostaticsSource::database) {
-    if (!db.has_hydrostatics) throw ModelError(db_label(db) + ": hydrostatics from the database needs a .hst");
+    if (!db.has_hydrostatics) throw ModelError(ModelErrorCode::missing_data, db_label(db) + ": hydrostatics from the database needs a .hst");
     s.hydrostatic_stiffness = c_db;
     s.hydrostatics_source = "database (.hst, transported to the CoG)";
   } else {
@@ -119,10 +123,12 @@ MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, con
     for (int i = 2; i < 5; ++i) {
       const double d = relative_difference(c_db(i, i), c_design(i, i));
       if (d > options.hydrostatics_tolerance)
-        s.warnings.push_back(std::string("hydrostatics: database ") + names[i - 2] + " = " + num(c_db(i, i), 4) +
-                             " vs design " + num(c_design(i, i), 4) + " (SI, about the CoG) differ by " +
-                             num(100 * d, 3) + " %; using the " +
-                             (options.hydrostatics == HydrostaticsSource::database ? "database" : "design"));
+        s.warnings.push_back(warning("hydrostatics_mismatch", names[i - 2],
+                                     std::string("hydrostatics: database ") + names[i - 2] + " = " +
+                                         num(c_db(i, i), 4) + " vs design " + num(c_design(i, i), 4) +
+                                         " (SI, about the CoG) differ by " + num(100 * d, 3) + " %; using the " +
+                                         (options.hydrostatics == HydrostaticsSource::database ? "database" : "design"),
+                                     d, options.hydrostatics_tolerance, "-"));
     }
   }
 
@@ -136,8 +142,8 @@ MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, con
 }
 
 MotionSystem database_motion_system(const HydroDatabase& db, const Mat6& mooring) {
-  if (!db.mass_matrix) throw ModelError(db_label(db) + ": no mass matrix (.frc)");
-  if (!db.centre_of_gravity_m) throw ModelError(db_label(db) + ": no centre of gravity (.frc/sidecar)");
+  if (!db.mass_matrix) throw ModelError(ModelErrorCode::missing_data, db_label(db) + ": no mass matrix (.frc)");
+  if (!db.centre_of_gravity_m) throw ModelError(ModelErrorCode::missing_data, db_label(db) + ": no centre of gravity (.frc/sidecar)");
   MotionSystem s;
   s.cog_from_database_origin_m = *db.centre_of_gravity_m;
   s.transport = rigid_body_transport(s.cog_from_database_origin_m);
@@ -258,6 +264,15 @@ std::vector<Quantity> standard_quantities(const Design& design, const Equilibriu
     m.mean = eq.lines[i].tension_N;
     m.index = static_cast<int>(i);
     m.mbl_N = i < design.lines.size() ? design.lines[i].mbl_N() : 0.0;
+    if (i < design.lines.size()) {
+      const LineSegment* governing = nullptr;
+      m.limit_N = design.lines[i].working_load_limit_N(&governing);
+      if (governing) {
+        const WorkingLoadLimit wll = working_load_limit(governing->type->material);
+        m.limit_source = "working load limit of its " + governing->type->name + " (" + wll.material + ") segment, " +
+                         num(100.0 * wll.fraction_of_mbl, 3) + " % MBL (" + wll.source + ")";
+      }
+    }
     q.push_back(m);
   }
   for (std::size_t i = 0; i < eq.fenders.size(); ++i) {
@@ -269,6 +284,13 @@ std::vector<Quantity> standard_quantities(const Design& design, const Equilibriu
                                      : Eigen::Matrix<double, 1, 6>::Zero();
     m.mean = eq.fenders[i].force_N;
     m.index = static_cast<int>(i);
+    if (i < design.jetty.fenders.size()) {
+      const Fender& f = design.jetty.fenders[i];
+      m.limit_N = f.units * f.type->rated_reaction_N;
+      m.rated_deflection_m = f.type->rated_deflection_m;
+      m.limit_source = f.type->rating_source;
+    }
+    m.stiffness_N_m = eq.fenders[i].stiffness_N_m;
     q.push_back(m);
   }
   return q;
@@ -283,7 +305,7 @@ Eigen::MatrixXd quantity_rows(const std::vector<Quantity>& quantities) {
 // --- transfer functions ------------------------------------------------------------------------
 
 HydroDatabase prepare_headings(const HydroDatabase& db) {
-  if (db.heading_count() == 0) throw ModelError(db_label(db) + ": no headings");
+  if (db.heading_count() == 0) throw ModelError(ModelErrorCode::missing_data, db_label(db) + ": no headings");
   if (!db.headings_cover_circle() && db.port_starboard_symmetric) return complete_headings_by_symmetry(db);
   return db;
 }
@@ -307,7 +329,7 @@ FrequencyBracket TransferTable::heading_bracket(double beta) const {
     const double bb = b < heading_rad.front() ? b + kTwoPi : b;
     return {n - 1, 0, (bb - lo) / (hi - lo)};
   }
-  throw ModelError("wave heading " + num(units::to_deg(b), 5) + " deg is not covered by the database headings " +
+  throw ModelError(ModelErrorCode::outside_database, "wave heading " + num(units::to_deg(b), 5) + " deg is not covered by the database headings " +
                    num(units::to_deg(heading_rad.front()), 5) + ".." + num(units::to_deg(heading_rad.back()), 5) +
                    " deg (missing headings; the hull is not declared port/starboard symmetric)");
 }
@@ -315,7 +337,7 @@ FrequencyBracket TransferTable::heading_bracket(double beta) const {
 TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s, const Eigen::VectorXd& omega,
                                const Eigen::MatrixXd& rows, const TransferOptions& options) {
   if (rows.cols() != 6) throw ModelError("compute_transfer: quantity rows must have 6 columns");
-  if (db_in.excitation.empty()) throw ModelError(db_label(db_in) + ": no excitation (.3) for the response");
+  if (db_in.excitation.empty()) throw ModelError(ModelErrorCode::missing_data, db_label(db_in) + ": no excitation (.3) for the response");
   const HydroDatabase db = prepare_headings(db_in);
   TransferTable t;
   t.omega_rad_s = omega;
@@ -326,7 +348,7 @@ TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s
   const double lo = db.omega_rad_s.front(), hi = db.omega_rad_s.back();
   for (Eigen::Index f = 0; f < nf; ++f)
     if (!(omega[f] >= lo && omega[f] <= hi))
-      throw ModelError("response frequency " + num(omega[f], 6) + " rad/s (period " + num(kTwoPi / omega[f], 5) +
+      throw ModelError(ModelErrorCode::outside_database, "response frequency " + num(omega[f], 6) + " rad/s (period " + num(kTwoPi / omega[f], 5) +
                        " s) is outside the database range " + num(lo, 6) + ".." + num(hi, 6) + " rad/s of " +
                        db_label(db));
   t.motion.assign(static_cast<std::size_t>(nf) * nh, Vec6c::Zero());
@@ -360,7 +382,7 @@ TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s
     lu.compute(z);
     const double rc = lu.rcond();
     if (!(rc >= options.min_rcond) || !z.allFinite())
-      throw ModelError("equation of motion is singular at " + num(w, 6) + " rad/s (period " + num(kTwoPi / w, 5) +
+      throw ModelError(ModelErrorCode::singular_system, "equation of motion is singular at " + num(w, 6) + " rad/s (period " + num(kTwoPi / w, 5) +
                        " s): reciprocal condition " + num(rc, 3) +
                        " (a mode without inertia, stiffness and damping?)");
     db.excitation_all_headings(w, std::span<Vec6c>(x), options.interpolation);
@@ -506,9 +528,11 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   r.energy_fraction_in_range = waves::energy_fraction_in_range(sea, lo, hi);
   waves::require_energy_in_range(sea, lo, hi, o.min_energy_fraction);
   if (r.energy_fraction_in_range < o.clip_warning_fraction)
-    r.warnings.push_back("frequency range clipped to the database's " + num(lo, 4) + ".." + num(hi, 4) + " rad/s (" +
-                         num(kTwoPi / hi, 4) + ".." + num(kTwoPi / lo, 5) + " s): " +
-                         num(100.0 * r.energy_fraction_in_range, 5) + " % of the wave energy is inside");
+    r.warnings.push_back(warning("energy_clipped", "sea state",
+                                 "frequency range clipped to the database's " + num(lo, 4) + ".." + num(hi, 4) +
+                                     " rad/s (" + num(kTwoPi / hi, 4) + ".." + num(kTwoPi / lo, 5) + " s): " +
+                                     num(100.0 * r.energy_fraction_in_range, 5) + " % of the wave energy is inside",
+                                 r.energy_fraction_in_range, o.clip_warning_fraction, "-"));
 
   // Mean drift (second order) as a constant external load on the statics.
   const LoadingCondition loading = design.ship.at_loading(condition_in.loading_pct);
@@ -518,15 +542,16 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   if (has_drift(db)) r.mean_drift = mean_drift_force(db, cog_db, sea, o.drift);
   if (drift && o.mean_drift_in_statics) condition.external_force += r.mean_drift;
   if (!has_drift(db))
-    r.warnings.push_back("no mean drift coefficients (.8/.9) in " + db_label(db) +
-                         ": low-frequency (slow-drift) response omitted");
+    r.warnings.push_back(warning("no_drift_coefficients", "database",
+                                 "no mean drift coefficients (.8/.9) in " + db_label(db) +
+                                     ": low-frequency (slow-drift) response omitted"));
 
   const MooringModel model(design, condition);
   r.equilibrium = solve_equilibrium(model);
-  for (const auto& w : r.equilibrium.warnings) r.warnings.push_back("statics: " + w);
+  append(r.warnings, r.equilibrium.warnings, "statics: ");
 
   r.system = make_motion_system(design, r.equilibrium, db, o.system);
-  for (const auto& w : r.system.warnings) r.warnings.push_back(w);
+  append(r.warnings, r.system.warnings);
   r.modes = natural_modes(db, r.system);
 
   // Integration grid: the sea's energetic range and peaks, plus the moored resonances.
@@ -557,7 +582,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
 
   if (drift) {
     const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
-    for (const auto& n : force.notes) r.warnings.push_back(n);
+    for (const auto& n : force.notes) r.warnings.push_back(note("slow_drift", "slow drift", n));
     double wp_min = std::numeric_limits<double>::infinity();
     for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
     double wn_max = 0;
@@ -566,7 +591,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
         wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
     const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
     const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
-    for (const auto& n : lf.notes) r.warnings.push_back(n);
+    for (const auto& n : lf.notes) r.warnings.push_back(note("low_frequency", "low frequency", n));
     r.mu_rad_s = lf.mu_rad_s;
     r.low_frequency_spectra = lf.spectra;
   }
@@ -591,22 +616,57 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     res.dnv_extreme = o.combination == statistics::LfWfCombination::root_sum_square ? c2.extreme : c1.extreme;
     const double lower = res.quantity.mean - 3.0 * res.combined.std;
     if (res.quantity.kind == QuantityKind::line && res.combined.std > 0 && lower < 0.0)
-      r.warnings.push_back(res.quantity.name + " goes slack dynamically: mean " + num(res.quantity.mean / 1e3, 4) +
-                           " kN - 3 std " + num(3 * res.combined.std / 1e3, 4) +
-                           " kN < 0 (linearisation suspect, notes §6)");
+      r.warnings.push_back(warning("line_slack_dynamic", res.quantity.name,
+                                   res.quantity.name + " goes slack dynamically: mean " +
+                                       num(res.quantity.mean / 1e3, 4) + " kN - 3 std " +
+                                       num(3 * res.combined.std / 1e3, 4) + " kN < 0 (linearisation suspect, [N-ms] §6)",
+                                   lower, 0.0, "N"));
     if (res.quantity.kind == QuantityKind::fender && res.combined.std > 0 && lower < 0.0)
-      r.warnings.push_back(res.quantity.name + " loses contact dynamically: mean " +
-                           num(res.quantity.mean / 1e3, 4) + " kN - 3 std " + num(3 * res.combined.std / 1e3, 4) +
-                           " kN < 0 (linearisation suspect)");
+      r.warnings.push_back(warning("fender_contact_loss_dynamic", res.quantity.name,
+                                   res.quantity.name + " loses contact dynamically: mean " +
+                                       num(res.quantity.mean / 1e3, 4) + " kN - 3 std " +
+                                       num(3 * res.combined.std / 1e3, 4) + " kN < 0 (linearisation suspect)",
+                                   lower, 0.0, "N"));
+    const double upper = res.quantity.mean + res.combined.max_duration;  // expected 3-h maximum
+    if (res.quantity.kind == QuantityKind::line && res.quantity.limit_N > 0 && upper > res.quantity.limit_N)
+      r.warnings.push_back(warning("line_over_wll", res.quantity.name,
+                                   res.quantity.name + ": mean + expected 3-h maximum " + num(upper / 1e3, 4) +
+                                       " kN exceeds the " + res.quantity.limit_source + ", " +
+                                       num(res.quantity.limit_N / 1e3, 4) + " kN",
+                                   upper, res.quantity.limit_N, "N"));
+    if (res.quantity.kind == QuantityKind::fender && res.quantity.limit_N > 0 && upper > res.quantity.limit_N)
+      r.warnings.push_back(warning("fender_over_rated_reaction", res.quantity.name,
+                                   res.quantity.name + ": mean + expected 3-h maximum reaction " +
+                                       num(upper / 1e3, 4) + " kN exceeds its rated " +
+                                       num(res.quantity.limit_N / 1e3, 4) + " kN (" + res.quantity.limit_source +
+                                       "; linearised two-sided fender: the dynamic part is approximate)",
+                                   upper, res.quantity.limit_N, "N"));
+    if (res.quantity.kind == QuantityKind::fender && res.quantity.stiffness_N_m > 0 &&
+        res.quantity.rated_deflection_m > 0) {
+      const std::size_t k = static_cast<std::size_t>(res.quantity.index);
+      const double deflection = r.equilibrium.fenders[k].deflection_m +
+                                res.combined.max_duration / res.quantity.stiffness_N_m;  // linearised
+      if (deflection > res.quantity.rated_deflection_m)
+        r.warnings.push_back(warning("fender_over_rated_deflection", res.quantity.name,
+                                     res.quantity.name + ": mean + expected 3-h maximum deflection " +
+                                         num(deflection, 4) + " m (linearised) exceeds its rated " +
+                                         num(res.quantity.rated_deflection_m, 4) + " m (" +
+                                         res.quantity.limit_source + ")",
+                                     deflection, res.quantity.rated_deflection_m, "m"));
+    }
     r.quantities.push_back(std::move(res));
   }
   for (int i = 0; i < 6; ++i)
     if (std::isfinite(r.modes.period_s[i]) && r.modes.damping_ratio[i] < 0.01 && (i == 0 || i == 1 || i == 5))
-      r.warnings.push_back(std::string("moored ") + kModeNames[i] + " mode (T = " + num(r.modes.period_s[i], 4) +
-                           " s) has only " + num(100 * r.modes.damping_ratio[i], 3) +
-                           " % critical damping (radiation + design viscous); its resonant response is "
-                           "inversely proportional to the damping (set viscous_damping or the LF damping ratio)");
-  for (const auto& n : r.modes.notes) r.warnings.push_back("natural periods: " + n);
+      r.warnings.push_back(warning("low_damping", kModeNames[i],
+                                   std::string("moored ") + kModeNames[i] + " mode (T = " +
+                                       num(r.modes.period_s[i], 4) + " s) has only " +
+                                       num(100 * r.modes.damping_ratio[i], 3) +
+                                       " % critical damping (radiation + design viscous); its resonant response is "
+                                       "inversely proportional to the damping (set viscous_damping or the LF "
+                                       "damping ratio)",
+                                   r.modes.damping_ratio[i], 0.01, "-"));
+  for (const auto& n : r.modes.notes) r.warnings.push_back(warning("natural_period", "natural periods", "natural periods: " + n));
   return r;
 }
 

@@ -121,15 +121,21 @@ HydroDatabase interpolate(HydroDatabase a, const HydroDatabase& b, double t) {
 void mismatch_warnings(DatabaseChoice& c, std::optional<double> db_draft, double db_depth, double draft_m,
                        double depth_m) {
   if (db_draft && std::abs(*db_draft - draft_m) > 0.05 * draft_m)
-    c.warnings.push_back("hydro database draft " + num(*db_draft, 4) + " m differs from the ship's " +
-                         num(draft_m, 4) + " m at this loading");
-  if (!db_draft) c.warnings.push_back("hydro database states no draft (no sidecar): draft match not checked");
+    c.warnings.push_back(warning("database_draft_mismatch", "database",
+                                 "hydro database draft " + num(*db_draft, 4) + " m differs from the ship's " +
+                                     num(draft_m, 4) + " m at this loading",
+                                 *db_draft, draft_m, "m"));
+  if (!db_draft)
+    c.warnings.push_back(warning("database_draft_unknown", "database",
+                                 "hydro database states no draft (no sidecar): draft match not checked"));
   if (std::isnan(db_depth))
-    c.warnings.push_back("hydro database states no water depth");
+    c.warnings.push_back(warning("database_depth_unknown", "database", "hydro database states no water depth"));
   else if (depth_distance(db_depth, depth_m) > 0.1)
-    c.warnings.push_back("hydro database water depth " + depth_text(db_depth) + " differs from the berth's " +
-                         depth_text(depth_m) + " (solver verification only: shallow-water added mass, damping "
-                         "and excitation differ strongly)");
+    c.warnings.push_back(warning("database_depth_mismatch", "database",
+                                 "hydro database water depth " + depth_text(db_depth) + " differs from the berth's " +
+                                     depth_text(depth_m) + " (solver verification only: shallow-water added mass, "
+                                     "damping and excitation differ strongly)",
+                                 db_depth, depth_m, "m"));
 }
 
 }  // namespace
@@ -174,16 +180,19 @@ DatabaseChoice choose_database(const std::string& path, double draft_m, double d
       if (same_grid(a, b)) {
         const double t = (draft_m - *below->sidecar.draft_m) / (*above->sidecar.draft_m - *below->sidecar.draft_m);
         c.database = interpolate(std::move(a), b, t);
+        c.stems = {below->stem, above->stem};
         c.description = "interpolated in draft between " + below->stem + " (draft " + num(*below->sidecar.draft_m) +
                         " m) and " + above->stem + " (draft " + num(*above->sidecar.draft_m) + " m), weight " +
                         num(t, 3) + ", depth " + depth_text(below->sidecar.water_depth_m);
         mismatch_warnings(c, draft_m, below->sidecar.water_depth_m, draft_m, depth_m);
         return c;
       }
-      c.warnings.push_back("databases " + below->stem + " and " + above->stem +
-                           " have different grids: not interpolated, nearest draft used");
+      c.warnings.push_back(warning("database_not_interpolated", "database",
+                                   "databases " + below->stem + " and " + above->stem +
+                                       " have different grids: not interpolated, nearest draft used"));
     }
     c.database = wamit::read_database(nearest->stem);
+    c.stems = {nearest->stem};
     c.description = nearest->stem + " (draft " +
                     (nearest->sidecar.draft_m ? num(*nearest->sidecar.draft_m) + " m" : std::string("unknown")) +
                     ", depth " + depth_text(nearest->sidecar.water_depth_m) + "), nearest of " +
@@ -194,6 +203,7 @@ DatabaseChoice choose_database(const std::string& path, double draft_m, double d
   if (!fs::exists(path + ".1"))
     throw InputError(path, "", "neither a directory of hydro databases nor a database stem (no " + path + ".1)");
   c.database = wamit::read_database(path);
+  c.stems = {path};
   std::optional<double> draft;
   if (fs::exists(path + ".json")) draft = wamit::read_sidecar(path + ".json").draft_m;
   c.description = path + " (depth " + depth_text(c.database.water_depth_m) + ")";

@@ -49,39 +49,39 @@ Estimate estimate_yaw(const EstimateInputs& in) {
   if (off_stern < off_head) {
     off_head = off_stern;
     e.aft_factor = 1.2;
-    e.warnings.push_back("waves from aft: eq. 8.6 was derived for waves from forward; the report finds 10-20 % larger "
-                         "yaw from aft, 20 % applied (outside the validated range)");
+    e.warnings.push_back(warning("waves_from_aft", "yaw estimate", "waves from aft: eq. 8.6 was derived for waves from forward; the report finds 10-20 % larger "
+                         "yaw from aft, 20 % applied (outside the validated range)"));
   }
   if (off_head < 10.0)
-    e.warnings.push_back("direction within 10 deg of head/stern-on (" + num(off_head, 1) +
-                         " deg off): eq. 8.6 underestimates here because of directional spreading (report 8.2.3)");
+    e.warnings.push_back(warning("direction_near_head_on", "yaw estimate", "direction within 10 deg of head/stern-on (" + num(off_head, 1) +
+                         " deg off): eq. 8.6 underestimates here because of directional spreading (report 8.2.3)"));
   else if (off_head > 50.0)
-    e.warnings.push_back("direction " + num(off_head, 1) + " deg off head-on is outside the validity range of eq. 8.6 "
-                         "(130-170 deg and 190-225 deg)");
+    e.warnings.push_back(warning("direction_outside_validity", "yaw estimate", "direction " + num(off_head, 1) + " deg off head-on is outside the validity range of eq. 8.6 "
+                         "(130-170 deg and 190-225 deg)"));
   else if (e.aft_factor == 1.0 && dir > 225.0)
-    e.warnings.push_back("direction " + num(dir, 1) + " deg is outside the validity range 190-225 deg of eq. 8.6");
+    e.warnings.push_back(warning("direction_outside_validity", "yaw estimate", "direction " + num(dir, 1) + " deg is outside the validity range 190-225 deg of eq. 8.6"));
   if (in.tp_s < 12.0 || in.tp_s > 22.0)
-    e.warnings.push_back("Tp = " + num(in.tp_s, 1) + " s is outside the validity range 12-22 s of eq. 8.6");
+    e.warnings.push_back(warning("period_outside_validity", "yaw estimate", "Tp = " + num(in.tp_s, 1) + " s is outside the validity range 12-22 s of eq. 8.6"));
   const double dmin = in.draft_m ? 1.25 * *in.draft_m : 14.0, dmax = in.draft_m ? 2.0 * *in.draft_m : 22.0;
   if (in.depth_m < dmin || in.depth_m > dmax)
-    e.warnings.push_back("depth " + num(in.depth_m, 2) + " m is outside the validity range " + num(dmin, 1) + "-" +
-                         num(dmax, 1) + " m (1.25 T to 2 T) of eq. 8.6");
+    e.warnings.push_back(warning("depth_outside_validity", "yaw estimate", "depth " + num(in.depth_m, 2) + " m is outside the validity range " + num(dmin, 1) + "-" +
+                         num(dmax, 1) + " m (1.25 T to 2 T) of eq. 8.6"));
   if (in.lpp_m && (*in.lpp_m < 230.0 || *in.lpp_m > 290.0))
-    e.warnings.push_back("eq. 8.6 is valid for ~125,000 m3 LNG carriers (Lpp ~259 m); this ship has Lpp " +
-                         num(*in.lpp_m, 1) + " m");
+    e.warnings.push_back(warning("ship_outside_validity", "yaw estimate", "eq. 8.6 is valid for ~125,000 m3 LNG carriers (Lpp ~259 m); this ship has Lpp " +
+                         num(*in.lpp_m, 1) + " m"));
   // Eq. 8.6
   e.yaw_significant_deg = e.aft_factor * in.c_yaw * in.depth_m * off_head * in.tp_s * (in.tp_s - 8.0) * in.hs_m;
   e.yaw_std_deg = e.yaw_significant_deg / 2.0;  // eq. 8.7
   e.tz_used_s = in.tz_s ? *in.tz_s : in.tp_s;
   if (!in.tz_s)
-    e.warnings.push_back("no --tz given: the yaw response zero-crossing period is taken as Tp (narrow-banded yaw near "
-                         "the swell peak); N = " + num(in.duration_s / e.tz_used_s, 1));
+    e.warnings.push_back(note("tz_assumed", "yaw estimate", "no --tz given: the yaw response zero-crossing period is taken as Tp (narrow-banded yaw near "
+                         "the swell peak); N = " + num(in.duration_s / e.tz_used_s, 1)));
   e.cycles = in.duration_s / e.tz_used_s;
   if (e.cycles <= 1.0)
     throw InputError("<command line>", "--tz", "fewer than one cycle per 10 minutes: eq. 8.12 needs N > 1");
   e.mean_max_factor = mean_max_factor_eq812(e.cycles);  // eq. 8.12 with 8.7 (8.13 is the N = 35 case)
   e.yaw_mean_max_10min_deg = e.mean_max_factor * e.yaw_significant_deg;
-  e.warnings.push_back("upper-limit estimate: a more favourable mooring stiffness can reduce yaw by 30-60 % (report 8.2.3)");
+  e.warnings.push_back(note("upper_limit_estimate", "yaw estimate", "upper-limit estimate: a more favourable mooring stiffness can reduce yaw by 30-60 % (report 8.2.3)"));
   return e;
 }
 

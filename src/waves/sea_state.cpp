@@ -358,7 +358,7 @@ void require_energy_in_range(const DirectionalSeaState& sea, double omega_min, d
       << (omega_min > 0 ? 2 * units::pi / omega_min : std::numeric_limits<double>::infinity())
       << " s); at least " << 100.0 * min_fraction
       << " % is required: extend the hydrodynamic database or check the wave period";
-    throw ModelError(o.str());
+    throw ModelError(ModelErrorCode::no_energy, o.str());
   }
 }
 

@@ -146,8 +146,8 @@ TEST_CASE("validate() rejects broken tables", "[hydro][bad-input]") {
 
 TEST_CASE("checks flag asymmetric A, non-PSD B and Haskind disagreement", "[hydro][checks]") {
   HydroDatabase db = synthetic();
-  auto has = [](const std::vector<std::string>& w, const std::string& part) {
-    for (const auto& s : w)
+  auto has = [](const Diagnostics& w, const std::string& part) {
+    for (const auto& s : messages(w))
       if (contains(s, part)) return true;
     return false;
   };
@@ -164,6 +164,12 @@ TEST_CASE("checks flag asymmetric A, non-PSD B and Haskind disagreement", "[hydr
   CHECK(has(w, "T = 3.14"));  // the period where B is broken (omega = 2 rad/s)
   CHECK(has(w, "Haskind"));
   CHECK(has(w, "mode 5"));
+  // Structured: a stable code per check, the database as subject.
+  CHECK(has_code(w, "radiation_asymmetric"));
+  CHECK(has_code(w, "damping_not_psd"));
+  CHECK(has_code(w, "haskind_diffraction_mismatch"));
+  CHECK_FALSE(has_code(clean, "damping_not_psd"));
+  for (const auto& d : w) CHECK(d.subject == "database");
 }
 
 TEST_CASE("tanker: leave-one-out interpolation error of X, modulus/phase vs real/imag", "[hydro][interp][tanker]") {

@@ -181,7 +181,7 @@ TEST_CASE("limit rows present and A33(0) > A33(inf) in all four cases (golden ch
   // Finite depth: the omega = 0 row is not the true heave limit, and the checks say so.
   CHECK_FALSE(dbs[1].zero_frequency_is_true_limit);
   bool warned = false;
-  for (const auto& w : check_database(dbs[1])) warned = warned || contains(w, "not the omega -> 0 limit");
+  for (const auto& w : messages(check_database(dbs[1]))) warned = warned || contains(w, "not the omega -> 0 limit");
   CHECK(warned);
 }
 

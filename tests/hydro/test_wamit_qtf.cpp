@@ -268,7 +268,7 @@ TEST_CASE("difference-QTF diagonal is compared with the mean drift table", "[wam
   HydroCheckOptions tight;
   tight.qtf_diagonal_tolerance = 1e-3;
   bool warned = false;
-  for (const auto& w : check_database(db, tight)) warned |= w.find("QTF diagonal") != std::string::npos;
+  for (const auto& w : messages(check_database(db, tight))) warned |= w.find("QTF diagonal") != std::string::npos;
   CHECK(warned);
 }
 

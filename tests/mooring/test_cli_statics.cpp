@@ -21,7 +21,12 @@ TEST_CASE("moorspec static --json prints equilibrium, lines, fenders, stiffness 
   CHECK(j["lines"][0]["tension_kN"].get<double>() == Approx(9.80665 * j["lines"][0]["tension_t"].get<double>()));
   for (const char* key : {"force_kN", "deflection_m", "in_contact"}) CHECK(j["fenders"][0].contains(key));
   CHECK(j["mooring_stiffness"].size() == 6);
-  CHECK(j["natural_periods_s"].size() == 6);
+  // The same shape as in `response`: an object by mode.
+  REQUIRE(j["natural_periods_s"].is_object());
+  for (const char* mode : {"surge", "sway", "heave", "roll", "pitch", "yaw"}) CHECK(j["natural_periods_s"].contains(mode));
+  // The condition and where the added mass came from are stated.
+  for (const char* key : {"water_level_m", "loading_pct", "draft_m", "water_depth_m", "added_mass_source", "diagnostics"})
+    CHECK(j.contains(key));
   for (const char* key : {"surge_m", "sway_m", "heave_m", "roll_deg", "pitch_deg", "yaw_deg"}) CHECK(j["equilibrium"].contains(key));
 }
 

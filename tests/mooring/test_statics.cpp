@@ -10,6 +10,23 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from.
+/// Analytic vs central-difference tangent, relative to the column scale: steps 1e-5 m / 1e-7 rad give
+/// a truncation error O(h^2) ~ 1e-10 and round-off ~ 1e-16 F / h; 1e-5 leaves room for the
+/// Hermite-spline kinks of the line characteristics.
+constexpr double kTangentRelTol = 1e-5;
+/// Linear tension prediction for ship motions of ~1 cm / 0.02 deg: the neglected second-order term is
+/// (dT/dD)'' dD^2 / 2, below 0.2 % of the tension for these lines.
+constexpr double kJacobianPredictionRelTol = 2e-3;
+/// Displacement under a 5 kN / 200 kN m load against K^-1 F: the line characteristics stiffen over the
+/// displacement (non-linear by design); 5 %.
+constexpr double kSmallLoadLinearRelTol = 0.05;
+/// Report figures quoted as round numbers ("about 100 GN m/rad", "~40 t/m", "~270 t/m", report 8.2.2,
+/// 8.3 and App. B): the reconstruction of docs/withnell-bay.md is held to them within 15, 30 and 25 %.
+constexpr double kReportK66RelTol = 0.15;
+constexpr double kReportLineStiffnessRelTol = 0.30;
+constexpr double kReportFenderStiffnessRelTol = 0.25;
+
 Design small_design_with_lengths() {
   Design d = design_from_json(test::small_design_json(), "small.json");
   set_lengths_from_pretension(d);
@@ -39,7 +56,7 @@ void check_tangent(const MooringModel& model, const Eigen::VectorXd& u) {
   for (int j = 0; j < Ka.cols(); ++j) {
     const double scale = std::max(Kf.col(j).cwiseAbs().maxCoeff(), 1.0);
     INFO("column " << j);
-    CHECK((Ka.col(j) - Kf.col(j)).cwiseAbs().maxCoeff() / scale < 1e-5);
+    CHECK((Ka.col(j) - Kf.col(j)).cwiseAbs().maxCoeff() / scale < kTangentRelTol);
   }
 }
 
@@ -115,7 +132,7 @@ TEST_CASE("line tension Jacobians predict tension changes for small ship motions
   const auto states = model.line_states(u);
   for (std::size_t i = 0; i < states.size(); ++i) {
     const double predicted = eq.lines[i].tension_N + eq.lines[i].tension_jacobian.dot(dq);
-    CHECK(states[i].tension_N == Approx(predicted).epsilon(2e-3));
+    CHECK(states[i].tension_N == Approx(predicted).epsilon(kJacobianPredictionRelTol));
   }
 }
 
@@ -142,8 +159,8 @@ TEST_CASE("constant external force: equilibrium displacement matches the linear 
   const Equilibrium eq1 = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, load}));
   const Vec6 predicted = (eq0.mooring_stiffness + eq0.hydrostatic_stiffness).fullPivLu().solve(load);
   const Vec6 actual = eq1.displacement - eq0.displacement;
-  CHECK(actual[0] == Approx(predicted[0]).epsilon(0.05));
-  CHECK(actual[5] == Approx(predicted[5]).epsilon(0.05));
+  CHECK(actual[0] == Approx(predicted[0]).epsilon(kSmallLoadLinearRelTol));
+  CHECK(actual[5] == Approx(predicted[5]).epsilon(kSmallLoadLinearRelTol));
 }
 
 TEST_CASE("hydrostatic stiffness: g included, C55 from GML, coupling sign", "[statics][hydrostatics]") {
@@ -192,11 +209,11 @@ TEST_CASE("Withnell Bay reconstruction reproduces the report's stiffness figures
   // 8.2.2: k66 ~ 100 GN m/rad; 8.3: breast-line lateral stiffness ~47 t/m; App. B: lines ~40 t/m,
   // fenders ~270 t/m.
   const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}));
-  CHECK(eq.mooring_stiffness(5, 5) == Approx(1e11).epsilon(0.15));
+  CHECK(eq.mooring_stiffness(5, 5) == Approx(1e11).epsilon(kReportK66RelTol));
   double mean_k = 0;
   for (const auto& l : eq.lines) mean_k += l.axial_stiffness_N_m / eq.lines.size();
-  CHECK(units::N_to_tonnef(mean_k) == Approx(40.0).epsilon(0.3));
-  for (const auto& f : eq.fenders) CHECK(units::N_to_tonnef(f.stiffness_N_m) == Approx(270.0).epsilon(0.25));
+  CHECK(units::N_to_tonnef(mean_k) == Approx(40.0).epsilon(kReportLineStiffnessRelTol));
+  for (const auto& f : eq.fenders) CHECK(units::N_to_tonnef(f.stiffness_N_m) == Approx(270.0).epsilon(kReportFenderStiffnessRelTol));
 }
 
 TEST_CASE("GML from the waterplane's longitudinal inertia, or estimated", "[statics][design]") {
@@ -216,4 +233,79 @@ TEST_CASE("GML from the waterplane's longitudinal inertia, or estimated", "[stat
   CHECK(e.ship.laden.gml_m == Approx(d.ship.laden.gml_m).epsilon(0.12));
   j["ship"]["laden"]["gml_m"] = 300.0;
   CHECK_THROWS_AS(design_from_json(j, "both.json"), InputError);
+}
+
+TEST_CASE("tide study keeps a failing case (draft deeper than the water) and the good ones", "[statics][tide]") {
+  const Design d = small_design_with_lengths();
+  // Bottom at -15 m, 50 % draft 9 m: at -7 m the water is 8 m deep, the ship cannot float.
+  const auto rows = tide_study(d, {-0.5, -7.0, 0.5}, {50.0});
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].ok());
+  CHECK(rows[2].ok());
+  REQUIRE_FALSE(rows[1].ok());
+  CHECK(rows[1].failure->code == "bad_input");
+  CHECK(rows[1].failure->subject == "water level -7.00 m, loading 50 %");
+  CHECK(rows[1].failure->message.find("water depth") != std::string::npos);
+  // The good rows are the same as in a study without the bad level.
+  const auto clean = tide_study(d, {-0.5, 0.5}, {50.0});
+  REQUIRE(clean.size() == 2);
+  for (std::size_t i = 0; i < rows[0].value->delta_tension_N.size(); ++i) {
+    CHECK(rows[0].value->delta_tension_N[i] == clean[0].value->delta_tension_N[i]);
+    CHECK(rows[2].value->delta_tension_N[i] == clean[1].value->delta_tension_N[i]);
+  }
+}
+
+TEST_CASE("a copied Design is independent: changing the copy leaves the original's results unchanged", "[statics][design]") {
+  const Design original = small_design_with_lengths();
+  const BerthCondition c;
+  const Equilibrium before = solve_equilibrium(MooringModel(original, c));
+  const double wire_mbl_N = original.line_types.at("wire")->mbl_N;
+  const double length_m = original.lines[0].segments.back().unstretched_length_m;
+
+  Design copy = original;  // plain value: no clone() needed
+  copy.lines[0].segments.back().unstretched_length_m -= 0.5;  // shorten one line
+  LineType stiffer = *copy.line_types.at("wire");
+  stiffer.mbl_N *= 2.0;
+  copy.replace_line_type("wire", stiffer);
+  FenderType softer = *copy.fender_types.at("cell");
+  softer.rated_reaction_N = 1.0;
+  copy.replace_fender_type("cell", softer);
+
+  const Equilibrium changed = solve_equilibrium(MooringModel(copy, c));
+  const Equilibrium after = solve_equilibrium(MooringModel(original, c));
+  // The copy's change is real (the shortened line pulls harder) ...
+  CHECK(changed.lines[0].tension_N > before.lines[0].tension_N + 1.0);
+  CHECK(copy.lines[0].segments[0].type->mbl_N == 2.0 * wire_mbl_N);
+  // ... and the original is untouched, bit for bit.
+  CHECK(original.line_types.at("wire")->mbl_N == wire_mbl_N);
+  CHECK(original.lines[0].segments[0].type->mbl_N == wire_mbl_N);
+  CHECK(original.lines[0].segments.back().unstretched_length_m == length_m);
+  for (std::size_t i = 0; i < before.lines.size(); ++i) CHECK(after.lines[i].tension_N == before.lines[i].tension_N);
+  CHECK(after.displacement == before.displacement);
+  CHECK(original.fender_types.at("cell")->rated_reaction_N != 1.0);
+  // clone() is a thin alias of the copy.
+  CHECK(original.clone().lines[0].segments.back().unstretched_length_m ==
+        original.lines[0].segments.back().unstretched_length_m);
+}
+
+TEST_CASE("fender reaction above its rating is a structured statics warning with its source", "[statics][fender]") {
+  Design d = small_design_with_lengths();
+  FenderType low = *d.fender_types.at("cell");
+  low.rated_reaction_N = 1.0;  // 1 N: any contact exceeds it
+  low.rating_source = "test rating";
+  d.replace_fender_type("cell", low);
+  const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{}));
+  bool found = false;
+  for (const auto& w : eq.warnings)
+    if (w.code == "fender_over_rated_reaction") {
+      found = true;
+      CHECK(w.limit == 1.0);
+      CHECK(w.value > w.limit);
+      CHECK(w.unit == "N");
+      CHECK(w.message.find("test rating") != std::string::npos);
+    }
+  bool any_contact = false;
+  for (const auto& f : eq.fenders) any_contact |= f.in_contact && f.force_N > 1.0;
+  CHECK(found == any_contact);
+  CHECK(any_contact);
 }

@@ -310,7 +310,7 @@ TEST_CASE("Withnell design + tanker database: line std is the Jacobian quadratic
   CHECK(checked == 16);
   // The mass, draft and depth mismatch is reported.
   bool mass_warning = false;
-  for (const auto& w : r.warnings) mass_warning |= w.find("database displacement") != std::string::npos;
+  for (const auto& w : messages(r.warnings)) mass_warning |= w.find("database displacement") != std::string::npos;
   CHECK(mass_warning);
 }
 

@@ -51,7 +51,7 @@ TEST_CASE("yaw estimate validity warnings", "[yaw]") {
   in.draft_m = 10.0;
   const yaw::Estimate e = yaw::estimate_yaw(in);
   auto has = [&](const std::string& s) {
-    for (const auto& w : e.warnings)
+    for (const auto& w : messages(e.warnings))
       if (w.find(s) != std::string::npos) return true;
     return false;
   };

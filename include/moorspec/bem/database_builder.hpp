@@ -134,7 +134,10 @@ struct DatabaseBuildResult {
   wamit::Sidecar sidecar;
   DatabaseInvariants invariants;
   MeshHydrostatics hydrostatics;
-  std::vector<std::string> warnings;     ///< pre-run, invariant and check_database warnings
+  Diagnostics warnings;                  ///< pre-run, invariant and check_database warnings
+  /// Frequencies whose solve failed (code, "period T s", message): left out of the database, the
+  /// others kept (the build throws only when every frequency fails).
+  Diagnostics failed_frequencies;
   std::vector<double> irregular_periods_s;  ///< box estimate of the lowest interior periods [s]
   std::vector<FrequencyTiming> timings;  ///< per solved frequency, ascending omega
   int stored_panels = 0;                 ///< panels stored (half hull for symmetric meshes)
@@ -161,7 +164,8 @@ std::vector<double> parse_value_list(const std::string& text, const std::string&
 
 /// Solves every frequency and assembles the database with hydrostatics and mass. Throws
 /// InputError for an invalid mesh, a draft deeper than the water or invalid options (no periods,
-/// no headings, non-positive periods, duplicate periods); ModelError if a solve fails.
+/// no headings, non-positive periods, duplicate periods). A frequency whose solve fails is recorded in
+/// failed_frequencies and left out; ModelError only when every frequency fails.
 DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions& options);
 
 /// Mesh of a parametric hull (hull JSON, fit_hull) at a draft [m] with the given resolution.

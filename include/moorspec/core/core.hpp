@@ -54,11 +54,34 @@ class InputError : public std::runtime_error {
   std::string file_, json_path_, rule_;
 };
 
+/// Why a model could not be solved (stable: programs and studies group failures by it).
+enum class ModelErrorCode {
+  unspecified,       ///< "model_error": not classified yet
+  not_converged,     ///< an iteration (equilibrium, pretension, fixed point) did not converge
+  singular_system,   ///< a singular matrix (stiffness, Z(w))
+  unrestrained,      ///< a degree of freedom without restoring (named in the message)
+  outside_database,  ///< a frequency, heading, draft or depth outside the hydro database
+  no_energy,         ///< a sea state with (almost) no energy where the database has data
+  missing_data,      ///< the database lacks what the analysis needs (mass matrix, QTF, drift)
+  database_mismatch, ///< the database is of another ship (Lpp, beam, draft, displacement)
+};
+
+/// "model_error", "not_converged", "singular_system", "unrestrained", "outside_database",
+/// "no_energy", "missing_data", "database_mismatch".
+const char* to_string(ModelErrorCode code);
+
 /// A model that cannot be solved as given (unrestrained degree of freedom, an equilibrium that
 /// does not converge, a singular system at a frequency). Also exit status 2: the input is at fault.
+/// code() says which kind (ModelErrorCode::unspecified when thrown with a message only).
 class ModelError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ModelError(const std::string& message)
+      : std::runtime_error(message), code_(ModelErrorCode::unspecified) {}
+  ModelError(ModelErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  ModelErrorCode code() const { return code_; }
+
+ private:
+  ModelErrorCode code_;
 };
 
 /// Skew (cross-product) matrix: skew(a) * b == a.cross(b).

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/core/diagnostics.hpp"
 
 namespace moorspec {
 
@@ -253,11 +254,11 @@ struct QtfDiagonalCheck {
 /// carrying only the imaginary-part measure. Empty without a difference QTF.
 std::vector<QtfDiagonalCheck> check_qtf_diagonal(const HydroDatabase& db);
 
-/// Plausibility checks; each warning is one human-readable line with the numbers that
-/// triggered it: A/B asymmetry, B not positive semi-definite, A(0) < A(inf) on a diagonal,
+/// Plausibility checks; each warning (subject "database", a stable code) has one human-readable
+/// message with the numbers that triggered it: A/B asymmetry, B not positive semi-definite, A(0) < A(inf) on a diagonal,
 /// non-zero X2/X4/X6 at beta 0 and pi for a symmetric hull, beta vs -beta mismatch, Haskind
 /// vs diffraction disagreement, unknown water depth, missing mass.
-std::vector<std::string> check_database(const HydroDatabase& db, const HydroCheckOptions& options = {});
+Diagnostics check_database(const HydroDatabase& db, const HydroCheckOptions& options = {});
 
 // --- free-floating response -----------------------------------------------------------------
 

@@ -2,6 +2,7 @@
 // mooring lines, read from a JSON design file (format: docs/design-format.md).
 //
 // Plain objects: everything the statics and response modules use is a public field in SI units.
+// A Design is a regular value: copy it freely (optimisation trials, threaded batches).
 #pragma once
 
 #include <map>
@@ -72,27 +73,32 @@ struct Jetty {
 
 struct Design {
   std::string file;  // where it was read from (for messages)
+  /// The design file's "hydro" field (a database stem or directory), resolved relative to the
+  /// design file; "" when absent. One step of the database search path (response/berth_case.hpp).
+  std::string hydro_path;
   std::string name;
   double water_density_kg_m3 = units::rho_seawater_kg_m3;
   Ship ship;
   BerthPlacement berth;
   Jetty jetty;
-  std::map<std::string, std::unique_ptr<LineType>> line_types;
-  std::map<std::string, std::unique_ptr<FenderType>> fender_types;
+  /// Line and fender types, shared immutably by the segments and fenders that use them: a copy of
+  /// the design is independent (nothing reachable from it can be changed through another copy);
+  /// change a type with replace_line_type / replace_fender_type, which re-point this design only.
+  std::map<std::string, std::shared_ptr<const LineType>> line_types;
+  std::map<std::string, std::shared_ptr<const FenderType>> fender_types;
   std::vector<MooringLine> lines;
   PretensionReference pretension_reference;
   AddedMassEstimate added_mass;
   Vec6 viscous_damping = Vec6::Zero();  // additional linear damping per mode [N s/m, N m s/rad]
 
-  Design() = default;
-  Design(const Design&) = delete;
-  Design& operator=(const Design&) = delete;
-  Design(Design&&) = default;
-  Design& operator=(Design&&) = default;
-
   int dolphin_index(const std::string& id) const;  // -1 when absent
-  /// A deep copy (line and fender types re-pointed), for studies that modify a design.
-  Design clone() const;
+  /// Replaces the line type `name` (InputError when absent) in this design's table and in every
+  /// segment of this design that uses it; other copies keep theirs.
+  void replace_line_type(const std::string& name, LineType type);
+  /// Same for a fender type.
+  void replace_fender_type(const std::string& name, FenderType type);
+  /// A copy (kept for callers written before Design became a plain copyable value).
+  Design clone() const { return *this; }
 };
 
 /// Reads and validates a design file. Every error is an InputError naming the file, the JSON path,

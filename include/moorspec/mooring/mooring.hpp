@@ -4,6 +4,7 @@
 // Lines act in tension only (slack below their unstretched length), fenders in compression only.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +53,7 @@ struct LineType {
 
 /// One piece of a mooring line (e.g. 42 mm steel wire, 11 m polyester tail).
 struct LineSegment {
-  const LineType* type = nullptr;  // owned by the Design
+  std::shared_ptr<const LineType> type;  // immutable, shared with the Design's table
   double unstretched_length_m = 0.0;
   bool length_from_pretension = false;  // this segment takes up the length set by the pretension
 };
@@ -90,6 +91,9 @@ struct FenderType {
   MonotoneCurve reaction_of_deflection;  // x: deflection [m], y: reaction [N]
   double rated_deflection_m = 0.0;
   double rated_reaction_N = 0.0;
+  /// Where the rating comes from (e.g. the manufacturer's rated performance data, PIANC WG33
+  /// 2002 guidelines): printed with the rating checks.
+  std::string rating_source;
   double friction_coefficient = 0.0;     // hull-fender friction; shear capacity mu * R
   double panel_area_m2 = 0.0;            // for hull pressure (0: unknown)
 };
@@ -99,7 +103,7 @@ struct FenderType {
 struct Fender {
   std::string id;
   int dolphin_index = -1;
-  const FenderType* type = nullptr;
+  std::shared_ptr<const FenderType> type;  // immutable, shared with the Design's table
   int units = 1;                     // identical units behind one panel (report 6.2.3: two)
   Vec3 face_position_m = Vec3::Zero();  // X1, X2, elevation above datum
   Vec3 normal = Vec3::UnitY();

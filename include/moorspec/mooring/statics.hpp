@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "moorspec/core/diagnostics.hpp"
 #include "moorspec/mooring/design.hpp"
 
 namespace moorspec {
@@ -87,7 +88,7 @@ struct Equilibrium {
   int iterations = 0;
   double residual_norm = 0.0;
   Eigen::VectorXd state;                 // full generalised displacement u (ship + dolphins)
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// The non-linear static model of one berth condition. Holds its own copy of the lines so that
@@ -95,6 +96,8 @@ struct Equilibrium {
 class MooringModel {
  public:
   MooringModel(const Design& design, const BerthCondition& condition);
+  /// The model keeps a reference to the design: a temporary would dangle.
+  MooringModel(Design&&, const BerthCondition&) = delete;
 
   const Design& design() const { return *design_; }
   const BerthCondition& condition() const { return condition_; }
@@ -143,7 +146,7 @@ struct PretensionResult {
   std::vector<double> free_length_m;  // per line (NaN for lines without a target)
   double max_error_N = 0.0;
   int iterations = 0;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// The inverse problem the report's users solve by hand: set the free segment of every line with a
@@ -161,13 +164,17 @@ struct TideRow {
   double loading_pct = 0.0;
   std::vector<double> delta_tension_N;  // per line, relative to the reference state
   Vec6 displacement = Vec6::Zero();
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// The method of Table B.1: line-force changes per leg for water-level and loading changes relative
-/// to the pretension reference state (line lengths fixed at that state).
-std::vector<TideRow> tide_study(const Design& design_with_lengths, const std::vector<double>& levels_m,
-                                const std::vector<double>& loadings_pct, const StaticOptions& options = {});
+/// to the pretension reference state (line lengths fixed at that state). One outcome per
+/// (level, loading) pair, levels outermost: a case whose equilibrium fails (no convergence, a draft
+/// deeper than the water, ...) keeps its failure and the study goes on. The reference state itself
+/// must solve (ModelError otherwise: nothing to compare with).
+std::vector<CaseOutcome<TideRow>> tide_study(const Design& design_with_lengths, const std::vector<double>& levels_m,
+                                             const std::vector<double>& loadings_pct,
+                                             const StaticOptions& options = {});
 
 }  // namespace moorspec
 
@@ -192,7 +199,7 @@ struct TideComparison {
   std::vector<TideReferenceTable::Row> reference, model;  // same layout
   double rms_error_t = 0.0, max_abs_error_t = 0.0, sum_squared_error_t2 = 0.0;
   double reference_k66_N_m_rad = 0.0;  // mooring yaw stiffness at the reference state
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// Runs the tide study at the table's cases and compares per leg (errors in tonnes-force).

@@ -81,7 +81,7 @@ struct MotionSystem {
   Vec3 cog_from_database_origin_m = Vec3::Zero();  ///< r = G - O [m]
   Mat6 transport = Mat6::Identity();          ///< T(r)
   std::string hydrostatics_source;            ///< "design" / "database" (for reports)
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
   Mat6 stiffness() const { return hydrostatic_stiffness + mooring_stiffness; }
 };
 
@@ -125,6 +125,10 @@ struct Quantity {
   double mean = 0.0;   ///< static value [unit] (tension, fender force; 0 for motions)
   int index = -1;      ///< line/fender/point index in its list, mode for motions
   double mbl_N = 0.0;  ///< lines: minimum breaking load [N]
+  double limit_N = 0.0;  ///< lines: working load limit (MEG4, per material); fenders: rated reaction of its units [N]
+  double rated_deflection_m = 0.0;  ///< fenders: rated deflection [m]
+  double stiffness_N_m = 0.0;       ///< fenders: linearised stiffness at the mean [N/m]
+  std::string limit_source;         ///< where limit_N comes from
 };
 
 /// A named point of the ship whose translations are reported (ship frame relative to the CoG).
@@ -335,7 +339,7 @@ struct ResponseResult {
   Eigen::VectorXd mu_rad_s;           ///< LF grid (empty without drift)
   Eigen::MatrixXd low_frequency_spectra;
   double energy_fraction_in_range = 1.0;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// The chain of issue 3: (mean drift ->) static equilibrium at the condition, the linear system,
@@ -350,7 +354,8 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition, co
 struct DatabaseChoice {
   HydroDatabase database;
   std::string description;   ///< which file(s), draft, depth, interpolation weight
-  std::vector<std::string> warnings;
+  std::vector<std::string> stems;  ///< the database stem(s) read (two when blended in draft)
+  Diagnostics warnings;
 };
 
 /// Reads STEM, or picks from a directory of databases with JSON sidecars (stem.json) by draft and

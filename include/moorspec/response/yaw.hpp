@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/core/diagnostics.hpp"
 
 namespace moorspec {
 
@@ -42,7 +43,7 @@ struct Estimate {
   double mean_max_factor = 0.0;       // X6,max,rms / X6,s from eq. 8.12 with N (1.44 for N = 35)
   double yaw_mean_max_10min_deg = 0.0;
   double aft_factor = 1.0;            // 1.2 when waves come from aft (report: 10-20 % more)
-  std::vector<std::string> warnings;
+  Diagnostics warnings;
 };
 
 /// Eq. 8.6 with the validity checks of 8.2.3, eq. 8.7 and eq. 8.12 (N from the zero-crossing
