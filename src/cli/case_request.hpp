@@ -13,10 +13,15 @@ namespace moorspec::cli {
 inline response::CaseRequest case_request(const CLI::App& sub, const std::string& design, double water_level_m,
                                           double loading_pct, const std::string& hydro, bool force_hydro,
                                           bool require_database) {
+  // An option the command does not have (yaw-estimate has no --water-level) counts as not given.
+  auto given = [&](const char* name) {
+    const CLI::Option* o = sub.get_option_no_throw(name);
+    return o != nullptr && o->count() > 0;
+  };
   response::CaseRequest r;
   r.design_path = design;
-  if (sub.count("--water-level") > 0) r.water_level_m = water_level_m;
-  if (sub.count("--loading") > 0) r.loading_pct = loading_pct;
+  if (given("--water-level")) r.water_level_m = water_level_m;
+  if (given("--loading")) r.loading_pct = loading_pct;
   r.hydro = hydro;
   r.match.force = force_hydro;
   r.require_database = require_database;

@@ -6,6 +6,14 @@
 
 #include "core/quadrature.hpp"
 
+// The message is built only when a check fails: these functions run in the per-sea-state loop,
+// which must not allocate (tests/response/test_response_no_allocation.cpp found one std::string
+// per check, 12 allocations per sea state, when the message was a function argument).
+#define MOORSPEC_REQUIRE(ok, message) \
+  do {                                 \
+    if (!(ok)) throw ModelError(message); \
+  } while (0)
+
 namespace moorspec::statistics {
 
 namespace {
@@ -13,17 +21,14 @@ constexpr double kPi = units::pi;
 // sqrt(6)/pi: Gumbel scale beta per unit standard deviation.
 const double kGumbelScalePerStd = std::sqrt(6.0) / kPi;
 
-void require(bool ok, const std::string& message) {
-  if (!ok) throw ModelError(message);
-}
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
 SpectralMoments spectral_moments(const Eigen::VectorXd& omega, const Eigen::VectorXd& density) {
-  require(omega.size() == density.size(),
+  MOORSPEC_REQUIRE(omega.size() == density.size(),
           "spectral_moments: " + std::to_string(omega.size()) + " frequencies but " +
               std::to_string(density.size()) + " densities");
-  require(omega.size() >= 2, "spectral_moments: needs at least 2 frequencies");
+  MOORSPEC_REQUIRE(omega.size() >= 2, "spectral_moments: needs at least 2 frequencies");
   for (Eigen::Index i = 0; i < omega.size(); ++i) {
     if (!std::isfinite(omega[i]) || omega[i] < 0.0 || (i > 0 && !(omega[i] > omega[i - 1]))) {
       std::ostringstream o;
@@ -52,12 +57,12 @@ SpectralMoments spectral_moments(const Eigen::VectorXd& omega, const Eigen::Vect
 }
 
 ResponseStatistics response_statistics(const SpectralMoments& m) {
-  require(m.m0 >= 0.0 && m.m1 >= 0.0 && m.m2 >= 0.0 && m.m4 >= 0.0 && std::isfinite(m.m0) &&
+  MOORSPEC_REQUIRE(m.m0 >= 0.0 && m.m1 >= 0.0 && m.m2 >= 0.0 && m.m4 >= 0.0 && std::isfinite(m.m0) &&
               std::isfinite(m.m1) && std::isfinite(m.m2) && std::isfinite(m.m4),
           "response_statistics: spectral moments must be finite and >= 0");
   ResponseStatistics r;
   if (m.m0 == 0.0) return r;
-  require(m.m2 > 0.0 && m.m1 > 0.0,
+  MOORSPEC_REQUIRE(m.m2 > 0.0 && m.m1 > 0.0,
           "response_statistics: m0 > 0 but m1 or m2 = 0 (all energy at zero frequency): no period");
   r.sigma = std::sqrt(m.m0);
   r.significant_amplitude = 2.0 * r.sigma;         // eq. 8.7
@@ -83,15 +88,15 @@ nlohmann::json to_json(const ResponseStatistics& r) {
 }
 
 double number_of_cycles(double duration_s, double tz_s) {
-  require(duration_s > 0.0 && std::isfinite(duration_s),
+  MOORSPEC_REQUIRE(duration_s > 0.0 && std::isfinite(duration_s),
           "number_of_cycles: duration_s must be > 0 [s]");
-  require(tz_s > 0.0 && std::isfinite(tz_s), "number_of_cycles: tz_s must be > 0 [s]");
+  MOORSPEC_REQUIRE(tz_s > 0.0 && std::isfinite(tz_s), "number_of_cycles: tz_s must be > 0 [s]");
   return duration_s / tz_s;
 }
 
 double most_probable_maximum(double sigma, double n_cycles) {
-  require(sigma >= 0.0 && std::isfinite(sigma), "most_probable_maximum: sigma must be >= 0");
-  require(n_cycles >= 1.0 && std::isfinite(n_cycles),
+  MOORSPEC_REQUIRE(sigma >= 0.0 && std::isfinite(sigma), "most_probable_maximum: sigma must be >= 0");
+  MOORSPEC_REQUIRE(n_cycles >= 1.0 && std::isfinite(n_cycles),
           "most_probable_maximum: the number of cycles must be >= 1, got " + std::to_string(n_cycles));
   return sigma * std::sqrt(2.0 * std::log(n_cycles));
 }
@@ -99,8 +104,8 @@ double most_probable_maximum(double sigma, double n_cycles) {
 // ---------------------------------------------------------------------------------------------
 RayleighMaximaDistribution::RayleighMaximaDistribution(double sigma, double n_cycles)
     : sigma_(sigma), n_(n_cycles) {
-  require(sigma > 0.0 && std::isfinite(sigma), "RayleighMaximaDistribution: sigma must be > 0");
-  require(n_cycles >= 2.0 && std::isfinite(n_cycles),
+  MOORSPEC_REQUIRE(sigma > 0.0 && std::isfinite(sigma), "RayleighMaximaDistribution: sigma must be > 0");
+  MOORSPEC_REQUIRE(n_cycles >= 2.0 && std::isfinite(n_cycles),
           "RayleighMaximaDistribution: the number of cycles must be >= 2 (eq. 6.3 is an asymptotic "
           "form for many cycles), got " + std::to_string(n_cycles));
 }
@@ -118,7 +123,7 @@ double RayleighMaximaDistribution::pdf(double a) const {
 }
 
 double RayleighMaximaDistribution::quantile(double p) const {
-  require(p > std::exp(-n_) && p < 1.0,
+  MOORSPEC_REQUIRE(p > std::exp(-n_) && p < 1.0,
           "RayleighMaximaDistribution::quantile: p must be in (exp(-N), 1)");
   return sigma_ * std::sqrt(2.0 * std::log(n_ / -std::log(p)));
 }
@@ -171,14 +176,14 @@ double RayleighMaximaDistribution::std_gumbel() const {
 }
 
 double RayleighMaximaDistribution::expected_max_of_intervals_exact(double intervals) const {
-  require(intervals >= 1.0 && std::isfinite(intervals),
+  MOORSPEC_REQUIRE(intervals >= 1.0 && std::isfinite(intervals),
           "expected_max_of_intervals_exact: intervals must be >= 1");
   // max over m intervals = max over m N amplitudes: same form with N -> m N.
   return RayleighMaximaDistribution(sigma_, n_ * intervals).mean_exact();
 }
 
 double max_rms_over_significant_amplitude(double n_cycles) {
-  require(n_cycles >= 1.0 && std::isfinite(n_cycles),
+  MOORSPEC_REQUIRE(n_cycles >= 1.0 && std::isfinite(n_cycles),
           "max_rms_over_significant_amplitude: N must be >= 1");
   // eq. 8.12 over eq. 8.7 (X_s = 2 sigma); sigma cancels.
   return std::sqrt(2.0 * std::log(n_cycles) + 2.0 * kEulerGamma) / 2.0;
@@ -186,9 +191,9 @@ double max_rms_over_significant_amplitude(double n_cycles) {
 
 // ---------------------------------------------------------------------------------------------
 double gumbel_expected_max_of_intervals(double mean, double std, double intervals) {
-  require(std::isfinite(mean) && std >= 0.0 && std::isfinite(std),
+  MOORSPEC_REQUIRE(std::isfinite(mean) && std >= 0.0 && std::isfinite(std),
           "gumbel_expected_max_of_intervals: mean must be finite and std >= 0");
-  require(intervals >= 1.0 && std::isfinite(intervals),
+  MOORSPEC_REQUIRE(intervals >= 1.0 && std::isfinite(intervals),
           "gumbel_expected_max_of_intervals: intervals must be >= 1");
   // Y ~ Gumbel(u, beta) => max of n iid ~ Gumbel(u + beta ln n, beta): the mean shifts by beta ln n.
   return mean + std * kGumbelScalePerStd * std::log(intervals);
@@ -199,7 +204,7 @@ double expected_max_eq_6_5(double mean_of_maxima, double std_of_maxima, double i
 }
 
 double expected_max_eq_6_4(double mean_sq, double std_sq, double intervals) {
-  require(mean_sq >= 0.0, "expected_max_eq_6_4: the mean of squared maxima must be >= 0");
+  MOORSPEC_REQUIRE(mean_sq >= 0.0, "expected_max_eq_6_4: the mean of squared maxima must be >= 0");
   return std::sqrt(std::max(0.0, gumbel_expected_max_of_intervals(mean_sq, std_sq, intervals)));
 }
 
@@ -214,7 +219,7 @@ double eq_6_5(double mean_of_maxima, double variance_of_squared_maxima, double i
 }  // namespace as_printed
 
 MaximaSampleSummary summarise_maxima(const std::vector<double>& maxima, double intervals) {
-  require(maxima.size() >= 2, "summarise_maxima: needs at least 2 interval maxima, got " +
+  MOORSPEC_REQUIRE(maxima.size() >= 2, "summarise_maxima: needs at least 2 interval maxima, got " +
                                   std::to_string(maxima.size()));
   for (std::size_t i = 0; i < maxima.size(); ++i)
     if (!std::isfinite(maxima[i]))
@@ -240,7 +245,7 @@ MaximaSampleSummary summarise_maxima(const std::vector<double>& maxima, double i
 }
 
 double expected_max_eq_6_4_from_summary(double mean, double std, double intervals) {
-  require(mean >= 0.0 && std >= 0.0, "expected_max_eq_6_4_from_summary: mean and std must be >= 0");
+  MOORSPEC_REQUIRE(mean >= 0.0 && std >= 0.0, "expected_max_eq_6_4_from_summary: mean and std must be >= 0");
   // E[a^2] = mu^2 + s^2; std(a^2) ~ |d(a^2)/da| s = 2 mu s (first-order delta method).
   return expected_max_eq_6_4(mean * mean + std * std, 2.0 * mean * std, intervals);
 }
@@ -248,8 +253,8 @@ double expected_max_eq_6_4_from_summary(double mean, double std, double interval
 // ---------------------------------------------------------------------------------------------
 MeanPlusDynamic mean_plus_dynamic(double mean, double sigma, double tz_s, double duration_s,
                                   double threshold) {
-  require(std::isfinite(mean) && std::isfinite(threshold), "mean_plus_dynamic: mean must be finite");
-  require(sigma >= 0.0 && std::isfinite(sigma), "mean_plus_dynamic: sigma must be >= 0");
+  MOORSPEC_REQUIRE(std::isfinite(mean) && std::isfinite(threshold), "mean_plus_dynamic: mean must be finite");
+  MOORSPEC_REQUIRE(sigma >= 0.0 && std::isfinite(sigma), "mean_plus_dynamic: sigma must be >= 0");
   MeanPlusDynamic r;
   r.mean = mean;
   r.sigma = sigma;
