@@ -104,8 +104,10 @@ TEST_CASE("eq. 6.3 maxima table matches the exact integrals", "[response][statis
 }
 
 TEST_CASE("moorspec response CLI: Withnell design with the tanker database", "[response][cli]") {
+  // The tanker database is of another ship (displacement 10.2 % off at 50 % loading): refused
+  // unless forced (response/berth_case.hpp); this test exercises the CLI plumbing, so it forces.
   const std::string base = test::source_path("designs/withnell-bay/design.json") + " --hydro " +
-                           test::shared_data("wamit/mss-tanker/tanker");
+                           test::shared_data("wamit/mss-tanker/tanker") + " --force-hydro";
   std::string out, err;
   const int rc = test::run_cli("response " + base + " --hs 0.3 --tp 14 --gamma 5 --direction 189 --spreading cos2s:20:9 --json",
                                &out, &err);
