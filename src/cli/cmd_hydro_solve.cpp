@@ -112,7 +112,7 @@ void run(const SolveArgs& a) {
   std::cout << "; Haskind [%]:";
   for (int j = 0; j < 6; ++j) std::cout << " " << fixed(100 * inv.haskind_max_relative_difference_regular[j], 2);
   std::cout << "\n";
-  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+  for (const auto& w : r.warnings) std::cout << "  warning: " << w.message << "\n";
   std::cout << "  written";
   for (const auto& f : result_json(r, a.out_stem)["files"]) std::cout << " " << f.get<std::string>();
   std::cout << "\n";

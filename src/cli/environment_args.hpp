@@ -86,30 +86,5 @@ struct EnvironmentArgs {
 };
 
 /// JSON of the environment part of a response (mean loads, sources, U10).
-inline nlohmann::json environment_json(const response::EnvironmentSetup& e) {
-  auto loads = [](const Vec6& f) {
-    return nlohmann::json{{"surge_kN", f[0] / units::kN}, {"sway_kN", f[1] / units::kN},
-                          {"roll_kNm", f[3] / units::kN}, {"yaw_kNm", f[5] / units::kN}};
-  };
-  nlohmann::json j;
-  j["wind"] = e.wind;
-  j["current"] = e.current;
-  if (e.wind) {
-    j["wind_speed_10m_m_s"] = e.wind_speed_10m_m_s;
-    j["wind_direction_deg"] = units::to_deg(e.load_case.wind.direction_rad);
-    j["gust_spectrum"] = environment::gust_spectrum_name(e.load_case.wind.spectrum);
-    j["wind_coefficients"] = e.load_case.wind_coefficients.source;
-    j["mean_wind_load"] = loads(e.wind_load);
-  }
-  if (e.current) {
-    j["current_speed_m_s"] = e.load_case.current.speed_m_s;
-    j["current_direction_deg"] = units::to_deg(e.load_case.current.direction_rad);
-    j["current_coefficients"] = e.load_case.current_coefficients.source;
-    j["mean_current_load"] = loads(e.current_load);
-    j["current_linear_damping"] = e.load_case.current.linear_damping;
-  }
-  j["yaw_stiffness_from_coefficient_slope_kNm_per_rad"] = e.stiffness(5, 5) / units::kN;
-  return j;
-}
 
 }  // namespace moorspec::cli

@@ -122,15 +122,21 @@ HydroDatabase interpolate(HydroDatabase a, const HydroDatabase& b, double t) {
 void mismatch_warnings(DatabaseChoice& c, std::optional<double> db_draft, double db_depth, double draft_m,
                        double depth_m) {
   if (db_draft && std::abs(*db_draft - draft_m) > 0.05 * draft_m)
-    c.warnings.push_back("hydro database draft " + num(*db_draft, 4) + " m differs from the ship's " +
-                         num(draft_m, 4) + " m at this loading");
-  if (!db_draft) c.warnings.push_back("hydro database states no draft (no sidecar): draft match not checked");
+    c.warnings.push_back(warning("database_draft_mismatch", "database",
+                                 "hydro database draft " + num(*db_draft, 4) + " m differs from the ship's " +
+                                     num(draft_m, 4) + " m at this loading",
+                                 *db_draft, draft_m, "m"));
+  if (!db_draft)
+    c.warnings.push_back(warning("database_draft_unknown", "database",
+                                 "hydro database states no draft (no sidecar): draft match not checked"));
   if (std::isnan(db_depth))
-    c.warnings.push_back("hydro database states no water depth");
+    c.warnings.push_back(warning("database_depth_unknown", "database", "hydro database states no water depth"));
   else if (depth_distance(db_depth, depth_m) > 0.1)
-    c.warnings.push_back("hydro database water depth " + depth_text(db_depth) + " differs from the berth's " +
-                         depth_text(depth_m) + " (solver verification only: shallow-water added mass, damping "
-                         "and excitation differ strongly)");
+    c.warnings.push_back(warning("database_depth_mismatch", "database",
+                                 "hydro database water depth " + depth_text(db_depth) + " differs from the berth's " +
+                                     depth_text(depth_m) + " (solver verification only: shallow-water added mass, "
+                                     "damping and excitation differ strongly)",
+                                 db_depth, depth_m, "m"));
 }
 
 }  // namespace
@@ -144,9 +150,10 @@ struct AtDepth {
   std::string description;
   std::optional<double> draft_m;  ///< the database's draft (the ship's when interpolated)
   double depth_m = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::string> stems;  ///< the stems read (for the ship-match check)
 };
 
-AtDepth database_at_depth(const std::vector<const Entry*>& group, double draft_m, std::vector<std::string>& warnings) {
+AtDepth database_at_depth(const std::vector<const Entry*>& group, double draft_m, Diagnostics& warnings) {
   const Entry* below = nullptr;
   const Entry* above = nullptr;
   const Entry* nearest = group.front();
@@ -169,16 +176,19 @@ AtDepth database_at_depth(const std::vector<const Entry*>& group, double draft_m
                         " m) and " + above->stem + " (draft " + num(*above->sidecar.draft_m) + " m), weight " +
                         num(t, 3) + ", depth " + depth_text(below->sidecar.water_depth_m);
       out.draft_m = draft_m;
+      out.stems = {below->stem, above->stem};
       return out;
     }
-    warnings.push_back("databases " + below->stem + " and " + above->stem +
-                       " have different grids: not interpolated, nearest draft used");
+    warnings.push_back(warning("database_not_interpolated", "database",
+                               "databases " + below->stem + " and " + above->stem +
+                                   " have different grids: not interpolated, nearest draft used"));
   }
   out.database = wamit::read_database(nearest->stem);
   out.description = nearest->stem + " (draft " +
                     (nearest->sidecar.draft_m ? num(*nearest->sidecar.draft_m) + " m" : std::string("unknown")) +
                     ", depth " + depth_text(nearest->sidecar.water_depth_m) + ")";
   out.draft_m = nearest->sidecar.draft_m;
+  out.stems = {nearest->stem};
   return out;
 }
 
@@ -222,14 +232,18 @@ DatabaseChoice choose_from_directory(const std::string& path, const std::vector<
       c.database.water_depth_m = depth_m;
       c.description = "interpolated in depth between " + num(below) + " m [" + a.description + "] and " + num(above) +
                       " m [" + b.description + "], weight " + num(t, 3) + " on the deeper" + of;
+      c.stems = a.stems;
+      c.stems.insert(c.stems.end(), b.stems.begin(), b.stems.end());
       mismatch_warnings(c, a.draft_m, depth_m, draft_m, depth_m);
       return c;
     }
-    c.warnings.push_back("databases at depths " + num(below) + " and " + num(above) +
-                         " m have different grids or drafts: not interpolated in depth, nearest depth used");
+    c.warnings.push_back(warning("database_not_interpolated", "database",
+                                 "databases at depths " + num(below) + " and " + num(above) +
+                                     " m have different grids or drafts: not interpolated in depth, nearest depth used"));
   }
   AtDepth n = database_at_depth(entries_at_depth(entries, nearest_depth), draft_m, c.warnings);
   c.database = std::move(n.database);
+  c.stems = n.stems;
   c.description = n.description + ", nearest depth" + of;
   mismatch_warnings(c, n.draft_m, n.depth_m, draft_m, depth_m);
   return c;
@@ -257,6 +271,7 @@ DatabaseChoice choose_database(const std::string& path, double draft_m, double d
   if (!fs::exists(path + ".1"))
     throw InputError(path, "", "neither a directory of hydro databases nor a database stem (no " + path + ".1)");
   c.database = wamit::read_database(path);
+  c.stems = {path};
   std::optional<double> draft;
   if (fs::exists(path + ".json")) draft = wamit::read_sidecar(path + ".json").draft_m;
   c.description = path + " (depth " + depth_text(c.database.water_depth_m) + ")";

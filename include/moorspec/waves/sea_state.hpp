@@ -52,11 +52,12 @@ struct SeaStateCurrent {
 
 /// A discretised sea state.
 struct DirectionalSeaState {
-  std::optional<SeaStateWind> wind;        ///< from the file's "wind" object, if any
-  std::optional<SeaStateCurrent> current;  ///< from the file's "current" object, if any
   std::string name;
   std::vector<WaveSystem> systems;       ///< the input systems (for reports)
   std::vector<SeaComponent> components;  ///< the directional components (for solvers)
+  // Last, so that {name, systems, components} aggregate initialisation keeps working.
+  std::optional<SeaStateWind> wind;        ///< from the file's "wind" object, if any
+  std::optional<SeaStateCurrent> current;  ///< from the file's "current" object, if any
 
   /// Total (omnidirectional) density at omega [m^2 s/rad]: sum over components.
   double density_m2s_rad(double omega_rad_s) const;
