@@ -1,0 +1,104 @@
+// Predicting a campaign's periods with the response chain (issue 8): the measured conditions as
+// given (baseline) or adjusted by the parameters of a model extension. One prediction is one
+// response::analyse (statics, one LU per frequency with all headings as right-hand sides, spectra,
+// slow drift, eq. 6.3-6.5 statistics); designs and hydro databases are loaded once and shared.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "moorspec/mooring/design.hpp"
+#include "moorspec/response/response.hpp"
+#include "moorspec/validation/campaign.hpp"
+#include "moorspec/waves/sea_state.hpp"
+
+namespace moorspec::validation {
+
+/// The parameters of every model extension; the defaults are the baseline model (measured
+/// conditions as given). Each candidate cause of docs/validation.md moves one of them.
+struct ModelAdjustment {
+  double direction_offset_deg = 0.0;   ///< berth mean direction = buoy direction + offset [deg]
+  double spreading_factor = 1.0;       ///< berth spreading width = factor x buoy width [-]
+  double shoaling_factor = 1.0;        ///< berth Hs = factor x buoy Hs [-] (all wave systems)
+  double period_factor = 1.0;          ///< berth Tp = factor x Tp from the record [-]
+  double tail_strain_factor = 1.0;     ///< synthetic (tail) strain x factor: stiffness / factor [-]
+  double pretension_factor = 1.0;      ///< every pretension target x factor [-]
+  double water_level_offset_m = 0.0;   ///< water level + offset [m] (line angles; database kept)
+  double loading_offset_pct = 0.0;     ///< loading + offset [%], clamped to 0..100 (mass, draft,
+                                       ///< inertia, fairlead heights, database by draft)
+  double roll_damping_factor = 1.0;    ///< design's viscous roll damping x factor [-]
+  double sway_yaw_damping_ratio = 0.0; ///< extra linear sway and yaw damping [fraction of critical
+                                       ///< of the moored sway/yaw modes of the baseline]
+  double slow_drift_factor = 1.0;      ///< low-frequency (slow-drift) response std x factor [-]
+};
+
+/// One line's predicted statistics, comparable with LineStatistics [N].
+struct LinePrediction {
+  int id = 0;
+  double mean_N = 0;        ///< static tension
+  double std_N = 0;         ///< sigma (WF + LF)
+  double max_mean_N = 0;    ///< mean 10-min maximum above the mean (eq. 6.3, exact moments)
+  double max_std_N = 0;     ///< std of the 10-min maxima (eq. 6.3)
+  double max_3h_N = 0;      ///< expected 3-h maximum (eq. 6.4 or 6.5 as response::analyse chose)
+};
+
+struct PeriodPrediction {
+  std::vector<LinePrediction> lines;
+  std::vector<std::string> warnings;
+  const LinePrediction* find(int id) const;
+};
+
+struct PredictionOptions {
+  response::ResponseOptions response;  ///< the chain's options (grid, statistics, drift)
+  int spreading_headings = 15;         ///< headings of the wrapped-normal spreading (tested converged)
+};
+
+/// A full response of a period (for the synthetic generator: transfer functions and spectra).
+struct PeriodResponse {
+  response::ResponseResult result;
+  std::shared_ptr<const response::DatabaseChoice> database;
+  waves::DirectionalSeaState sea;
+  double slow_drift_factor = 1.0;
+};
+
+/// Tm01 / Tp of a JONSWAP spectrum with peak enhancement gamma [-] (numerical moments).
+double jonswap_tm01_over_tp(double gamma);
+
+/// The period's conditions replaced by a reference run's inputs (water level, waves), so that
+/// moorspec and the reference simulation can be compared on identical inputs.
+Period with_run_inputs(const Period& period, const ReferenceRun& run);
+
+/// Predicts periods of one campaign. Thread-safe: predict() may run in parallel.
+class CampaignModel {
+ public:
+  /// Reads the campaign's design (InputError naming the campaign when it is missing) and keeps the
+  /// hydro location (the campaign's, else `default_hydro`).
+  CampaignModel(const Campaign& campaign, const std::string& default_hydro, PredictionOptions options = {});
+
+  PeriodPrediction predict(const Period& period, const ModelAdjustment& adjustment) const;
+  PeriodResponse respond(const Period& period, const ModelAdjustment& adjustment) const;
+  /// The sea state at the berth for the given records and adjustment.
+  waves::DirectionalSeaState sea_state(const std::vector<WaveRecord>& waves, const ModelAdjustment& adjustment) const;
+  /// Why a period cannot be predicted (empty when it can): no waves, bad spreading, ...
+  std::string unpredictable_reason(const Period& period) const;
+  const std::string& hydro_location() const { return hydro_; }
+
+ private:
+  std::shared_ptr<const Design> design_for(const ModelAdjustment& a) const;
+  std::shared_ptr<const response::DatabaseChoice> database_for(double draft_m, double depth_m) const;
+  Vec6 sway_yaw_critical_damping(const Period& period) const;
+
+  nlohmann::json design_json_;
+  std::string design_file_, hydro_;
+  PredictionOptions options_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::pair<double, double>, std::shared_ptr<const Design>> designs_;
+  mutable std::map<std::pair<double, double>, std::shared_ptr<const response::DatabaseChoice>> databases_;
+  mutable std::map<std::string, Vec6> critical_damping_;
+};
+
+}  // namespace moorspec::validation

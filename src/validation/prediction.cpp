@@ -1,0 +1,216 @@
+// Predictions of campaign periods (issue 8); see prediction.hpp.
+#include "moorspec/validation/prediction.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "moorspec/core/json_input.hpp"
+#include "moorspec/mooring/statics.hpp"
+#include "moorspec/waves/spectrum.hpp"
+
+namespace moorspec::validation {
+namespace fs = std::filesystem;
+
+const LinePrediction* PeriodPrediction::find(int id) const {
+  for (const auto& l : lines)
+    if (l.id == id) return &l;
+  return nullptr;
+}
+
+double jonswap_tm01_over_tp(double gamma) {
+  // Tm01 = 2 pi m0 / m1 of the spectrum with Tp = 1 s (trapezoid on a fine grid to 12 wp: the
+  // omega^-5 tail beyond holds < 1e-5 of m1).
+  waves::JonswapParameters p;
+  p.hs_m = 1.0;
+  p.tp_s = 1.0;
+  p.gamma = gamma;
+  const auto s = waves::make_jonswap(p);
+  const double wp = 2.0 * units::pi;
+  double m0 = 0, m1 = 0, prev0 = 0, prev1 = 0;
+  const int n = 6000;
+  const double dw = 12.0 * wp / n;
+  for (int i = 1; i <= n; ++i) {
+    const double w = i * dw, d = s->density_m2s_rad(w);
+    m0 += 0.5 * (prev0 + d) * dw;
+    m1 += 0.5 * (prev1 + w * d) * dw;
+    prev0 = d;
+    prev1 = w * d;
+  }
+  return 2.0 * units::pi * m0 / m1;
+}
+
+Period with_run_inputs(const Period& period, const ReferenceRun& run) {
+  Period p = period;
+  p.water_level_m = run.water_level_m;
+  p.waves = run.waves;
+  p.wind = run.wind;
+  p.current = run.current;
+  return p;
+}
+
+CampaignModel::CampaignModel(const Campaign& campaign, const std::string& default_hydro, PredictionOptions options)
+    : options_(std::move(options)) {
+  design_file_ = campaign.design_path;
+  if (design_file_.empty() || !fs::exists(design_file_))
+    throw InputError(campaign.file, "/design", "design file \"" + design_file_ + "\" not found");
+  design_json_ = parse_json_file(design_file_);
+  hydro_ = campaign.hydro_path.empty() ? default_hydro : campaign.hydro_path;
+  if (hydro_.empty() || !fs::exists(hydro_))
+    throw InputError(campaign.file, "/hydro", "hydro database \"" + hydro_ + "\" not found");
+  design_for(ModelAdjustment{});  // validates the design once, up front
+}
+
+std::shared_ptr<const Design> CampaignModel::design_for(const ModelAdjustment& a) const {
+  const std::pair<double, double> key{a.tail_strain_factor, a.pretension_factor};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = designs_.find(key);
+    if (it != designs_.end()) return it->second;
+  }
+  nlohmann::json j = design_json_;
+  // Tension-independent tail stiffness change: the synthetic (tail) segments' strain x factor.
+  if (a.tail_strain_factor != 1.0 && j.contains("line_types"))
+    for (auto& [name, t] : j["line_types"].items())
+      if (t.value("material", "") == "synthetic" && t.contains("strain_pct"))
+        for (auto& s : t["strain_pct"]) s = s.get<double>() * a.tail_strain_factor;
+  if (a.pretension_factor != 1.0 && j.contains("lines"))
+    for (auto& l : j["lines"]) {
+      if (l.contains("pretension_t")) l["pretension_t"] = l["pretension_t"].get<double>() * a.pretension_factor;
+      if (l.contains("pretension_kN")) l["pretension_kN"] = l["pretension_kN"].get<double>() * a.pretension_factor;
+    }
+  auto d = std::make_shared<Design>(design_from_json(j, design_file_));
+  set_lengths_from_pretension(*d);
+  std::lock_guard<std::mutex> lock(mutex_);
+  designs_.emplace(key, d);
+  return d;
+}
+
+std::shared_ptr<const response::DatabaseChoice> CampaignModel::database_for(double draft_m, double depth_m) const {
+  const std::pair<double, double> key{std::round(draft_m * 1000) / 1000, std::round(depth_m * 1000) / 1000};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = databases_.find(key);
+    if (it != databases_.end()) return it->second;
+  }
+  auto c = std::make_shared<response::DatabaseChoice>(response::choose_database(hydro_, key.first, key.second));
+  c->database = response::prepare_headings(c->database);
+  std::lock_guard<std::mutex> lock(mutex_);
+  databases_.emplace(key, c);
+  return c;
+}
+
+waves::DirectionalSeaState CampaignModel::sea_state(const std::vector<WaveRecord>& records,
+                                                    const ModelAdjustment& a) const {
+  std::vector<waves::WaveSystem> systems;
+  for (const auto& w : records) {
+    if (!(w.hs_m > 0)) continue;
+    waves::JonswapParameters p;
+    p.hs_m = w.hs_m;
+    p.gamma = w.gamma;
+    p.tp_s = (w.period_is_tm01 ? w.period_s / jonswap_tm01_over_tp(w.gamma) : w.period_s) * a.period_factor;
+    waves::WaveSystem s;
+    s.label = w.label;
+    s.spectrum = waves::make_jonswap(p);
+    s.direction_rad = (w.direction_deg + a.direction_offset_deg) * units::deg;
+    s.shoaling_factor = a.shoaling_factor;
+    const double width = w.spreading_deg.value_or(0.0) * a.spreading_factor;
+    if (width > 0.25) {
+      s.spreading.type = waves::SpreadingType::wrapped_normal;
+      s.spreading.sigma_rad = (width) * units::deg;
+      s.spreading.headings = options_.spreading_headings;
+    }
+    systems.push_back(std::move(s));
+  }
+  return waves::make_sea_state(std::move(systems));
+}
+
+std::string CampaignModel::unpredictable_reason(const Period& period) const {
+  bool any = false;
+  for (const auto& w : period.waves) any = any || w.hs_m > 0;
+  if (!any) return "no wave system with Hs > 0 (only wave loads are modelled)";
+  return "";
+}
+
+Vec6 CampaignModel::sway_yaw_critical_damping(const Period& period) const {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = critical_damping_.find(period.id);
+    if (it != critical_damping_.end()) return it->second;
+  }
+  // 2 (M + A(w_n))_ii w_n of the baseline's moored sway and yaw modes: the extension's damping is
+  // then a fraction of critical, comparable between periods.
+  const PeriodResponse base = respond(period, ModelAdjustment{});
+  Vec6 crit = Vec6::Zero();
+  for (int i : {1, 5}) {
+    const double tn = base.result.modes.period_s[i];
+    if (!std::isfinite(tn) || tn <= 0) continue;
+    const double wn = 2.0 * units::pi / tn;
+    Mat6 am, bm;
+    response::radiation_at_cog(base.database->database, base.result.system.transport, wn, am, bm);
+    crit[i] = 2.0 * (base.result.system.mass(i, i) + am(i, i)) * wn;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  critical_damping_.emplace(period.id, crit);
+  return crit;
+}
+
+PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustment& a) const {
+  const std::string why = unpredictable_reason(period);
+  if (!why.empty()) throw ModelError("period " + period.id + ": " + why);
+  std::shared_ptr<const Design> shared = design_for(a);
+  const Design* design = shared.get();
+  Design modified;
+  if (a.roll_damping_factor != 1.0 || a.sway_yaw_damping_ratio != 0.0) {
+    modified = shared->clone();
+    modified.viscous_damping[3] *= a.roll_damping_factor;
+    if (a.sway_yaw_damping_ratio != 0.0) {
+      const Vec6 crit = sway_yaw_critical_damping(period);
+      modified.viscous_damping[1] += a.sway_yaw_damping_ratio * crit[1];
+      modified.viscous_damping[5] += a.sway_yaw_damping_ratio * crit[5];
+    }
+    design = &modified;
+  }
+  const double loading = std::clamp(period.loading_pct + a.loading_offset_pct, 0.0, 100.0);
+  const LoadingCondition lc = design->ship.at_loading(loading);
+  // The database is chosen at the recorded water level: the water-level extension acts on the line
+  // geometry only (robust to the database's depth step until depth interpolation exists).
+  const double depth = period.water_level_m - design->jetty.bottom_level_m;
+  PeriodResponse out;
+  out.database = database_for(lc.draft_m, depth);
+  out.sea = sea_state(period.waves, a);
+  out.slow_drift_factor = a.slow_drift_factor;
+  BerthCondition condition;
+  condition.water_level_m = period.water_level_m + a.water_level_offset_m;
+  condition.loading_pct = loading;
+  out.result = response::analyse(*design, condition, out.database->database, out.sea, options_.response);
+  return out;
+}
+
+PeriodPrediction CampaignModel::predict(const Period& period, const ModelAdjustment& a) const {
+  const PeriodResponse r = respond(period, a);
+  PeriodPrediction p;
+  p.warnings = r.result.warnings;
+  const double f2 = a.slow_drift_factor * a.slow_drift_factor;
+  for (std::size_t i = 0; i < r.result.quantities.size(); ++i) {
+    const auto& q = r.result.quantities[i];
+    if (q.quantity.kind != response::QuantityKind::line) continue;
+    const Eigen::Index row = static_cast<Eigen::Index>(i);
+    const auto mw = response::row_moments(r.result.omega_rad_s, r.result.wave_spectra, row);
+    statistics::SpectralMoments ml;
+    if (r.result.mu_rad_s.size() > 1) ml = response::row_moments(r.result.mu_rad_s, r.result.low_frequency_spectra, row);
+    const statistics::SpectralMoments mt{mw.m0 + f2 * ml.m0, mw.m1 + f2 * ml.m1, mw.m2 + f2 * ml.m2,
+                                         mw.m4 + f2 * ml.m4};
+    const auto st = response::quantity_statistics(mt, q.quantity.mean, options_.response.statistics);
+    LinePrediction l;
+    l.id = q.quantity.index + 1;
+    l.mean_N = q.quantity.mean;
+    l.std_N = st.std;
+    l.max_mean_N = st.mean_max_interval;
+    l.max_std_N = st.std_max_interval;
+    l.max_3h_N = st.max_duration;
+    p.lines.push_back(l);
+  }
+  return p;
+}
+
+}  // namespace moorspec::validation
