@@ -128,6 +128,17 @@ std::string CampaignModel::unpredictable_reason(const Period& period) const {
   bool any = false;
   for (const auto& w : period.waves) any = any || w.hs_m > 0;
   if (!any) return "no wave system with Hs > 0 (only wave loads are modelled)";
+  // The response chain needs the waves' energy inside the database's frequency range.
+  const std::shared_ptr<const Design> d = design_for(ModelAdjustment{});
+  const LoadingCondition lc = d->ship.at_loading(period.loading_pct);
+  const auto db = database_for(lc.draft_m, period.water_level_m - d->jetty.bottom_level_m);
+  const auto sea = sea_state(period.waves, ModelAdjustment{});
+  const double lo = db->database.omega_rad_s.front(), hi = db->database.omega_rad_s.back();
+  const double fraction = waves::energy_fraction_in_range(sea, lo, hi);
+  if (fraction < options_.response.min_energy_fraction)
+    return "only " + std::to_string(100.0 * fraction).substr(0, 4) + " % of the wave energy lies inside the hydro database's " +
+           std::to_string(2 * units::pi / hi).substr(0, 4) + ".." + std::to_string(2 * units::pi / lo).substr(0, 5) +
+           " s (short sea waves below its shortest period)";
   return "";
 }
 
