@@ -277,8 +277,10 @@ nlohmann::json flow_json(const std::optional<FlowRecord>& f) {
 nlohmann::json campaign_json(const Campaign& c) {
   nlohmann::json j;
   j["name"] = c.name;
-  j["design"] = c.design_path;
-  j["hydro"] = c.hydro_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.hydro_path);
+  // Absolute paths: the written file may live anywhere.
+  j["design"] = fs::absolute(c.design_path).lexically_normal().string();
+  j["hydro"] = c.hydro_path.empty() ? nlohmann::json(nullptr)
+                                    : nlohmann::json(fs::absolute(c.hydro_path).lexically_normal().string());
   j["force_unit"] = "t";
   nlohmann::json groups = nlohmann::json::array();
   for (const auto& g : c.groups) groups.push_back({{"name", g.name}, {"lines", g.lines}});

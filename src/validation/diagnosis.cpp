@@ -432,10 +432,15 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
 
 ValidationResult validate(const Campaign& c, const std::string& default_hydro, const ValidationOptions& o,
                           const EmulatorNodes* reuse, EmulatorNodes* keep) {
+  const CampaignModel model(c, default_hydro, o.prediction);
+  return validate(c, model, o, reuse, keep);
+}
+
+ValidationResult validate(const Campaign& c, const CampaignModel& model, const ValidationOptions& o,
+                          const EmulatorNodes* reuse, EmulatorNodes* keep) {
   const auto t0 = Clock::now();
   ValidationResult res;
   res.campaign = c.name.empty() ? c.file : c.name;
-  const CampaignModel model(c, default_hydro, o.prediction);
   say(o, "validate: baseline predictions of " + std::to_string(c.periods.size()) + " periods");
   Prepared prep = prepare(c, model, o, true, ModelAdjustment{}, res.predictions);
   res.periods = prep.reports;

@@ -2,7 +2,10 @@
 #include "moorspec/validation/prediction.hpp"
 
 #include <algorithm>
+#include <complex>
 #include <filesystem>
+#include <random>
+#include <unsupported/Eigen/FFT>
 
 #include "moorspec/core/json_input.hpp"
 #include "moorspec/mooring/statics.hpp"
@@ -15,6 +18,92 @@ const LinePrediction* PeriodPrediction::find(int id) const {
   for (const auto& l : lines)
     if (l.id == id) return &l;
   return nullptr;
+}
+
+Eigen::MatrixXd simulate_line_records(const PeriodResponse& r, int intervals, double dt, double interval_s,
+                                      std::uint64_t seed) {
+  const auto& res = r.result;
+  std::vector<Eigen::Index> line_rows;
+  for (std::size_t i = 0; i < res.quantities.size(); ++i)
+    if (res.quantities[i].quantity.kind == response::QuantityKind::line) line_rows.push_back(static_cast<Eigen::Index>(i));
+  const Eigen::Index Q = static_cast<Eigen::Index>(line_rows.size());
+  const long samples = std::lround(intervals * interval_s / dt);
+  long m = 1;
+  while (m < samples) m *= 2;
+  const double dw = 2.0 * units::pi / (static_cast<double>(m) * dt);
+  // Wave-frequency part on the record's Fourier grid inside the response grid's range: the
+  // transfer functions of the truth's own system (one LU per frequency, all headings).
+  const double lo = res.omega_rad_s[0], hi = res.omega_rad_s[res.omega_rad_s.size() - 1];
+  std::vector<long> bins;
+  for (long j = 1; j < m / 2; ++j)
+    if (j * dw >= lo && j * dw <= hi) bins.push_back(j);
+  Eigen::VectorXd omega(static_cast<Eigen::Index>(bins.size()));
+  for (std::size_t k = 0; k < bins.size(); ++k) omega[static_cast<Eigen::Index>(k)] = bins[k] * dw;
+  Eigen::MatrixXd rows(Q, 6);
+  for (Eigen::Index q = 0; q < Q; ++q) rows.row(q) = res.quantities[static_cast<std::size_t>(line_rows[q])].quantity.row;
+  const response::TransferTable table = response::compute_transfer(r.database->database, res.system, omega, rows);
+  const std::size_t nh = table.heading_count();
+
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * units::pi);
+  std::vector<Eigen::VectorXcd> spectrum(static_cast<std::size_t>(Q), Eigen::VectorXcd::Zero(m));
+  for (const auto& comp : r.sea.components) {
+    const FrequencyBracket b = table.heading_bracket(comp.heading_rad);
+    for (std::size_t k = 0; k < bins.size(); ++k) {
+      const double s = comp.spectrum->density_m2s_rad(omega[static_cast<Eigen::Index>(k)]);
+      if (!(s > 0)) continue;
+      const std::complex<double> a = std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
+      const Eigen::Index c0 = static_cast<Eigen::Index>(k * nh + b.lower), c1 = static_cast<Eigen::Index>(k * nh + b.upper);
+      for (Eigen::Index q = 0; q < Q; ++q)
+        spectrum[static_cast<std::size_t>(q)][bins[k]] +=
+            a * ((1.0 - b.weight_upper) * table.output(q, c0) + b.weight_upper * table.output(q, c1));
+    }
+  }
+  // Low-frequency part: each line's own slow-drift spectrum (x factor^2), independent phases.
+  if (res.mu_rad_s.size() > 1) {
+    const double f2 = r.slow_drift_factor * r.slow_drift_factor;
+    const double mlo = res.mu_rad_s[0], mhi = res.mu_rad_s[res.mu_rad_s.size() - 1];
+    for (Eigen::Index q = 0; q < Q; ++q) {
+      const Eigen::Index row = line_rows[q];
+      Eigen::Index i = 0;
+      for (long j = 1; j < m / 2 && j * dw <= mhi; ++j) {
+        const double mu = j * dw;
+        if (mu < mlo) continue;
+        while (i + 2 < res.mu_rad_s.size() && res.mu_rad_s[i + 1] < mu) ++i;
+        const double t = (mu - res.mu_rad_s[i]) / (res.mu_rad_s[i + 1] - res.mu_rad_s[i]);
+        const double s = f2 * ((1 - t) * res.low_frequency_spectra(row, i) + t * res.low_frequency_spectra(row, i + 1));
+        if (s > 0) spectrum[static_cast<std::size_t>(q)][j] += std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
+      }
+    }
+  }
+  // x(t_n) = Re sum_j c_j exp(i w_j t_n): inverse DFT (Eigen's inverse divides by m).
+  Eigen::FFT<double> fft;
+  Eigen::MatrixXd out(Q, samples);
+  Eigen::VectorXcd time(m);
+  for (Eigen::Index q = 0; q < Q; ++q) {
+    fft.inv(time, spectrum[static_cast<std::size_t>(q)]);
+    const double mean = res.quantities[static_cast<std::size_t>(line_rows[q])].quantity.mean;
+    for (long n = 0; n < samples; ++n) out(q, n) = mean + static_cast<double>(m) * time[n].real();
+  }
+  return out;
+}
+
+std::vector<LineStatistics> reduce_record(const Eigen::MatrixXd& rec, const std::vector<int>& ids, int n, long per,
+                                          const std::vector<int>& springs, bool overall_mean_reference) {
+  std::vector<LineStatistics> out;
+  for (Eigen::Index q = 0; q < rec.rows(); ++q) {
+    const int id = ids[static_cast<std::size_t>(q)];
+    std::vector<IntervalRecord> intervals;
+    for (int k = 0; k < n; ++k) {
+      const auto seg = rec.row(q).segment(k * per, per);
+      intervals.push_back({k, id, seg.mean(), seg.minCoeff(), seg.maxCoeff()});
+    }
+    const bool spring = std::find(springs.begin(), springs.end(), id) != springs.end();
+    std::optional<double> reference;
+    if (overall_mean_reference) reference = rec.row(q).head(n * per).mean();
+    out.push_back(reduce_intervals(id, intervals, spring, reference));
+  }
+  return out;
 }
 
 double jonswap_tm01_over_tp(double gamma) {
@@ -58,6 +147,57 @@ CampaignModel::CampaignModel(const Campaign& campaign, const std::string& defaul
   if (hydro_.empty() || !fs::exists(hydro_))
     throw InputError(campaign.file, "/hydro", "hydro database \"" + hydro_ + "\" not found");
   design_for(ModelAdjustment{});  // validates the design once, up front
+  for (const auto& g : campaign.groups)
+    if (g.name.find("spring") != std::string::npos) spring_lines_.insert(spring_lines_.end(), g.lines.begin(), g.lines.end());
+}
+
+std::vector<std::pair<double, double>> CampaignModel::sampling_correction(const Period& period) const {
+  std::string key = period.id + "|" + std::to_string(period.loading_pct) + "|" + std::to_string(period.water_level_m) +
+                    "|" + std::to_string(period.intervals) + "|" + period.maxima_reference;
+  for (const auto& w : period.waves)
+    key += "|" + std::to_string(w.hs_m) + "," + std::to_string(w.period_s) + "," + std::to_string(w.direction_deg) +
+           "," + std::to_string(w.spreading_deg.value_or(-1));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = corrections_.find(key);
+    if (it != corrections_.end()) return it->second;
+  }
+  const PeriodResponse base = respond(period, ModelAdjustment{});
+  const double dt = 0.5, interval = options_.response.statistics.interval_s;
+  const long per = std::lround(interval / dt);
+  std::vector<int> ids;
+  std::vector<double> spectral_10, spectral_3h;
+  for (const auto& q : base.result.quantities)
+    if (q.quantity.kind == response::QuantityKind::line) {
+      ids.push_back(q.quantity.index + 1);
+      spectral_10.push_back(q.combined.mean_max_interval);
+      spectral_3h.push_back(q.combined.max_duration);
+    }
+  // Several records of 64 intervals (shorter transforms) until the requested count.
+  const int chunk = 64;
+  std::vector<double> s10(ids.size(), 0.0), s3(ids.size(), 0.0);
+  int done = 0;
+  std::uint64_t seed = options_.sampling_seed;
+  for (char ch : period.id) seed = seed * 131 + static_cast<unsigned char>(ch);
+  while (done < options_.sampled_intervals) {
+    const int n = std::min(chunk, options_.sampled_intervals - done);
+    const Eigen::MatrixXd rec = simulate_line_records(base, n, dt, interval, seed + static_cast<std::uint64_t>(done));
+    const auto stats = reduce_record(rec, ids, n, per, spring_lines_, period.maxima_reference == "overall_mean");
+    for (std::size_t l = 0; l < ids.size(); ++l) {
+      s10[l] += stats[l].max_mean_N * n;
+      s3[l] += stats[l].max_3h_N * n;
+    }
+    done += n;
+  }
+  std::vector<std::pair<double, double>> k(ids.size(), {1.0, 1.0});
+  for (std::size_t l = 0; l < ids.size(); ++l) {
+    const double m10 = s10[l] / done, m3 = s3[l] / done;
+    if (spectral_10[l] > 0 && m10 > 0) k[static_cast<std::size_t>(ids[l] - 1)].first = m10 / spectral_10[l];
+    if (spectral_3h[l] > 0 && m3 > 0) k[static_cast<std::size_t>(ids[l] - 1)].second = m3 / spectral_3h[l];
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  corrections_.emplace(key, k);
+  return k;
 }
 
 std::shared_ptr<const Design> CampaignModel::design_for(const ModelAdjustment& a) const {
@@ -199,6 +339,8 @@ PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustmen
 
 PeriodPrediction CampaignModel::predict(const Period& period, const ModelAdjustment& a) const {
   const PeriodResponse r = respond(period, a);
+  std::vector<std::pair<double, double>> k;
+  if (options_.sampled_intervals > 0) k = sampling_correction(period);
   PeriodPrediction p;
   p.warnings = r.result.warnings;
   const double f2 = a.slow_drift_factor * a.slow_drift_factor;
@@ -216,9 +358,10 @@ PeriodPrediction CampaignModel::predict(const Period& period, const ModelAdjustm
     l.id = q.quantity.index + 1;
     l.mean_N = q.quantity.mean;
     l.std_N = st.std;
-    l.max_mean_N = st.mean_max_interval;
+    const std::size_t at = static_cast<std::size_t>(q.quantity.index);
+    l.max_mean_N = st.mean_max_interval * (at < k.size() ? k[at].first : 1.0);
     l.max_std_N = st.std_max_interval;
-    l.max_3h_N = st.max_duration;
+    l.max_3h_N = st.max_duration * (at < k.size() ? k[at].second : 1.0);
     p.lines.push_back(l);
   }
   return p;

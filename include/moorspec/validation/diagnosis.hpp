@@ -171,6 +171,10 @@ struct EmulatorNodes {
 ValidationResult validate(const Campaign& campaign, const std::string& default_hydro,
                           const ValidationOptions& options = {}, const EmulatorNodes* reuse = nullptr,
                           EmulatorNodes* keep = nullptr);
+/// The same with an existing model (its design, database and sampling-correction caches are
+/// shared: campaigns with the same design and periods, e.g. synthetic ones from one base).
+ValidationResult validate(const Campaign& campaign, const CampaignModel& model, const ValidationOptions& options = {},
+                          const EmulatorNodes* reuse = nullptr, EmulatorNodes* keep = nullptr);
 
 /// Predictions of another campaign's periods with a fitted extension (errors where it has
 /// measurements). Same report type; its diagnosis and extension are left empty.

@@ -4,6 +4,7 @@
 // slow drift, eq. 6.3-6.5 statistics); designs and hydro databases are loaded once and shared.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -55,6 +56,13 @@ struct PeriodPrediction {
 struct PredictionOptions {
   response::ResponseOptions response;  ///< the chain's options (grid, statistics, drift)
   int spreading_headings = 15;         ///< headings of the wrapped-normal spreading (tested converged)
+  /// Predict what the measurement's reduction sees: per period and line, the ratio of the 5.3.2
+  /// statistics of a simulated record of this many 10-min intervals (the baseline's response,
+  /// sampled at 0.5 s, max - avg per interval) to the spectral eq. 6.3-6.5 values multiplies every
+  /// prediction of that period (0 = spectral values only). Eq. 6.3 assumes N = T/Tz independent
+  /// Rayleigh amplitudes; narrow-band records have fewer independent peaks (docs/validation.md).
+  int sampled_intervals = 256;
+  std::uint64_t sampling_seed = 20240917;
 };
 
 /// A full response of a period (for the synthetic generator: transfer functions and spectra).
@@ -64,6 +72,21 @@ struct PeriodResponse {
   waves::DirectionalSeaState sea;
   double slow_drift_factor = 1.0;
 };
+
+/// Random-phase record of one period's line tensions [N] (rows = lines in design order, columns =
+/// samples at time_step_s over `intervals` intervals) from a full response: wave-frequency part
+/// from the complex transfer functions on the record's Fourier grid (lines coherent as in the
+/// ship), low-frequency part per line from its slow-drift spectrum with independent phases (the LF
+/// coherence between lines is not modelled).
+Eigen::MatrixXd simulate_line_records(const PeriodResponse& response, int intervals, double time_step_s,
+                                      double interval_s, std::uint64_t seed);
+
+/// 5.3.2 statistics of every line of a record (one row per line, ids 1..n) cut into intervals;
+/// `spring_lines` take eq. 6.5 for the 3-h estimate, the others eq. 6.4; `overall_mean_reference`
+/// measures maxima from the record's mean (tide periods) instead of the interval average.
+std::vector<LineStatistics> reduce_record(const Eigen::MatrixXd& record, const std::vector<int>& line_ids,
+                                          int intervals, long samples_per_interval,
+                                          const std::vector<int>& spring_lines, bool overall_mean_reference);
 
 /// Tm01 / Tp of a JONSWAP spectrum with peak enhancement gamma [-] (numerical moments).
 double jonswap_tm01_over_tp(double gamma);
@@ -90,6 +113,8 @@ class CampaignModel {
  private:
   std::shared_ptr<const Design> design_for(const ModelAdjustment& a) const;
   std::shared_ptr<const response::DatabaseChoice> database_for(double draft_m, double depth_m) const;
+  /// Per line (id - 1): (sampled / spectral) of the 10-min mean maximum and of the 3-h maximum.
+  std::vector<std::pair<double, double>> sampling_correction(const Period& period) const;
   Vec6 sway_yaw_critical_damping(const Period& period) const;
 
   nlohmann::json design_json_;
@@ -99,6 +124,8 @@ class CampaignModel {
   mutable std::map<std::pair<double, double>, std::shared_ptr<const Design>> designs_;
   mutable std::map<std::pair<double, double>, std::shared_ptr<const response::DatabaseChoice>> databases_;
   mutable std::map<std::string, Vec6> critical_damping_;
+  mutable std::map<std::string, std::vector<std::pair<double, double>>> corrections_;
+  std::vector<int> spring_lines_;
 };
 
 }  // namespace moorspec::validation

@@ -35,11 +35,6 @@ struct SynthesisRecord {
   nlohmann::json json() const;
 };
 
-/// Random-phase record of one period's line tensions [N] (rows = lines in design order,
-/// columns = samples at options.time_step_s over n intervals) from a full response.
-Eigen::MatrixXd simulate_line_records(const PeriodResponse& response, int intervals, double time_step_s,
-                                      double interval_s, std::uint64_t seed);
-
 /// The campaign's predictable periods (with waves; not wind-dominated unless asked) with their
 /// measured statistics replaced by simulated ones from the truth; reference runs are dropped.
 Campaign synthesise_campaign(const Campaign& base, const CampaignModel& model, const SynthesisOptions& options,

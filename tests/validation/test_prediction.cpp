@@ -1,0 +1,95 @@
+// Predictions of campaign periods (issue 8): the Tm01 conversion, the spreading discretisation's
+// convergence, the simulated records against the response spectra, the sampling correction.
+#include <catch2/catch.hpp>
+
+#include "moorspec/validation/prediction.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::validation;
+
+namespace {
+const Campaign& campaign() {
+  static const Campaign c = read_campaign(test::source_path("designs/withnell-bay/campaign-1996.json"));
+  return c;
+}
+const Period& period(const std::string& id) {
+  for (const auto& p : campaign().periods)
+    if (p.id == id) return p;
+  throw std::runtime_error(id);
+}
+}  // namespace
+
+TEST_CASE("Tm01 / Tp of JONSWAP: Pierson-Moskowitz analytic limit, gamma 3.3") {
+  // PM: m0/m1 = Tp Gamma(5/4)^-1 ... Tm01/Tp = (5/4)^(-1/4) / Gamma(3/4) = 0.7718 (analytic).
+  const double pm = std::pow(1.25, -0.25) / std::tgamma(0.75);
+  CHECK(jonswap_tm01_over_tp(1.0) == Approx(pm).epsilon(1e-4));
+  const double r = jonswap_tm01_over_tp(3.3);
+  CHECK(r > pm);
+  CHECK(r == Approx(0.834).margin(0.005));  // Tm 14.0 s <-> Tp 16.8 s of report 8.1
+}
+
+TEST_CASE("wrapped-normal spreading: 15 headings converged against 41 (group maxima within 1 %)") {
+  const Period& p = period("jul22");
+  PredictionOptions coarse, fine;
+  coarse.sampled_intervals = fine.sampled_intervals = 0;
+  fine.spreading_headings = 41;
+  const CampaignModel a(campaign(), test::source_path("hydro"), coarse), b(campaign(), test::source_path("hydro"), fine);
+  const PeriodPrediction pa = a.predict(p, {}), pb = b.predict(p, {});
+  double worst = 0;
+  for (const auto& l : pa.lines) worst = std::max(worst, std::abs(l.max_mean_N / pb.find(l.id)->max_mean_N - 1.0));
+  INFO("worst line difference " << worst);
+  CHECK(worst < 0.01);
+}
+
+TEST_CASE("simulated line records have the response spectra's variance; the sampling correction is bounded") {
+  const Period& p = period("jul21");
+  PredictionOptions o;
+  o.sampled_intervals = 0;
+  const CampaignModel m(campaign(), test::source_path("hydro"), o);
+  const PeriodResponse r = m.respond(p, {});
+  const Eigen::MatrixXd rec = simulate_line_records(r, 64, 0.5, 600.0, 7);
+  int q = 0;
+  double worst = 0;
+  for (const auto& quantity : r.result.quantities) {
+    if (quantity.quantity.kind != response::QuantityKind::line) continue;
+    const Eigen::RowVectorXd x = rec.row(q).array() - quantity.quantity.mean;
+    const double var = x.squaredNorm() / static_cast<double>(x.size());
+    const double spectral = quantity.combined.std * quantity.combined.std;
+    worst = std::max(worst, std::abs(var / spectral - 1.0));
+    ++q;
+  }
+  // 64 x 600 s of a ~14 s process: the variance estimate's own scatter is a few per cent.
+  INFO("worst relative variance difference " << worst);
+  CHECK(worst < 0.08);
+  CHECK(q == 16);
+
+  PredictionOptions with = o;
+  with.sampled_intervals = 128;
+  const CampaignModel mc(campaign(), test::source_path("hydro"), with);
+  const PeriodPrediction spectral = m.predict(p, {}), sampled = mc.predict(p, {});
+  for (const auto& l : spectral.lines) {
+    const double k = sampled.find(l.id)->max_mean_N / l.max_mean_N;
+    INFO("line " << l.id << " sampled / eq. 6.3 = " << k);
+    CHECK(k > 0.8);
+    CHECK(k < 1.05);
+  }
+}
+
+#include "moorspec/validation/diagnosis.hpp"
+
+TEST_CASE("validate refuses a campaign with fewer usable periods than a leave-one-out fit needs") {
+  Campaign c = campaign();
+  std::vector<Period> kept;
+  for (const auto& p : c.periods)
+    if (p.id == "jul21" || p.id == "jul22" || p.id == "dec01") kept.push_back(p);
+  c.periods = kept;  // two usable periods (dec01 is wind-dominated: compared, not diagnosed)
+  ValidationOptions o;
+  o.prediction.sampled_intervals = 0;
+  try {
+    validate(c, test::source_path("hydro"), o);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("at least 3 usable periods") != std::string::npos);
+  }
+}
