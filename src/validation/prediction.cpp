@@ -21,7 +21,7 @@ const LinePrediction* PeriodPrediction::find(int id) const {
 }
 
 Eigen::MatrixXd simulate_line_records(const PeriodResponse& r, int intervals, double dt, double interval_s,
-                                      std::uint64_t seed) {
+                                      std::uint64_t seed, int repeats) {
   const auto& res = r.result;
   std::vector<Eigen::Index> line_rows;
   for (std::size_t i = 0; i < res.quantities.size(); ++i)
@@ -46,44 +46,47 @@ Eigen::MatrixXd simulate_line_records(const PeriodResponse& r, int intervals, do
 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * units::pi);
+  Eigen::FFT<double> fft;
+  Eigen::MatrixXd out(Q, samples * repeats);
+  Eigen::VectorXcd time(m);
   std::vector<Eigen::VectorXcd> spectrum(static_cast<std::size_t>(Q), Eigen::VectorXcd::Zero(m));
-  for (const auto& comp : r.sea.components) {
-    const FrequencyBracket b = table.heading_bracket(comp.heading_rad);
-    for (std::size_t k = 0; k < bins.size(); ++k) {
-      const double s = comp.spectrum->density_m2s_rad(omega[static_cast<Eigen::Index>(k)]);
-      if (!(s > 0)) continue;
-      const std::complex<double> a = std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
-      const Eigen::Index c0 = static_cast<Eigen::Index>(k * nh + b.lower), c1 = static_cast<Eigen::Index>(k * nh + b.upper);
-      for (Eigen::Index q = 0; q < Q; ++q)
-        spectrum[static_cast<std::size_t>(q)][bins[k]] +=
-            a * ((1.0 - b.weight_upper) * table.output(q, c0) + b.weight_upper * table.output(q, c1));
-    }
-  }
-  // Low-frequency part: each line's own slow-drift spectrum (x factor^2), independent phases.
-  if (res.mu_rad_s.size() > 1) {
-    const double f2 = r.slow_drift_factor * r.slow_drift_factor;
-    const double mlo = res.mu_rad_s[0], mhi = res.mu_rad_s[res.mu_rad_s.size() - 1];
-    for (Eigen::Index q = 0; q < Q; ++q) {
-      const Eigen::Index row = line_rows[q];
-      Eigen::Index i = 0;
-      for (long j = 1; j < m / 2 && j * dw <= mhi; ++j) {
-        const double mu = j * dw;
-        if (mu < mlo) continue;
-        while (i + 2 < res.mu_rad_s.size() && res.mu_rad_s[i + 1] < mu) ++i;
-        const double t = (mu - res.mu_rad_s[i]) / (res.mu_rad_s[i + 1] - res.mu_rad_s[i]);
-        const double s = f2 * ((1 - t) * res.low_frequency_spectra(row, i) + t * res.low_frequency_spectra(row, i + 1));
-        if (s > 0) spectrum[static_cast<std::size_t>(q)][j] += std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
+  for (int rep = 0; rep < repeats; ++rep) {
+    for (auto& s : spectrum) s.setZero();
+    for (const auto& comp : r.sea.components) {
+      const FrequencyBracket b = table.heading_bracket(comp.heading_rad);
+      for (std::size_t k = 0; k < bins.size(); ++k) {
+        const double s = comp.spectrum->density_m2s_rad(omega[static_cast<Eigen::Index>(k)]);
+        if (!(s > 0)) continue;
+        const std::complex<double> a = std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
+        const Eigen::Index c0 = static_cast<Eigen::Index>(k * nh + b.lower), c1 = static_cast<Eigen::Index>(k * nh + b.upper);
+        for (Eigen::Index q = 0; q < Q; ++q)
+          spectrum[static_cast<std::size_t>(q)][bins[k]] +=
+              a * ((1.0 - b.weight_upper) * table.output(q, c0) + b.weight_upper * table.output(q, c1));
       }
     }
-  }
-  // x(t_n) = Re sum_j c_j exp(i w_j t_n): inverse DFT (Eigen's inverse divides by m).
-  Eigen::FFT<double> fft;
-  Eigen::MatrixXd out(Q, samples);
-  Eigen::VectorXcd time(m);
-  for (Eigen::Index q = 0; q < Q; ++q) {
-    fft.inv(time, spectrum[static_cast<std::size_t>(q)]);
-    const double mean = res.quantities[static_cast<std::size_t>(line_rows[q])].quantity.mean;
-    for (long n = 0; n < samples; ++n) out(q, n) = mean + static_cast<double>(m) * time[n].real();
+    // Low-frequency part: each line's own slow-drift spectrum (x factor^2), independent phases.
+    if (res.mu_rad_s.size() > 1) {
+      const double f2 = r.slow_drift_factor * r.slow_drift_factor;
+      const double mlo = res.mu_rad_s[0], mhi = res.mu_rad_s[res.mu_rad_s.size() - 1];
+      for (Eigen::Index q = 0; q < Q; ++q) {
+        const Eigen::Index row = line_rows[q];
+        Eigen::Index i = 0;
+        for (long j = 1; j < m / 2 && j * dw <= mhi; ++j) {
+          const double mu = j * dw;
+          if (mu < mlo) continue;
+          while (i + 2 < res.mu_rad_s.size() && res.mu_rad_s[i + 1] < mu) ++i;
+          const double t = (mu - res.mu_rad_s[i]) / (res.mu_rad_s[i + 1] - res.mu_rad_s[i]);
+          const double s = f2 * ((1 - t) * res.low_frequency_spectra(row, i) + t * res.low_frequency_spectra(row, i + 1));
+          if (s > 0) spectrum[static_cast<std::size_t>(q)][j] += std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
+        }
+      }
+    }
+    // x(t_n) = Re sum_j c_j exp(i w_j t_n): inverse DFT (Eigen's inverse divides by m).
+    for (Eigen::Index q = 0; q < Q; ++q) {
+      fft.inv(time, spectrum[static_cast<std::size_t>(q)]);
+      const double mean = res.quantities[static_cast<std::size_t>(line_rows[q])].quantity.mean;
+      for (long n = 0; n < samples; ++n) out(q, rep * samples + n) = mean + static_cast<double>(m) * time[n].real();
+    }
   }
   return out;
 }
@@ -107,8 +110,8 @@ std::vector<LineStatistics> reduce_record(const Eigen::MatrixXd& rec, const std:
 }
 
 double jonswap_tm01_over_tp(double gamma) {
-  // Tm01 = 2 pi m0 / m1 of the spectrum with Tp = 1 s (trapezoid on a fine grid to 12 wp: the
-  // omega^-5 tail beyond holds < 1e-5 of m1).
+  // Tm01 = 2 pi m0 / m1 of the spectrum with Tp = 1 s: trapezoid on a fine grid to 12 wp plus
+  // the analytic moments of the omega^-5 tail beyond.
   waves::JonswapParameters p;
   p.hs_m = 1.0;
   p.tp_s = 1.0;
@@ -125,6 +128,10 @@ double jonswap_tm01_over_tp(double gamma) {
     prev0 = d;
     prev1 = w * d;
   }
+  // Tail beyond 12 wp: S ~ C w^-5 (both shapes), C = S(w_max) w_max^5; analytic moments.
+  const double wmax = n * dw, c = prev0 * std::pow(wmax, 5);
+  m0 += c / (4.0 * std::pow(wmax, 4));
+  m1 += c / (3.0 * std::pow(wmax, 3));
   return 2.0 * units::pi * m0 / m1;
 }
 
@@ -173,21 +180,18 @@ std::vector<std::pair<double, double>> CampaignModel::sampling_correction(const 
       spectral_10.push_back(q.combined.mean_max_interval);
       spectral_3h.push_back(q.combined.max_duration);
     }
-  // Several records of 64 intervals (shorter transforms) until the requested count.
-  const int chunk = 64;
-  std::vector<double> s10(ids.size(), 0.0), s3(ids.size(), 0.0);
-  int done = 0;
+  // Independent records of up to 64 intervals (shorter transforms), one transfer table.
+  const int chunk = std::min(64, options_.sampled_intervals);
+  const int repeats = (options_.sampled_intervals + chunk - 1) / chunk;
   std::uint64_t seed = options_.sampling_seed;
   for (char ch : period.id) seed = seed * 131 + static_cast<unsigned char>(ch);
-  while (done < options_.sampled_intervals) {
-    const int n = std::min(chunk, options_.sampled_intervals - done);
-    const Eigen::MatrixXd rec = simulate_line_records(base, n, dt, interval, seed + static_cast<std::uint64_t>(done));
-    const auto stats = reduce_record(rec, ids, n, per, spring_lines_, period.maxima_reference == "overall_mean");
-    for (std::size_t l = 0; l < ids.size(); ++l) {
-      s10[l] += stats[l].max_mean_N * n;
-      s3[l] += stats[l].max_3h_N * n;
-    }
-    done += n;
+  const Eigen::MatrixXd rec = simulate_line_records(base, chunk, dt, interval, seed, repeats);
+  const int done = chunk * repeats;
+  const auto stats = reduce_record(rec, ids, done, per, spring_lines_, period.maxima_reference == "overall_mean");
+  std::vector<double> s10(ids.size()), s3(ids.size());
+  for (std::size_t l = 0; l < ids.size(); ++l) {
+    s10[l] = stats[l].max_mean_N * done;
+    s3[l] = stats[l].max_3h_N * done;
   }
   std::vector<std::pair<double, double>> k(ids.size(), {1.0, 1.0});
   for (std::size_t l = 0; l < ids.size(); ++l) {

@@ -77,9 +77,10 @@ struct PeriodResponse {
 /// samples at time_step_s over `intervals` intervals) from a full response: wave-frequency part
 /// from the complex transfer functions on the record's Fourier grid (lines coherent as in the
 /// ship), low-frequency part per line from its slow-drift spectrum with independent phases (the LF
-/// coherence between lines is not modelled).
+/// coherence between lines is not modelled). `repeats` independent records (one transfer table)
+/// are placed one after the other.
 Eigen::MatrixXd simulate_line_records(const PeriodResponse& response, int intervals, double time_step_s,
-                                      double interval_s, std::uint64_t seed);
+                                      double interval_s, std::uint64_t seed, int repeats = 1);
 
 /// 5.3.2 statistics of every line of a record (one row per line, ids 1..n) cut into intervals;
 /// `spring_lines` take eq. 6.5 for the 3-h estimate, the others eq. 6.4; `overall_mean_reference`
