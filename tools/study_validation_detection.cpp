@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   so.seed = first;
   const Campaign null0 = synthesise_campaign(base, model, so);
   EmulatorNodes nodes;
-  validate(null0, hydro, vo, nullptr, &nodes);
+  validate(null0, model, vo, nullptr, &nodes);
   std::printf("emulator nodes: %d analyses, %.1f s wall\n", nodes.analyses,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::mt19937_64 rng(first);
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     so.plants.clear();
     so.seed = first + 1 + static_cast<std::uint64_t>(s);
     const Campaign c = synthesise_campaign(base, model, so);
-    const ValidationResult r = validate(c, hydro, vo, &nodes);
+    const ValidationResult r = validate(c, model, vo, &nodes);
     const bool alarm = !r.diagnosis.empty() && r.diagnosis.front().significant;
     false_alarms += alarm ? 1 : 0;
     bias_sum += r.errors_baseline.max_10min.overall.bias_pct;
@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
         std::printf("%s = %.3f: synthesis failed: %s\n", spec.parameter.c_str(), value, e.what());
         continue;
       }
-      const ValidationResult r = validate(c, hydro, vo, &nodes);
+      const ValidationResult r = validate(c, model, vo, &nodes);
       const bool n1 = !r.extension.causes.empty() && r.extension.causes.front() == spec.cause;
       const bool rec = n1 && std::abs(r.extension.parameters.front() - value) <= spec.tolerance;
       const bool g = r.gain.cross_validated_pct > 0;
