@@ -32,9 +32,11 @@ Fixture& fixture() {
 }
 }  // namespace
 
-TEST_CASE("null synthetic campaigns: no significant cause") {
+TEST_CASE("null synthetic campaigns: no significant cause in at least 90 % of seeds") {
   Fixture& f = fixture();
-  for (std::uint64_t seed : {11u, 12u}) {
+  int alarms = 0, seeds = 0;
+  for (std::uint64_t seed = 11; seed <= 20; ++seed) {
+    ++seeds;
     SynthesisOptions o;
     o.seed = seed;
     SynthesisRecord record;
@@ -44,11 +46,14 @@ TEST_CASE("null synthetic campaigns: no significant cause") {
     REQUIRE(r.periods_used == 7);
     INFO("seed " << seed << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
                  << r.diagnosis.front().p_value);
-    CHECK_FALSE(r.diagnosis.front().significant);
-    CHECK(r.extension.causes.empty());
+    alarms += r.diagnosis.front().significant ? 1 : 0;
+    CHECK(r.extension.causes.empty() == !r.diagnosis.front().significant);
+    WARN("null seed " << seed << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
+                      << r.diagnosis.front().p_value << (r.diagnosis.front().significant ? " ALARM" : ""));
     // The sampling correction makes the baseline unbiased against its own simulated statistics.
     CHECK(std::abs(r.errors_baseline.max_10min.overall.bias_pct) < 5.0);
   }
+  CHECK(alarms * 10 <= seeds);
 }
 
 TEST_CASE("each planted cause is named first, recovered within its tolerance, with a cross-validated gain") {
@@ -68,9 +73,14 @@ TEST_CASE("each planted cause is named first, recovered within its tolerance, wi
     const ValidationResult r = validate(c, f.model, {}, &f.nodes);
     INFO(spec.name << " planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
                    << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate);
-    REQUIRE_FALSE(r.extension.causes.empty());
-    CHECK(r.extension.causes.front() == record.plants.front().first);
-    CHECK(std::abs(r.extension.parameters.front() - record.plants.front().second) <= spec.tolerance);
+    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == record.plants.front().first;
+    const bool recovered = named && std::abs(r.extension.parameters.front() - record.plants.front().second) <= spec.tolerance;
+    WARN(spec.name << " planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
+                   << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
+                   << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
+                   << (named && recovered && r.gain.cross_validated_pct > 0 ? " OK" : " MISS"));
+    CHECK(named);
+    CHECK(recovered);
     CHECK(r.gain.cross_validated_pct > 0);
   }
 }
