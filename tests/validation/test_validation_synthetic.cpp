@@ -60,16 +60,20 @@ TEST_CASE("each planted cause is named first, recovered within its tolerance, wi
   Fixture& f = fixture();
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (const auto& spec : candidate_specs()) {
-    // Strength 60-100 % of the way from the baseline to a random end of the fitted range.
+  for (std::size_t ci = 0; ci < candidate_specs().size(); ++ci) {
+    const CandidateSpec& spec = candidate_specs()[ci];
+    // Strength 60-100 % of the way from the baseline to a random end of the range validate fits
+    // (trimmed where the model cannot be evaluated, e.g. a line that cannot reach its hook).
     const bool up = u(rng) < 0.5;
-    const double end = up ? spec.grid.back() : spec.grid.front();
+    REQUIRE_FALSE(f.nodes.grid[ci].empty());
+    const double end = up ? f.nodes.grid[ci].back() : f.nodes.grid[ci].front();
     const double value = spec.baseline + (0.6 + 0.4 * u(rng)) * (end - spec.baseline);
     SynthesisOptions o;
     o.plants = {{spec.cause, value}};
     o.seed = 500 + static_cast<std::uint64_t>(spec.cause);
     SynthesisRecord record;
-    const Campaign c = synthesise_campaign(f.base, f.model, o, &record);
+    Campaign c;
+    REQUIRE_NOTHROW(c = synthesise_campaign(f.base, f.model, o, &record));
     const ValidationResult r = validate(c, f.model, {}, &f.nodes);
     INFO(spec.name << " planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
                    << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate);
