@@ -1,5 +1,6 @@
 // Panel-solver results -> HydroDatabase (see bem_to_hydro.hpp).
 #include "moorspec/bem/bem_to_hydro.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 namespace moorspec::bem {
 
 HydroDatabase make_hydro_database(std::span<const FrequencyResult> results, const BemToHydroOptions& options) {
+  require_valid(options, "bem::make_hydro_database options");
   HydroDatabase db;
   db.source = options.source;
   db.rho_kg_m3 = options.rho_kg_m3;
@@ -48,7 +50,7 @@ HydroDatabase make_hydro_database(std::span<const FrequencyResult> results, cons
   for (std::size_t i = 0; i < waves.size(); ++i) {
     const FrequencyResult& r = *waves[i];
     if (i > 0 && !(r.omega_rad_s > waves[i - 1]->omega_rad_s))
-      throw ModelError("bem -> hydro: duplicate frequency " + std::to_string(r.omega_rad_s) + " rad/s");
+      throw ModelError("bem -> hydro: duplicate frequency " + format_option_value(r.omega_rad_s) + " rad/s");
     if (r.headings_rad != headings) throw ModelError("bem -> hydro: results have different heading sets");
     if (!(r.depth_m == depth)) throw ModelError("bem -> hydro: results have different water depths");
     if (r.excitation_diffraction.size() != headings.size() || r.excitation_haskind.size() != headings.size())
@@ -64,6 +66,16 @@ HydroDatabase make_hydro_database(std::span<const FrequencyResult> results, cons
   db.notes.push_back("constant-panel source method, no irregular-frequency removal");
   db.validate();
   return db;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool BemToHydroOptions::is_valid(std::string* why) const {
+  return OptionCheck("BemToHydroOptions", why)
+      .greater("rho_kg_m3", rho_kg_m3, 0.0)
+      .greater("gravity_m_s2", gravity_m_s2, 0.0);
 }
 
 }  // namespace moorspec::bem

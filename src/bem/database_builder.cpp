@@ -1,5 +1,6 @@
 // Hydrodynamic database builder (see database_builder.hpp).
 #include "moorspec/bem/database_builder.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -243,22 +244,13 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   const std::string where = options.hull_source.empty() ? mesh.name : options.hull_source;
 
   // --- options -------------------------------------------------------------------------------
-  if (options.periods_s.empty()) throw InputError(where, "--periods", "no wave periods given");
-  if (options.headings_rad.empty()) throw InputError(where, "--headings", "no wave headings given");
+  require_valid(options, where.c_str());
   const double depth = options.water_depth_m;
-  if (!(depth > 0.0)) throw InputError(where, "--depth", "water depth must be > 0 m (or infinite), got " + g4(depth));
-  if (!(options.rho_kg_m3 > 0) || !(options.gravity_m_s2 > 0))
-    throw InputError(where, "rho/g", "density and gravity must be positive");
   std::vector<double> periods = options.periods_s;
-  for (double p : periods)
-    if (!(p > 0.0) || !std::isfinite(p))
-      throw InputError(where, "--periods", "periods must be positive and finite, got " + g4(p) + " s");
   std::sort(periods.begin(), periods.end(), std::greater<>());  // ascending omega
   for (std::size_t i = 1; i < periods.size(); ++i)
     if (std::abs(periods[i] - periods[i - 1]) < 1e-9 * periods[i])
       throw InputError(where, "--periods", "duplicate period " + g4(periods[i]) + " s");
-  for (double b : options.headings_rad)
-    if (!std::isfinite(b)) throw InputError(where, "--headings", "headings must be finite");
   {
     std::vector<double> h;
     for (double b : options.headings_rad) {
@@ -321,6 +313,7 @@ DatabaseBuildResult build_database(const Mesh& mesh, const DatabaseBuildOptions&
   const double kxx = radius(options.mass.kxx_m, 0.35 * B, "kxx");
   const double kyy = radius(options.mass.kyy_m, 0.25 * L, "kyy");
   const double kzz = radius(options.mass.kzz_m, 0.25 * L, "kzz");
+  result.radii_of_gyration_m = Vec3(kxx, kyy, kzz);
   Mat6 M = Mat6::Zero();
   M.topLeftCorner<3, 3>() = mass * Mat3::Identity();
   M.topRightCorner<3, 3>() = -mass * skew(cog);
@@ -633,10 +626,9 @@ std::string build_record_json(const DatabaseBuildResult& r) {
   j["infinite_frequency_row"] = db.added_mass_infinite_frequency.has_value();
   j["mass"] = {{"mass_kg", (*db.mass_matrix)(0, 0)},
                {"centre_of_gravity_m", vec3(*db.centre_of_gravity_m)},
-               {"radii_of_gyration_m",
-                {r.options.mass.kxx_m ? json(*r.options.mass.kxx_m) : json(nullptr),
-                 r.options.mass.kyy_m ? json(*r.options.mass.kyy_m) : json(nullptr),
-                 r.options.mass.kzz_m ? json(*r.options.mass.kzz_m) : json(nullptr)}}};
+               // The values used (a missing one defaulted, with a warning), not null.
+               {"radii_of_gyration_m", vec3(r.radii_of_gyration_m)},
+               {"radii_of_gyration_defaulted", {!r.options.mass.kxx_m, !r.options.mass.kyy_m, !r.options.mass.kzz_m}}};
   j["hydrostatics"] = {{"volume_m3", r.hydrostatics.volume_m3},
                        {"centre_of_buoyancy_m", vec3(r.hydrostatics.centre_of_buoyancy_m)},
                        {"waterplane_area_m2", r.hydrostatics.waterplane_area_m2},
@@ -655,9 +647,10 @@ std::string build_record_json(const DatabaseBuildResult& r) {
   json times = json::array();
   double solve_sum = 0.0;
   for (const auto& t : r.timings) {
-    times.push_back({{"period_s", t.period_s}, {"kh", std::isinf(r.options.water_depth_m) ? json(nullptr)
-                                                                                            : json(t.wavenumber_rad_m * r.options.water_depth_m)},
+    times.push_back({{"period_s", t.period_s}, {"k_rad_m", t.wavenumber_rad_m},
                      {"total_s", t.total_s}, {"assembly_s", t.assembly_s}, {"factorization_s", t.factorization_s}});
+    // k h only in finite depth (deep water has no finite value; JSON has no infinity).
+    if (std::isfinite(r.options.water_depth_m)) times.back()["kh"] = t.wavenumber_rad_m * r.options.water_depth_m;
     const std::size_t w = times.size() - 1;
     if (w < r.invariants.near_irregular_frequency.size())
       times.back()["near_irregular_frequency"] = static_cast<bool>(r.invariants.near_irregular_frequency[w]);
@@ -766,6 +759,42 @@ DefaultDatabaseSpec default_database_spec() {
   // added to the S125 files (ch. 6); it bounds the roll resonance (T 13-16 s) in the swell band.
   s.roll_damping_Nms_rad = 1.598e9;
   return s;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool DatabaseBuildOptions::is_valid(std::string* why) const {
+  OptionCheck check("DatabaseBuildOptions", why);
+  check.rule(water_depth_m > 0.0, "water_depth_m", format_option_value(water_depth_m), "must be > 0 (+inf: deep water)")
+      .rule(!periods_s.empty(), "periods_s", "[]", "at least one wave period is needed")
+      .rule(!headings_rad.empty(), "headings_rad", "[]", "at least one wave heading is needed");
+  for (double p : periods_s) check.in_range("periods_s", p, 0.1, 1000.0);
+  // Headings beyond two turns are a unit mistake (degrees read as radians), not a direction.
+  for (double b : headings_rad) check.in_range("headings_rad", b, -4.0 * units::pi, 4.0 * units::pi);
+  check.greater("rho_kg_m3", rho_kg_m3, 0.0).greater("gravity_m_s2", gravity_m_s2, 0.0);
+  // The finite-depth Green function needs k h <= 300 (beyond, tanh(k h) = 1 to double precision:
+  // deep water). k >= omega^2 / g, with equality once tanh(k h) = 1, so the deep-water k decides.
+  if (check.ok() && std::isfinite(water_depth_m)) {
+    const double shortest = *std::min_element(periods_s.begin(), periods_s.end());
+    const double omega = 2.0 * units::pi / shortest;
+    const double kh = omega * omega / gravity_m_s2 * water_depth_m;
+    check.rule(kh <= 300.0, "water_depth_m", format_option_value(water_depth_m),
+               "k h = " + format_option_value(kh) + " > 300 at " + format_option_value(shortest) +
+                   " s: this is deep water, give +inf (CLI: --depth inf)");
+  }
+  if (mass.mass_kg) check.greater("mass.mass_kg", *mass.mass_kg, 0.0);
+  if (mass.centre_of_gravity_m) check.finite("mass.centre_of_gravity_m", *mass.centre_of_gravity_m);
+  if (mass.kg_m) check.finite("mass.kg_m", *mass.kg_m);
+  if (mass.kxx_m) check.greater("mass.kxx_m", *mass.kxx_m, 0.0);
+  if (mass.kyy_m) check.greater("mass.kyy_m", *mass.kyy_m, 0.0);
+  if (mass.kzz_m) check.greater("mass.kzz_m", *mass.kzz_m, 0.0);
+  return check.finite("external_damping", external_damping)
+      .greater("irregular_frequency_tolerance", irregular_frequency_tolerance, 0.0)
+      .greater("energy_identity_tolerance", energy_identity_tolerance, 0.0)
+      .greater("haskind_tolerance", haskind_tolerance, 0.0)
+      .greater("asymmetry_tolerance", asymmetry_tolerance, 0.0);
 }
 
 }  // namespace moorspec::bem

@@ -1,5 +1,6 @@
 // WAMIT low-order .gdf and HAMS .pnl mesh files (see gdf.hpp for the formats).
 #include "moorspec/bem/gdf.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -221,6 +222,7 @@ Mesh parse_gdf(const std::string& text, const std::string& file, MeshFileInfo* i
 Mesh read_gdf(const std::string& path, MeshFileInfo* info) { return parse_gdf(read_text_file(path), path, info); }
 
 std::string format_gdf(const Mesh& mesh, const GdfWriteOptions& options) {
+  require_valid(options, "bem::format_gdf options");
   std::ostringstream out;
   std::string title = !options.title.empty() ? options.title : (mesh.name.empty() ? "moorspec mesh" : mesh.name);
   std::replace(title.begin(), title.end(), '\n', ' ');
@@ -363,6 +365,16 @@ Mesh read_mesh_file(const std::string& path, MeshFileInfo* info) {
   if (extension == "gdf") return read_gdf(path, info);
   if (extension == "pnl") return read_hams_pnl(path, info);
   throw InputError(path, "", "unknown mesh file type '." + extension + "' (expected .gdf or .pnl)");
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool GdfWriteOptions::is_valid(std::string* why) const {
+  return OptionCheck("GdfWriteOptions", why)
+      .greater("ulen_m", ulen_m, 0.0)
+      .greater("gravity_m_s2", gravity_m_s2, 0.0);
 }
 
 }  // namespace moorspec::bem

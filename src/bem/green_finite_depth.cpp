@@ -14,6 +14,7 @@
 // All formulas here are for e^{-i omega t} (as printed in the literature); the conjugate is
 // returned at the very end, since moorspec uses e^{+i omega t}.
 #include "moorspec/bem/green_finite_depth.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -76,18 +77,12 @@ double evanescent_wavenumber_rad_m(double nu_1pm, double depth_m, int n) {
   return (npi - d) / depth_m;
 }
 
-bool FiniteDepthGreenOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* msg) {
-    if (error) *error = msg;
-    return false;
-  };
-  if (!(gravity_m_s2 > 0.0) || !std::isfinite(gravity_m_s2)) return fail("gravity_m_s2 must be > 0");
-  if (!(series_min_R_over_h >= 0.2 && series_min_R_over_h <= 2.0))
-    return fail("series_min_R_over_h must be in [0.2, 2]");
-  if (table_points_per_length < 4 || table_points_per_length > 128)
-    return fail("table_points_per_length must be in [4, 128]");
-  if (evanescent_modes < 10 || evanescent_modes > 2000) return fail("evanescent_modes must be in [10, 2000]");
-  return true;
+bool FiniteDepthGreenOptions::is_valid(std::string* why) const {
+  return OptionCheck("FiniteDepthGreenOptions", why)
+      .greater("gravity_m_s2", gravity_m_s2, 0.0)
+      .in_range("series_min_R_over_h", series_min_R_over_h, 0.2, 2.0)
+      .in_range("table_points_per_length", table_points_per_length, 4, 128)
+      .in_range("evanescent_modes", evanescent_modes, 10, 2000);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -210,8 +205,7 @@ void fill_far_table(HermiteTable2D& t, const std::vector<double>& m, const std::
 FiniteDepthGreenFunction::FiniteDepthGreenFunction(double omega_rad_s, double depth_m,
                                                    const FiniteDepthGreenOptions& options)
     : omega_(omega_rad_s), h_(depth_m) {
-  std::string why;
-  if (!options.IsValid(&why)) throw ModelError("FiniteDepthGreenFunction: " + why);
+  require_valid(options, "bem::FiniteDepthGreenFunction options");
   if (!(omega_rad_s > 0.0) || !std::isfinite(omega_rad_s))
     throw ModelError("FiniteDepthGreenFunction: omega must be finite and > 0 (use the limit kernels)");
   if (!(depth_m > 0.0) || !std::isfinite(depth_m))

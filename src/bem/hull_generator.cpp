@@ -1,5 +1,6 @@
 // Simple-body meshes and the parametric LNG-carrier hull (see hull_generator.hpp).
 #include "moorspec/bem/hull_generator.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <array>
@@ -19,7 +20,7 @@ constexpr double kPi = units::pi;
 
 void require_positive(double value, const char* what) {
   if (!(value > 0.0) || !std::isfinite(value))
-    throw InputError("", "", std::string(what) + " must be > 0 (found " + std::to_string(value) + ")");
+    throw InputError("", "", std::string(what) + " must be > 0 (found " + format_option_value(value) + ")");
 }
 void require_count(int n, int min, const char* what) {
   if (n < min) throw InputError("", "", std::string(what) + " must be >= " + std::to_string(min) + " (found " + std::to_string(n) + ")");
@@ -318,6 +319,7 @@ HullSurfaceHydrostatics ParametricHull::surface_hydrostatics(double T) const {
 }
 
 HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions& options) {
+  require_valid(options, "bem::fit_hull options");
   // Small fixed-capacity matrices: 3 or 4 unknowns, 3 residuals.
   using Params = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
   using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 4>;
@@ -331,8 +333,8 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
   // i.e. C_B <= C_WP: reject impossible targets before searching.
   if (p.target_waterplane_coefficient && *p.target_waterplane_coefficient < p.block_coefficient)
     throw ModelError("hull '" + p.name + "': target_waterplane_coefficient " +
-                     std::to_string(*p.target_waterplane_coefficient) + " is below the block coefficient " +
-                     std::to_string(p.block_coefficient) +
+                     format_option_value(*p.target_waterplane_coefficient) + " is below the block coefficient " +
+                     format_option_value(p.block_coefficient) +
                      "; hull sections that never narrow upwards need C_WP >= C_B");
 
   // Unknowns q = (entrance / L, run / L, p_wl[, keel-fullness scale]), bounded.
@@ -459,11 +461,12 @@ HullFitResult fit_hull(const HullParticulars& particulars, const HullFitOptions&
 }
 
 Mesh mesh_hull(const ParametricHull& hull, const HullMeshOptions& o) {
+  require_valid(o, "bem::mesh_hull options");
   const auto& p = hull.particulars();
   const double T = o.draft_m;
   if (!(T > 0.0) || T > p.depth_m)
-    throw InputError("", "", "draft must be in (0, depth_m = " + std::to_string(p.depth_m) + "] m (found " +
-                                 std::to_string(T) + ")");
+    throw InputError("", "", "draft must be in (0, depth_m = " + format_option_value(p.depth_m) + "] m (found " +
+                                 format_option_value(T) + ")");
   require_count(o.panels_length, 4, "panels along the length");
   require_count(o.panels_girth, 3, "panels around the girth");
   if (static_cast<double>(o.panels_length) * o.panels_girth > 2e6)
@@ -529,6 +532,27 @@ Mesh mesh_hull(const ParametricHull& hull, const HullMeshOptions& o) {
       if (std::abs(v.z()) < 1e-12) v.z() = 0.0;
   mesh.update_geometry();
   return mesh;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool HullFitOptions::is_valid(std::string* why) const {
+  return OptionCheck("HullFitOptions", why)
+      .in_range("max_iterations", max_iterations, 1, 100000)
+      .greater("volume_tolerance", volume_tolerance, 0.0)
+      .greater("lcb_tolerance_m", lcb_tolerance_m, 0.0)
+      .greater("waterplane_tolerance", waterplane_tolerance, 0.0);
+}
+
+bool HullMeshOptions::is_valid(std::string* why) const {
+  return OptionCheck("HullMeshOptions", why)
+      .greater("draft_m", draft_m, 0.0)
+      .in_range("panels_length", panels_length, 4, 100000)
+      .in_range("panels_girth", panels_girth, 3, 100000)
+      .in_range("end_clustering", end_clustering, 0.0, 1.0)
+      .greater("bilge_refinement", bilge_refinement, 0.0);
 }
 
 }  // namespace moorspec::bem

@@ -1,5 +1,6 @@
 // Waterplane lid meshes (see lid_mesh.hpp).
 #include "moorspec/bem/lid_mesh.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 namespace moorspec::bem {
 
 Mesh make_lid_mesh(const Mesh& hull, const LidMeshOptions& options) {
+  require_valid(options, "bem::make_lid_mesh options");
   if (!(options.panel_size_m >= 0.0) || !(options.waterline_tolerance_m >= 0.0))
     throw ModelError("make_lid_mesh: panel_size_m and waterline_tolerance_m must be >= 0");
   const double tol = options.waterline_tolerance_m;
@@ -95,6 +97,16 @@ Mesh make_lid_mesh(const Mesh& hull, const LidMeshOptions& options) {
       lid.panels.push_back(p);
     }
   return lid;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool LidMeshOptions::is_valid(std::string* why) const {
+  return OptionCheck("LidMeshOptions", why)
+      .at_least("panel_size_m", panel_size_m, 0.0)
+      .greater("waterline_tolerance_m", waterline_tolerance_m, 0.0);
 }
 
 }  // namespace moorspec::bem

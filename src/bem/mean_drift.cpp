@@ -2,6 +2,7 @@
 // (pressure integration; the fixed body is the zero-motion case of the moving one). Formulas and their derivation: mean_drift.hpp and
 // docs/mean-drift.md.
 #include "moorspec/bem/mean_drift.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <cmath>
 #include <string>
@@ -33,6 +34,7 @@ Eigen::VectorXcd disturbance_weights(const FrequencyResult& r, std::size_t b, co
 
 MeanDrift mean_drift_far_field(const PanelSolver& solver, const FrequencyResult& r, std::size_t b,
                                const Vec6c* motion, const FarFieldDriftOptions& options) {
+  require_valid(options, "bem::mean_drift_far_field options");
   require_diffraction(r, b, "mean_drift_far_field");
   if (options.n_theta < 8) throw ModelError("bem mean_drift_far_field: n_theta must be >= 8");
   const double beta = r.headings_rad[b];
@@ -239,6 +241,14 @@ MeanDrift mean_drift_near_field_free(const PanelSolver& solver, const GreenFunct
       solver, green, r, b, motion, mass, "bem mean_drift_near_field_free: the mesh has no waterline edges (z = 0)");
   if (terms) *terms = t;
   return t.total;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool FarFieldDriftOptions::is_valid(std::string* why) const {
+  return OptionCheck("FarFieldDriftOptions", why).in_range("n_theta", n_theta, 16, 1000000);
 }
 
 }  // namespace moorspec::bem

@@ -1,5 +1,6 @@
 // Mesh checks (see mesh_checks.hpp): orientation, closure, waterline, degeneracy, depth, resolution.
 #include "moorspec/bem/mesh_checks.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <array>
@@ -144,6 +145,7 @@ double wavelength_m(double period_s, std::optional<double> depth_m, double g) {
 }
 
 MeshCheckReport check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
+  require_valid(options, "bem::check_mesh options");
   MeshCheckReport report;
   report.panel_count = mesh.panels.size();
   if (options.water_depth_m && !(*options.water_depth_m > 0.0))
@@ -513,6 +515,26 @@ MeshCheckReport require_valid_mesh(const Mesh& mesh, const std::string& file, co
     if (issue.severity == MeshIssueSeverity::error)
       throw InputError(file, issue.panel_index ? panel_name(*issue.panel_index) : "", issue.code + ": " + issue.message);
   return report;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool MeshCheckOptions::is_valid(std::string* why) const {
+  // The shortest period is bounded below so that the wavelength g T^2 / (2 pi) stays a usable
+  // length (1e-300 s underflows it to zero and the panels-per-wavelength ratio to NaN).
+  return OptionCheck("MeshCheckOptions", why)
+      .greater("water_depth_m", water_depth_m.value_or(1.0), 0.0)
+      .in_range("min_wave_period_s", min_wave_period_s.value_or(1.0), 0.1, 1000.0)
+      .greater("gravity_m_s2", gravity_m_s2, 0.0)
+      .greater("min_panels_per_wavelength", min_panels_per_wavelength, 0.0)
+      .in_range("relative_tolerance", relative_tolerance, 1e-15, 0.1)
+      .in_range("t_junction_relative_tolerance", t_junction_relative_tolerance, 0.0, 0.5)
+      .in_range("gap_width_fraction", gap_width_fraction, 0.0, 1.0)
+      .greater("warp_ratio_warning", warp_ratio_warning, 0.0)
+      .at_least("warp_ratio_error", warp_ratio_error, std::isfinite(warp_ratio_warning) ? warp_ratio_warning : 0.0)
+      .in_range("degenerate_area_ratio", degenerate_area_ratio, 0.0, 0.5);
 }
 
 }  // namespace moorspec::bem

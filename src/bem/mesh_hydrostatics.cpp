@@ -1,5 +1,6 @@
 // Mesh hydrostatics by divergence-theorem surface integrals (see mesh_hydrostatics.hpp).
 #include "moorspec/bem/mesh_hydrostatics.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <cmath>
 #include <limits>
@@ -69,6 +70,7 @@ struct SurfaceMoments {
 }  // namespace
 
 MeshHydrostatics compute_mesh_hydrostatics(const Mesh& mesh, const MeshHydrostaticsOptions& options) {
+  require_valid(options, "bem::compute_mesh_hydrostatics options");
   const Mesh body = mesh.full_body();
   SurfaceMoments s;
   MeshHydrostatics h;
@@ -87,8 +89,8 @@ MeshHydrostatics compute_mesh_hydrostatics(const Mesh& mesh, const MeshHydrostat
   h.volume_m3 = (s.x_nx + s.y_ny + s.z_nz) / 3.0;
   if (body.panels.empty() || !(h.volume_m3 > 0.0) || !(h.volume_x_m3 > 0.0) || !(h.volume_y_m3 > 0.0) ||
       !(h.volume_z_m3 > 0.0))
-    throw ModelError("mesh '" + mesh.name + "' encloses no positive volume (VOLX " + std::to_string(h.volume_x_m3) +
-                     ", VOLY " + std::to_string(h.volume_y_m3) + ", VOLZ " + std::to_string(h.volume_z_m3) +
+    throw ModelError("mesh '" + mesh.name + "' encloses no positive volume (VOLX " + format_option_value(h.volume_x_m3) +
+                     ", VOLY " + format_option_value(h.volume_y_m3) + ", VOLZ " + format_option_value(h.volume_z_m3) +
                      " m^3): normals inward or mesh not closed; run 'moorspec mesh check'");
   h.buoyancy_moment_m4 = Vec3(0.5 * s.xx_nx, 0.5 * s.yy_ny, 0.5 * s.zz_nz);
   h.centre_of_buoyancy_m =
@@ -119,6 +121,7 @@ MeshHydrostatics compute_mesh_hydrostatics(const Mesh& mesh, const MeshHydrostat
 }
 
 Mat6 hydrostatic_restoring_matrix(const MeshHydrostatics& h, const RestoringOptions& o) {
+  require_valid(o, "bem::hydrostatic_restoring_matrix options");
   const double rho_g = o.rho_kg_m3 * o.gravity_m_s2;
   const double mass_kg = o.mass_kg.value_or(o.rho_kg_m3 * h.volume_m3);
   const double m_g = o.include_gravity ? mass_kg * o.gravity_m_s2 : 0.0;
@@ -135,6 +138,24 @@ Mat6 hydrostatic_restoring_matrix(const MeshHydrostatics& h, const RestoringOpti
   c(4, 4) = rho_g * (h.waterplane_iyy_origin_m4 + b.z()) - m_g * g.z();
   c(4, 5) = -rho_g * b.y() + m_g * g.y();
   return c;
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool MeshHydrostaticsOptions::is_valid(std::string* why) const {
+  return OptionCheck("MeshHydrostaticsOptions", why)
+      .rule(quadrature == PanelQuadrature::panel_centroid || quadrature == PanelQuadrature::exact_flat, "quadrature",
+            std::to_string(static_cast<int>(quadrature)), "must be panel_centroid or exact_flat");
+}
+
+bool RestoringOptions::is_valid(std::string* why) const {
+  return OptionCheck("RestoringOptions", why)
+      .finite("centre_of_gravity_m", centre_of_gravity_m)
+      .greater("rho_kg_m3", rho_kg_m3, 0.0)
+      .greater("gravity_m_s2", gravity_m_s2, 0.0)
+      .greater("mass_kg", mass_kg.value_or(1.0), 0.0);
 }
 
 }  // namespace moorspec::bem

@@ -1,5 +1,6 @@
 // Exact and approximate integrals of 1/r over flat panels (see panel_integrals.hpp for formulas).
 #include "moorspec/bem/panel_integrals.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <cmath>
 #include <string>
@@ -193,6 +194,17 @@ RankineIntegral rankine_integral(const FlatPanel& p, const Vec3& x, const PanelI
   if (dist2 < o.quadrature_within_diameters * o.quadrature_within_diameters * d2)
     return rankine_integral_quadrature(p, x);
   return rankine_integral_monopole(p, x);
+}
+
+}  // namespace moorspec::bem
+
+namespace moorspec::bem {
+
+bool PanelIntegralOptions::is_valid(std::string* why) const {
+  return OptionCheck("PanelIntegralOptions", why)
+      .at_least("exact_within_diameters", exact_within_diameters, 1.0)
+      .at_least("quadrature_within_diameters", quadrature_within_diameters,
+                std::isfinite(exact_within_diameters) ? exact_within_diameters : 1.0);
 }
 
 }  // namespace moorspec::bem

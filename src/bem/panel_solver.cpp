@@ -1,6 +1,9 @@
 // Constant-panel source method: assembly, factorisation, radiation/diffraction loads (see
 // panel_solver.hpp and docs/panel-method.md for the formulation and sign conventions).
 #include "moorspec/bem/panel_solver.hpp"
+#include "moorspec/core/option_check.hpp"
+
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -56,27 +59,36 @@ void add_regular_panel_integral(const GreenFunction& green, const FlatPanel& src
 
 }  // namespace
 
-bool PanelSolverOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
-  if (!(rho_kg_m3 > 0.0) || !std::isfinite(rho_kg_m3)) return fail("rho_kg_m3 must be positive and finite");
-  if (!(gravity_m_s2 > 0.0) || !std::isfinite(gravity_m_s2)) return fail("gravity_m_s2 must be positive and finite");
-  if (!reference_point_m.allFinite()) return fail("reference_point_m must be finite");
-  for (double b : headings_rad)
-    if (!std::isfinite(b)) return fail("headings_rad must be finite");
-  if (!(integrals.exact_within_diameters >= 1.0)) return fail("integrals.exact_within_diameters must be >= 1");
-  if (!(integrals.quadrature_within_diameters >= integrals.exact_within_diameters))
-    return fail("integrals.quadrature_within_diameters must be >= exact_within_diameters");
-  if (!(regular_quadrature_within_diameters >= 0.0)) return fail("regular_quadrature_within_diameters must be >= 0");
-  return true;
+double dense_system_bytes(std::size_t unknowns, bool symmetric_y) {
+  const double n = static_cast<double>(unknowns);
+  // S and D per parity (2 with y-symmetry), n x n complex doubles each.
+  return 2.0 * (symmetric_y ? 2.0 : 1.0) * n * n * static_cast<double>(sizeof(Complex));
+}
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 8e9;
+}
+
+bool PanelSolverOptions::is_valid(std::string* why) const {
+  OptionCheck check("PanelSolverOptions", why);
+  check.greater("rho_kg_m3", rho_kg_m3, 0.0).greater("gravity_m_s2", gravity_m_s2, 0.0).finite("reference_point_m", reference_point_m);
+  // Headings beyond a few turns are a unit mistake (degrees given as radians, 1e300 taken modulo 2 pi).
+  for (double b : headings_rad) check.in_range("headings_rad", b, -4.0 * units::pi, 4.0 * units::pi);
+  return check.nested(integrals.is_valid(check.why_for_nested()))
+      .at_least("regular_quadrature_within_diameters", regular_quadrature_within_diameters, 0.0);
 }
 
 PanelSolver::PanelSolver(const Mesh& mesh, PanelSolverOptions options) : options_(std::move(options)) {
-  std::string why;
-  if (!options_.IsValid(&why)) throw ModelError("bem panel solver options: " + why);
+  require_valid(options_, "bem::PanelSolver options");
   if (mesh.panels.empty()) throw ModelError("bem panel solver: mesh '" + mesh.name + "' has no panels");
+  // Refuse before allocating: a mesh too large for memory ended in std::bad_alloc (exit 3).
+  const double needed = dense_system_bytes(mesh.panels.size() + options_.lid.panels.size(), mesh.symmetric_y);
+  if (needed > 0.8 * physical_memory_bytes())
+    throw ModelError("bem panel solver: mesh '" + mesh.name + "' has " + std::to_string(mesh.panels.size()) +
+                     " stored panels; its dense influence matrices need " + format_option_value(needed / 1e9) +
+                     " GB, more than 80 % of this machine's " + format_option_value(physical_memory_bytes() / 1e9) +
+                     " GB: use a coarser mesh");
   symmetric_ = mesh.symmetric_y;
   const Mesh& lid = options_.lid;
   if (!lid.panels.empty() && lid.symmetric_y != mesh.symmetric_y)

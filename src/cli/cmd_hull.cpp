@@ -209,14 +209,19 @@ CommandRegistration reg([](CLI::App& app) {
     CLI::App* hull = subcommand(app, "hull", "Parametric ship hulls");
     CLI::App* sub = hull->add_subcommand("mesh", "Fit a hull to its particulars, write a .gdf mesh at a draft, print hydrostatics");
     sub->add_option("--hull", args->hull_file, "hull particulars (JSON, e.g. designs/withnell-bay/hull-northwest.json)")->required();
-    sub->add_option("--draft", args->draft_m, "draft [m]")->required()->check(CLI::PositiveNumber);
-    sub->add_option("--panels-length", args->panels_length, "panels along the length (>= 4)")->check(CLI::Range(4, 100000));
-    sub->add_option("--panels-girth", args->panels_girth, "panels around the half girth (>= 3)")->check(CLI::Range(3, 100000));
+    sub->add_option("--draft", args->draft_m, "draft [m]")->required();
+    sub->add_option("--panels-length", args->panels_length, "panels along the length (>= 4)");
+    sub->add_option("--panels-girth", args->panels_girth, "panels around the half girth (>= 3)");
     sub->add_option("--out", args->out_file, "output .gdf file (WAMIT low order, ISY = 1)")->required();
     sub->add_option("--kg", args->kg_m, "centre of gravity above keel [m], to print GM_T");
-    sub->add_option("--depth", args->depth_m, "water depth [m] for the mesh checks")->check(CLI::PositiveNumber);
-    sub->add_option("--min-period", args->min_period_s, "shortest wave period [s] for the resolution check")->check(CLI::PositiveNumber);
+    sub->add_option("--depth", args->depth_m, "water depth [m] for the mesh checks");
+    sub->add_option("--min-period", args->min_period_s, "shortest wave period [s] for the resolution check");
     sub->add_flag("--json", args->json, "print one JSON object");
+    for (const auto& [option, field] : std::initializer_list<std::pair<const char*, const char*>>{
+             {"--draft", "HullMeshOptions::draft_m"}, {"--panels-length", "HullMeshOptions::panels_length"},
+             {"--panels-girth", "HullMeshOptions::panels_girth"}, {"--depth", "MeshCheckOptions::water_depth_m"},
+             {"--min-period", "MeshCheckOptions::min_wave_period_s"}})
+      map_option_to_field(sub, option, field);
     sub->callback([args] { run_hull_mesh(*args); });
   }
   {
@@ -224,9 +229,11 @@ CommandRegistration reg([](CLI::App& app) {
     CLI::App* mesh = subcommand(app, "mesh", "Panel-mesh tools");
     CLI::App* sub = mesh->add_subcommand("check", "Check a .gdf / .pnl wetted-hull mesh (exit 2 on errors)");
     sub->add_option("file", args->file, "mesh file (.gdf WAMIT low order, .pnl HAMS)")->required();
-    sub->add_option("--depth", args->depth_m, "water depth [m]")->check(CLI::PositiveNumber);
-    sub->add_option("--min-period", args->min_period_s, "shortest wave period [s] for the resolution check")->check(CLI::PositiveNumber);
+    sub->add_option("--depth", args->depth_m, "water depth [m]");
+    sub->add_option("--min-period", args->min_period_s, "shortest wave period [s] for the resolution check");
     sub->add_flag("--json", args->json, "print one JSON object");
+    map_option_to_field(sub, "--depth", "MeshCheckOptions::water_depth_m");
+    map_option_to_field(sub, "--min-period", "MeshCheckOptions::min_wave_period_s");
     sub->callback([args] { run_mesh_check(*args); });
   }
 });

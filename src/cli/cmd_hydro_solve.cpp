@@ -57,8 +57,6 @@ void run(const SolveArgs& a) {
   o.parallel_frequencies = a.parallel_frequencies;
   o.irregular_frequency_lid = a.lid;
   o.mean_drift = !a.no_drift;
-  if (!(a.roll_damping_kNms_rad >= 0.0) || !std::isfinite(a.roll_damping_kNms_rad))
-    throw InputError("<command line>", "--roll-damping", "external roll damping must be >= 0 kN m s/rad");
   o.external_damping(3, 3) = a.roll_damping_kNms_rad * 1e3;
   if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
   bem::Mesh mesh;
@@ -124,7 +122,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--mesh", a->mesh_file, "wetted-hull mesh (.gdf WAMIT or .pnl HAMS)");
   sub->add_option("--hull", a->hull_file, "parametric hull JSON (designs/...), meshed at --draft");
   sub->add_option("--draft", a->draft_m, "draft [m] (required with --hull; checked against a --mesh)");
-  sub->add_option("--depth", a->depth, "water depth [m] or 'inf'")->required();
+  allow_infinite(sub->add_option("--depth", a->depth, "water depth [m] or 'inf'")->required());
   sub->add_option("--periods", a->periods, "wave periods [s]: list a,b,c and/or ranges start:stop:step")->required();
   sub->add_option("--headings", a->headings, "wave headings [deg] (WAMIT beta): list and/or start:stop:step")->required();
   sub->add_option("--out", a->out_stem, "output file stem (STEM.1, .2, .3, .8, .hst, .frc, .json, .build.json)")->required();
@@ -140,6 +138,14 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently (one thread each)");
   sub->add_flag("--quiet", a->quiet, "no per-frequency progress on stderr");
   sub->add_flag("--json", a->json, "print one JSON object (the build record)");
+  for (const auto& [option, field] : std::initializer_list<std::pair<const char*, const char*>>{
+           {"--depth", "DatabaseBuildOptions::water_depth_m"}, {"--periods", "DatabaseBuildOptions::periods_s"},
+           {"--headings", "DatabaseBuildOptions::headings_rad"}, {"--kg", "DatabaseBuildOptions::mass.kg_m"},
+           {"--gyration", "DatabaseBuildOptions::mass.kxx_m"},
+           {"--gyration", "DatabaseBuildOptions::mass.kyy_m"}, {"--gyration", "DatabaseBuildOptions::mass.kzz_m"}, {"--roll-damping", "DatabaseBuildOptions::external_damping"},
+           {"--draft", "HullMeshOptions::draft_m"}, {"--panels-length", "HullMeshOptions::panels_length"},
+           {"--panels-girth", "HullMeshOptions::panels_girth"}})
+    map_option_to_field(sub, option, field);
   sub->callback([a] { run(*a); });
 });
 

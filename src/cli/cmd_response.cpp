@@ -185,6 +185,7 @@ CommandRegistration reg([](CLI::App& app) {
                   "has one for the wave headings, else Newman)");
   sub->add_flag("--spectra", a->spectra, "include the response spectra in the JSON");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
+  map_option_to_field(sub, "--lf-damping-pct", "DriftOptions::extra_damping_ratio");
   sub->callback([a, sub] {
     const bool parametric = sub->count("--hs") > 0 || sub->count("--tp") > 0;
     if (a->sea.empty() == !parametric)
@@ -195,8 +196,6 @@ CommandRegistration reg([](CLI::App& app) {
       throw InputError("<command line>", "--hydrostatics", "expected design or database, got \"" + a->hydrostatics + "\"");
     if (a->slow_drift != "auto" && a->slow_drift != "newman" && a->slow_drift != "qtf")
       throw InputError("<command line>", "--slow-drift", "expected auto, newman or qtf, got \"" + a->slow_drift + "\"");
-    if (!(a->lf_damping_pct >= 0 && a->lf_damping_pct <= 100))
-      throw InputError("<command line>", "--lf-damping-pct", "expected a percentage in [0, 100]");
     const waves::DirectionalSeaState sea =
         parametric ? waves::sea_state_from_parameters(a->hs_m, a->tp_s, a->gamma, a->direction_deg, a->spreading)
                    : waves::read_sea_state_file(a->sea);

@@ -9,6 +9,7 @@
 
 #include "hydro_internal.hpp"
 #include "moorspec/hydro/hydro.hpp"
+#include "moorspec/core/option_check.hpp"
 
 namespace moorspec {
 
@@ -110,6 +111,7 @@ SymmetryMeasures measure_symmetry(const HydroDatabase& db) {
 using hydro_internal::fmt;
 
 std::vector<std::string> check_database(const HydroDatabase& db, const HydroCheckOptions& opt) {
+  require_valid(opt, "check_database options");
   std::vector<std::string> warnings;
   db.validate();
 
@@ -328,6 +330,19 @@ std::vector<QtfDiagonalCheck> check_qtf_diagonal(const HydroDatabase& db) {
     out.push_back(c);
   }
   return out;
+}
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+bool HydroCheckOptions::is_valid(std::string* why) const {
+  return OptionCheck("HydroCheckOptions", why)
+      .greater("asymmetry_tolerance", asymmetry_tolerance, 0.0)
+      .greater("damping_eigen_tolerance", damping_eigen_tolerance, 0.0)
+      .greater("symmetric_excitation_tolerance", symmetric_excitation_tolerance, 0.0)
+      .greater("haskind_tolerance", haskind_tolerance, 0.0)
+      .greater("qtf_diagonal_tolerance", qtf_diagonal_tolerance, 0.0);
 }
 
 }  // namespace moorspec

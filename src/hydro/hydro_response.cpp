@@ -7,6 +7,7 @@
 
 #include "hydro_internal.hpp"
 #include "moorspec/hydro/hydro.hpp"
+#include "moorspec/core/option_check.hpp"
 
 namespace moorspec {
 
@@ -70,6 +71,7 @@ Vec6c free_floating_rao(const HydroDatabase& db, std::size_t i_omega, const Vec6
 }
 
 ModeTable free_floating_raos(const HydroDatabase& db, const FreeFloatingOptions& options) {
+  require_valid(options, "free_floating_raos options");
   ModeTable out;
   out.values.resize(db.frequency_count() * db.heading_count());
   out.mode_present.fill(true);
@@ -143,6 +145,7 @@ double added_mass_diagonal(const HydroDatabase& db, int i, double omega, std::st
 }  // namespace
 
 std::array<NaturalPeriod, 6> natural_periods(const HydroDatabase& db, const FreeFloatingOptions& options) {
+  require_valid(options, "natural_periods options");
   db.validate();
   std::array<NaturalPeriod, 6> out;
   const Mat6 c = total_stiffness(db, options);
@@ -184,6 +187,16 @@ std::array<NaturalPeriod, 6> natural_periods(const HydroDatabase& db, const Free
     if (!np.converged && np.note.empty()) np.note = "fixed point did not converge";
   }
   return out;
+}
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+bool FreeFloatingOptions::is_valid(std::string* why) const {
+  return OptionCheck("FreeFloatingOptions", why)
+      .finite("additional_stiffness", additional_stiffness)
+      .finite("additional_damping", additional_damping);
 }
 
 }  // namespace moorspec

@@ -10,6 +10,7 @@
 
 #include "hydro_internal.hpp"
 #include "moorspec/hydro/wamit.hpp"
+#include "moorspec/core/option_check.hpp"
 
 namespace moorspec::wamit {
 
@@ -64,6 +65,7 @@ double period_of(double omega) { return kTwoPi / omega; }
 }  // namespace
 
 void write_radiation(const std::string& path, const HydroDatabase& db, const WriteOptions& o) {
+  require_valid(o, "wamit write options");
   db.validate();
   Writer w(path, o);
   const double rho = db.rho_kg_m3, L = db.ulen_m;
@@ -138,6 +140,7 @@ void write_mode_grid(const std::string& path, const HydroDatabase& db, const Mod
 }
 
 void write_hydrostatics(const std::string& path, const HydroDatabase& db, const WriteOptions& o) {
+  require_valid(o, "wamit write options");
   db.validate();
   Writer w(path, o);
   for (int i = 0; i < 6; ++i)
@@ -191,7 +194,7 @@ void write_mass_matrix_file(const std::string& path, const HydroDatabase& db) {
   if (!db.mass_matrix) throw ModelError(path + ": the database has no mass matrix to write");
   if (db.ulen_m != 1.0)
     throw ModelError(path + ": .mmx written only for ULEN = 1 (its length-scale normalisation is not established), "
-                            "got ULEN = " + std::to_string(db.ulen_m));
+                            "got ULEN = " + format_option_value(db.ulen_m));
   std::ofstream out(path);
   if (!out) throw InputError(path, "", "cannot write file");
   char buf[160];
@@ -253,6 +256,7 @@ void write_force_control(const std::string& path, const HydroDatabase& db) {
 }
 
 void write_database(const std::string& stem, const HydroDatabase& db, const WriteOptions& o) {
+  require_valid(o, "wamit write options");
   write_radiation(stem + ".1", db, o);
   if (!db.excitation_haskind.empty()) write_mode_grid(stem + ".2", db, db.excitation_haskind, ModeFile::haskind_2, o);
   if (!db.excitation.empty()) write_mode_grid(stem + ".3", db, db.excitation, ModeFile::diffraction_3, o);
@@ -270,6 +274,14 @@ void write_database(const std::string& stem, const HydroDatabase& db, const Writ
   if (db.has_hydrostatics) write_hydrostatics(stem + ".hst", db, o);
   if (db.mass_matrix || db.external_damping || db.external_stiffness) write_force_control(stem + ".frc", db);
   if (o.sidecar) write_sidecar(stem + ".json", *o.sidecar);
+}
+
+}  // namespace moorspec::wamit
+
+namespace moorspec::wamit {
+
+bool WriteOptions::is_valid(std::string* why) const {
+  return OptionCheck("WriteOptions", why).in_range("significant_digits", significant_digits, 1, 17);
 }
 
 }  // namespace moorspec::wamit

@@ -3,6 +3,7 @@
 // components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -73,6 +74,7 @@ double database_displacement_kg(const HydroDatabase& db) {
 
 MotionSystem make_motion_system(const Design& design, const Equilibrium& eq, const HydroDatabase& db,
                                 const SystemOptions& options) {
+  require_valid(options, "response::make_motion_system options");
   MotionSystem s;
   const LoadingCondition& c = eq.loading;
   s.cog_from_database_origin_m = design_cog_from_origin(c, options);
@@ -314,6 +316,7 @@ FrequencyBracket TransferTable::heading_bracket(double beta) const {
 
 TransferTable compute_transfer(const HydroDatabase& db_in, const MotionSystem& s, const Eigen::VectorXd& omega,
                                const Eigen::MatrixXd& rows, const TransferOptions& options) {
+  require_valid(options, "response::compute_transfer options");
   if (rows.cols() != 6) throw ModelError("compute_transfer: quantity rows must have 6 columns");
   if (db_in.excitation.empty()) throw ModelError(db_label(db_in) + ": no excitation (.3) for the response");
   const HydroDatabase db = prepare_headings(db_in);
@@ -460,6 +463,7 @@ void maxima_moments(double sigma, double n_cycles, double& mean, double& std) {
 
 QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, double mean,
                                        const StatisticsOptions& o) {
+  require_valid(o, "response::quantity_statistics options");
   QuantityStatistics q;
   q.mean = mean;
   q.moments = m;
@@ -497,6 +501,7 @@ QuantityStatistics quantity_statistics(const statistics::SpectralMoments& m, dou
 
 ResponseResult analyse(const Design& design, const BerthCondition& condition_in, const HydroDatabase& db,
                        const waves::DirectionalSeaState& sea, const ResponseOptions& o) {
+  require_valid(o, "response::analyse options");
   db.validate();
   ResponseResult r;
   if (sea.components.empty()) throw ModelError("sea state has no components");
@@ -608,6 +613,53 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
                            "inversely proportional to the damping (set viscous_damping or the LF damping ratio)");
   for (const auto& n : r.modes.notes) r.warnings.push_back("natural periods: " + n);
   return r;
+}
+
+}  // namespace moorspec::response
+
+namespace moorspec::response {
+
+bool SystemOptions::is_valid(std::string* why) const {
+  return OptionCheck("SystemOptions", why)
+      .rule(hydrostatics == HydrostaticsSource::design || hydrostatics == HydrostaticsSource::database, "hydrostatics",
+            std::to_string(static_cast<int>(hydrostatics)), "must be design or database")
+      .finite("database_origin_from_midship_waterline_m", database_origin_from_midship_waterline_m)
+      .greater("hydrostatics_tolerance", hydrostatics_tolerance, 0.0)
+      .greater("mass_tolerance", mass_tolerance, 0.0)
+      .greater("cog_tolerance_m", cog_tolerance_m, 0.0);
+}
+
+bool TransferOptions::is_valid(std::string* why) const {
+  return OptionCheck("TransferOptions", why)
+      .rule(interpolation == ExcitationInterpolation::real_imag || interpolation == ExcitationInterpolation::modulus_phase,
+            "interpolation", std::to_string(static_cast<int>(interpolation)), "must be real_imag or modulus_phase")
+      .rule(min_rcond > 0.0 && min_rcond < 1.0, "min_rcond", format_option_value(min_rcond), "must be in (0, 1)");
+}
+
+bool StatisticsOptions::is_valid(std::string* why) const {
+  return OptionCheck("StatisticsOptions", why)
+      .greater("interval_s", interval_s, 0.0)
+      .at_least("duration_s", duration_s, std::isfinite(interval_s) ? interval_s : 0.0)
+      .in_range("narrow_band_epsilon", narrow_band_epsilon, 0.0, 1.0);
+}
+
+bool ResponseOptions::is_valid(std::string* why) const {
+  OptionCheck check("ResponseOptions", why);
+  check.nested(system.is_valid(check.why_for_nested()))
+      .nested(transfer.is_valid(check.why_for_nested()))
+      .nested(statistics.is_valid(check.why_for_nested()))
+      .nested(drift.is_valid(check.why_for_nested()))
+      .nested(grid.is_valid(check.why_for_nested()))
+      .rule(min_energy_fraction > 0.0 && min_energy_fraction <= 1.0, "min_energy_fraction",
+            format_option_value(min_energy_fraction), "must be in (0, 1]")
+      .in_range("clip_warning_fraction", clip_warning_fraction, std::isfinite(min_energy_fraction) ? min_energy_fraction : 0.0, 1.0);
+  for (const NamedPoint& p : points) {
+    check.rule(!p.name.empty(), "points", "\"\"", "every point needs a name");
+    check.finite("points", p.from_cog_m);
+  }
+  return check.rule(combination == statistics::LfWfCombination::root_sum_square ||
+                        combination == statistics::LfWfCombination::dnv_max_of_pairs,
+                    "combination", std::to_string(static_cast<int>(combination)), "must be root_sum_square or dnv_max_of_pairs");
 }
 
 }  // namespace moorspec::response

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
+#include "moorspec/core/option_check.hpp"
 
 namespace moorspec::response {
 
@@ -251,6 +252,7 @@ bool full_qtf_applies(const HydroDatabase& db, const waves::DirectionalSeaState&
 
 Vec6 mean_drift_force(const HydroDatabase& db, const Vec3& r, const waves::DirectionalSeaState& sea,
                       const DriftOptions& o) {
+  require_valid(o, "response::mean_drift_force options");
   const DriftTable table(db, r);
   const UniformGrid g = energetic_grid(sea, o);
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
@@ -286,6 +288,7 @@ Eigen::Matrix3d DriftForceSpectrum::quadrature_at(double mu) const {
 
 DriftForceSpectrum drift_force_spectrum(const HydroDatabase& db, const Vec3& r, const waves::DirectionalSeaState& sea,
                                         const DriftOptions& o) {
+  require_valid(o, "response::drift_force_spectrum options");
   std::string why_not;
   const bool qtf_ok = full_qtf_applies(db, sea, &why_not);
   bool use_qtf = false;
@@ -448,6 +451,23 @@ LowFrequencyResponse low_frequency_response(const HydroDatabase& db, const Motio
     }
   }
   return out;
+}
+
+}  // namespace moorspec::response
+
+namespace moorspec::response {
+
+bool DriftOptions::is_valid(std::string* why) const {
+  // omega_step_rad_s = 0 made the number of difference-frequency steps infinite (cast to int);
+  // low_frequency_points = 1 divided by zero in the grid spacing.
+  return OptionCheck("DriftOptions", why)
+      .in_range("omega_step_rad_s", omega_step_rad_s, 1e-6, 0.1)
+      .rule(energy_tail > 0.0 && energy_tail < 0.5, "energy_tail", format_option_value(energy_tail), "must be in (0, 0.5)")
+      .in_range("low_frequency_points", low_frequency_points, 2, 1000000)
+      .in_range("extra_damping_ratio", extra_damping_ratio, 0.0, 1.0)
+      .rule(slow_drift_method == SlowDriftMethod::automatic || slow_drift_method == SlowDriftMethod::newman ||
+                slow_drift_method == SlowDriftMethod::full_qtf,
+            "slow_drift_method", std::to_string(static_cast<int>(slow_drift_method)), "must be automatic, newman or full_qtf");
 }
 
 }  // namespace moorspec::response

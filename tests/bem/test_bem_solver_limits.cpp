@@ -157,13 +157,13 @@ TEST_CASE("prolate spheroid in unbounded fluid: Lamb's translational and rotatio
 TEST_CASE("panel solver rejects invalid options and degenerate meshes with precise errors", "[bem]") {
   PanelSolverOptions options;
   std::string why;
-  CHECK(options.IsValid(&why));
+  CHECK(options.is_valid(&why));
   options.rho_kg_m3 = -1.0;
-  CHECK_FALSE(options.IsValid(&why));
+  CHECK_FALSE(options.is_valid(&why));
   CHECK(why.find("rho_kg_m3") != std::string::npos);
   options = {};
   options.integrals.quadrature_within_diameters = 1.0;  // below exact_within_diameters
-  CHECK_FALSE(options.IsValid(&why));
+  CHECK_FALSE(options.is_valid(&why));
   CHECK(why.find("quadrature_within_diameters") != std::string::npos);
   CHECK_THROWS_AS(PanelSolver(test::hemisphere_mesh(1.0, 4, 8, true), options), ModelError);
 

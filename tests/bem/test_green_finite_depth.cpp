@@ -328,7 +328,7 @@ TEST_CASE("invalid arguments are rejected", "[green][errors]") {
   FiniteDepthGreenOptions o;
   o.table_points_per_length = 1;
   std::string why;
-  CHECK_FALSE(o.IsValid(&why));
+  CHECK_FALSE(o.is_valid(&why));
   CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, 16.0, o), ModelError);
 }
 

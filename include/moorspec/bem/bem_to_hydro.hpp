@@ -14,6 +14,9 @@ struct BemToHydroOptions {
   double rho_kg_m3 = units::rho_seawater_kg_m3;  // must be the density the solver used
   double gravity_m_s2 = units::gravity_m_s2;
   bool port_starboard_symmetric = false;        // the mesh was y-symmetric
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Builds a validated HydroDatabase from per-frequency results (any order). Results with

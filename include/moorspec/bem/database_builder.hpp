@@ -89,6 +89,9 @@ struct DatabaseBuildOptions {
   std::string mesh_description;        ///< e.g. "parametric hull 60 x 20"
   /// Progress callback (one line per solved frequency); may be empty.
   std::function<void(const std::string&)> progress;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Result of the invariant checks over all frequencies (maxima; mode indices 1..6).
@@ -141,6 +144,7 @@ struct DatabaseBuildResult {
   int full_panels = 0;                   ///< panels of the full body
   int lid_panels = 0;                    ///< panels of the full irregular-frequency lid (0: none)
   double draft_m = 0.0;                  ///< -(lowest vertex z) [m]
+  Vec3 radii_of_gyration_m = Vec3::Zero();  ///< kxx, kyy, kzz as used (given or defaulted) [m]
   double largest_panel_m = 0.0;          ///< longest panel edge [m]
   std::optional<double> panels_per_wavelength;  ///< shortest wavelength / largest panel [-]
   double wall_time_s = 0.0;              ///< whole build [s]

@@ -51,6 +51,9 @@ struct GdfWriteOptions {
   /// files in the verification data, e.g. the MSS tanker); set false to write the y <= 0 half
   /// as stored.
   bool write_positive_y_half = true;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// The .gdf text of a mesh (ISX = 0; ISY = 1 when mesh.symmetric_y).

@@ -48,8 +48,9 @@ struct FiniteDepthGreenOptions {
   /// Number of evanescent modes kept in John's series (terms decay like e^{-(n-1/2) pi R/h}).
   int evanescent_modes = 40;
 
-  /// True when every option is usable; otherwise false with a reason in *error (if non-null).
-  bool IsValid(std::string* error) const;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 class FiniteDepthGreenFunction final : public GreenFunction {

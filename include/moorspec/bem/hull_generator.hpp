@@ -130,6 +130,9 @@ struct HullFitOptions {
   double volume_tolerance = 1e-6;   // relative
   double lcb_tolerance_m = 1e-4;
   double waterplane_tolerance = 1e-6;  // on C_WP, or KM_T / B
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 struct HullFitResult {
@@ -156,6 +159,9 @@ struct HullMeshOptions {
   double end_clustering = 0.6;
   /// Relative weight of the bilge arc when girth panels are shared out by length (> 1: finer).
   double bilge_refinement = 2.0;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Structured quad mesh of the wetted half hull (symmetric_y) at a draft, z = 0 on the waterline,

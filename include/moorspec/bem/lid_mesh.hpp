@@ -4,6 +4,8 @@
 // PanelSolverOptions::lid (panel_solver.hpp, docs/panel-method.md "Irregular-frequency removal").
 #pragma once
 
+#include <string>
+
 #include "moorspec/bem/mesh.hpp"
 
 namespace moorspec::bem {
@@ -13,6 +15,9 @@ struct LidMeshOptions {
   double panel_size_m = 0.0;
   /// Hull vertices with |z| <= this are on the waterline [m].
   double waterline_tolerance_m = 1e-6;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// A lid for `hull`: the waterline is taken as the hull panel edges with both ends on z = 0; the

@@ -67,6 +67,8 @@
 // Units: per unit incident wave amplitude squared: force [N/m^2], moment [N m/m^2].
 #pragma once
 
+#include <string>
+
 #include <cstddef>
 #include <vector>
 
@@ -88,6 +90,9 @@ struct FarFieldDriftOptions {
   /// Angles of the periodic trapezoidal rule over [0, 2 pi) (spectrally accurate; must resolve
   /// the far-field pattern, whose angular bandwidth is about k times the body length).
   int n_theta = 360;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Far-field mean drift of heading index `heading_index` of `result` (solved by `solver` with

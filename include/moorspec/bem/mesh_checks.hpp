@@ -57,6 +57,9 @@ struct MeshCheckOptions {
   double warp_ratio_error = 0.25;
   /// Area / (longest edge)^2 below which a panel is degenerate.
   double degenerate_area_ratio = 1e-6;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 struct MeshCheckReport {

@@ -14,6 +14,8 @@
 // full body. Units SI: m, m^2, m^3, m^4; restoring coefficients N/m, N, N m (per rad).
 #pragma once
 
+#include <string>
+
 #include <optional>
 
 #include "moorspec/bem/mesh.hpp"
@@ -53,6 +55,9 @@ enum class PanelQuadrature {
 
 struct MeshHydrostaticsOptions {
   PanelQuadrature quadrature = PanelQuadrature::panel_centroid;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Hydrostatics of the wetted mesh. Throws ModelError if the mesh encloses no positive volume
@@ -68,6 +73,9 @@ struct RestoringOptions {
   /// Include the gravity terms -m g z_g (C44, C55) and m g x_g, m g y_g (C46, C56), as WAMIT
   /// does when the .frc gives a centre of gravity. False: pure hydrostatic (buoyancy) part.
   bool include_gravity = true;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// The 6x6 hydrostatic (and gravitational) restoring matrix about the mesh origin, WAMIT's .hst

@@ -21,6 +21,8 @@
 // 2.5e-4 for quadrature at R = 3 D (~ (D/R)^4/40) and 1.2e-3 for the monopole at R = 8 D (D diameter).
 #pragma once
 
+#include <string>
+
 #include <array>
 
 #include "moorspec/core/core.hpp"
@@ -70,6 +72,9 @@ RankineIntegral rankine_integral_monopole(const FlatPanel& panel, const Vec3& x_
 struct PanelIntegralOptions {
   double exact_within_diameters = 3.0;       // exact below this distance
   double quadrature_within_diameters = 8.0;  // Gauss quadrature below this, monopole beyond
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// S and grad_x S with the distance-based choice of method.

@@ -57,8 +57,9 @@ struct PanelSolverOptions {
   /// Empty (the default): no lid, the plain source method, results bit-identical to before.
   Mesh lid;
 
-  /// True when every option is usable; otherwise false with a reason in *error (if non-null).
-  bool IsValid(std::string* error) const;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Results at one frequency. Matrices in SI, modes surge, sway, heave, roll, pitch, yaw.
@@ -81,6 +82,13 @@ struct FrequencyResult {
   Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic> source_strength;
   double assembly_s = 0.0, factorization_s = 0.0, total_s = 0.0;  // wall time [s]
 };
+
+/// Memory [bytes] of the dense influence matrices S and D for `unknowns` panels per system (hull
+/// plus lid, stored half with y-symmetry: two parity systems). The constructor refuses a mesh
+/// whose matrices exceed 80 % of physical_memory_bytes() (ModelError with the number).
+double dense_system_bytes(std::size_t unknowns, bool symmetric_y);
+/// Physical memory of this machine [bytes] (sysconf), 8 GB when unknown.
+double physical_memory_bytes();
 
 class PanelSolver {
  public:

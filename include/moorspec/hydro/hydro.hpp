@@ -234,6 +234,9 @@ struct HydroCheckOptions {
   /// Difference QTF diagonal vs mean drift (.7/.8/.9) and |Im T(w, w)|, relative to the mode's
   /// largest |D| [-]
   double qtf_diagonal_tolerance = 0.05;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Diagonal of a difference QTF against a mean-drift table (.7, .8 or .9) at the frequencies and
@@ -267,6 +270,9 @@ struct FreeFloatingOptions {
   Mat6 additional_damping = Mat6::Zero();    ///< added to B + B_ext [SI]
   bool include_external_damping = true;      ///< use db.external_damping when present
   bool include_external_stiffness = true;    ///< use db.external_stiffness when present
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// The rigid-body motion equation at one frequency, factorised once for any number of

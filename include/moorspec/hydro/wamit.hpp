@@ -62,6 +62,9 @@ struct ReadOptions {
   bool read_qtf = true;             ///< read stem.12d (else .11d, .10d) and stem.12s (...) when present
   bool read_mmx = true;             ///< read stem.mmx when present
   bool read_reference_rao = true;   ///< read stem.4 when present
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 // --- non-dimensionalisation (notes §3) --------------------------------------------------------
@@ -207,6 +210,9 @@ struct WriteOptions {
   bool header_line = false;    ///< NUMHDR = 1 style text line first
   std::optional<Sidecar> sidecar;  ///< written as stem.json by write_database when set
   bool write_mmx = false;          ///< write_database also writes stem.mmx (mass matrix)
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Writes stem.1 (+ .3, .2, .4, .7, .8, .9, .12d, .12s, .hst, .frc when the database has them;

@@ -70,6 +70,9 @@ struct StaticOptions {
   double step_tolerance_m = 1e-9;
   bool include_hydrostatics = true;
   bool check_line_lengths = true;        // reject lines that cannot reach their hooks (bad input)
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 struct Equilibrium {

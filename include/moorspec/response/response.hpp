@@ -70,6 +70,9 @@ struct SystemOptions {
   double hydrostatics_tolerance = 0.05;  ///< warn when C33, C44, C55 differ by more [-]
   double mass_tolerance = 0.03;          ///< warn when the displacements differ by more [-]
   double cog_tolerance_m = 1.0;          ///< warn when the database's CoG differs by more [m]
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// The frequency-independent parts of Z(w), all about the CoG in ship axes [SI].
@@ -163,6 +166,9 @@ struct TransferTable {
 struct TransferOptions {
   ExcitationInterpolation interpolation = ExcitationInterpolation::modulus_phase;
   double min_rcond = 1e-13;  ///< reciprocal condition of Z below which a frequency is singular
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// One LU of Z(w) per frequency (partial pivoting), all headings as right-hand sides. ModelError
@@ -196,6 +202,9 @@ struct StatisticsOptions {
   /// Narrow band (eq. 6.4) when the bandwidth parameter eps = sqrt(1 - m2^2/(m0 m4)) is at most
   /// this, else eq. 6.5 (report ch. 6.3: narrow for head/breast/stern lines, not for springs).
   double narrow_band_epsilon = 0.6;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Statistics of one quantity (dynamic part zero-mean Gaussian; maxima as deviations from the mean,
@@ -246,6 +255,9 @@ struct DriftOptions {
   /// and viscous hull damping are not in a linear database). 0 = database + design only.
   double extra_damping_ratio = 0.0;
   SlowDriftMethod slow_drift_method = SlowDriftMethod::automatic;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Mean drift coefficients at the CoG for (surge, sway, yaw) per unit amplitude squared
@@ -313,6 +325,9 @@ struct ResponseOptions {
   std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
   /// Combination used for the combined maxima (both are reported).
   statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 struct QuantityResult {
