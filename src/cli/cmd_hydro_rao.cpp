@@ -31,7 +31,7 @@ void run(const RaoArgs& a) {
   if (headings.empty())
     for (double b : db.heading_rad) headings.push_back(units::to_deg(b));
   for (double h : headings)
-    if (!std::isfinite(h)) throw InputError("<command line>", "--heading", "heading must be finite [deg]");
+    if (!(std::abs(h) <= 720.0)) throw InputError("<command line>", "--heading", "heading must be in [-720, 720] deg, got " + std::to_string(h).substr(0, 12));
 
   // Periods ascending in the output (WAMIT order).
   std::vector<std::size_t> order;

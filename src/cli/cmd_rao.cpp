@@ -54,7 +54,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (headings.empty())
       for (double b : t.heading_rad) headings.push_back(units::to_deg(b));
     for (double h : headings)
-      if (!std::isfinite(h)) throw InputError("<command line>", "--heading", "heading must be finite [deg]");
+      if (!(std::abs(h) <= 720.0)) throw InputError("<command line>", "--heading", "heading must be in [-720, 720] deg, got " + std::to_string(h).substr(0, 12));
     const NaturalModes modes = natural_modes(choice.database, sys);
 
     nlohmann::json out;

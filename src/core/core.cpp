@@ -6,8 +6,8 @@ namespace moorspec {
 
 namespace {
 std::string compose(const std::string& file, const std::string& path, const std::string& rule) {
-  std::string out = file.empty() ? std::string("<input>") : file;
-  out += ": ";
+  // No file (a library call with in-memory values): the path and the rule alone.
+  std::string out = file.empty() ? std::string() : file + ": ";
   if (!path.empty()) out += "at " + path + ": ";
   out += rule;
   return out;

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace moorspec {
 
@@ -18,11 +20,89 @@ std::string escape_pointer_token(const std::string& key) {
   return out;
 }
 
+// A short description of a bad value. Objects and arrays are not serialised (a deeply nested
+// value would recurse once per level), strings are cut before they are escaped.
 std::string describe(const nlohmann::json& v) {
+  if (v.is_object()) return "an object of " + std::to_string(v.size()) + " keys";
+  if (v.is_array()) return "an array of " + std::to_string(v.size()) + " entries";
+  if (v.is_string()) {
+    const std::string& text = v.get_ref<const std::string&>();
+    std::string s = nlohmann::json(text.size() > 57 ? text.substr(0, 57) : text).dump(-1, ' ', true,
+                                                                                      nlohmann::json::error_handler_t::replace);
+    if (text.size() > 57) s += "...";
+    return s;
+  }
   std::string s = v.dump();
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
 }
+
+// Line and column (1-based) of byte offset `offset` of `text`.
+std::string line_and_column(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+/// Deeper nesting than any moorspec input needs is rejected while parsing (an adversarial file
+/// of 60,000 levels must not reach recursive code).
+constexpr int kMaxJsonDepth = 64;
+
+/// Rejects, while parsing, nesting deeper than kMaxJsonDepth and a key given twice in one object
+/// (nlohmann::json would keep the last silently). Tracks the JSON pointer of the current value.
+class StrictJsonChecks {
+ public:
+  explicit StrictJsonChecks(std::string source) : source_(std::move(source)) {}
+
+  bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    if (depth > kMaxJsonDepth)
+      throw InputError(source_, pointer(), "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        count_element();
+        frames_.push_back({event == E::array_start, 0, "", {}});
+        break;
+      case E::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second)
+          throw InputError(source_, pointer(), "duplicate key \"" + f.key + "\" (each key may appear once per object)");
+        break;
+      }
+      case E::value: count_element(); break;
+      case E::object_end:
+      case E::array_end: frames_.pop_back(); break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool is_array;
+    std::size_t count;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void count_element() {
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().count;
+  }
+  std::string pointer() const {
+    std::string p;
+    for (const Frame& f : frames_) p += "/" + (f.is_array ? std::to_string(f.count == 0 ? 0 : f.count - 1) : escape_pointer_token(f.key));
+    return p;
+  }
+  std::string source_;
+  std::vector<Frame> frames_;
+};
 
 std::string format_range(const std::string& unit, double min, double max) {
   std::ostringstream o;
@@ -37,24 +117,26 @@ std::string format_range(const std::string& unit, double min, double max) {
 
 nlohmann::json parse_with_position(const std::string& text, const std::string& source) {
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, StrictJsonChecks(source));
   } catch (const nlohmann::json::parse_error& e) {
-    // Convert the byte offset into line and column for the message.
-    std::size_t line = 1, column = 1;
-    const std::size_t limit = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < limit; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
     std::string what = e.what();
     const auto pos = what.find("syntax error");
     if (pos != std::string::npos) what = what.substr(pos);
-    throw InputError(source, "", "malformed JSON at line " + std::to_string(line) + ", column " +
-                                     std::to_string(column) + ": " + what);
+    throw InputError(source, "", "malformed JSON at " + line_and_column(text, e.byte == 0 ? 0 : e.byte - 1) + ": " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number that overflows a double (1e400): nlohmann names the token but not its place.
+    std::string what = e.what();
+    const auto pos = what.find("number overflow");
+    if (pos != std::string::npos) what = what.substr(pos);
+    std::string place;
+    const auto q0 = what.find('\''), q1 = what.rfind('\'');
+    if (q0 != std::string::npos && q1 > q0) {
+      const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos) place = " at " + line_and_column(text, at);
+    }
+    throw InputError(source, "", "malformed JSON" + place + ": " + what + " (numbers must be finite doubles)");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source, "", std::string("malformed JSON: ") + e.what());
   }
 }
 
@@ -149,6 +231,20 @@ std::optional<double> JsonView::optional_number(const std::string& key, const st
                                                 double min, double max) const {
   if (!has(key)) return std::nullopt;
   return number(key, unit, min, max);
+}
+
+int JsonView::integer(const std::string& key, int min, int max) const {
+  JsonView v = at(key);
+  const std::string range = "a whole number in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (!v.value().is_number()) v.fail("expected " + range + ", got " + describe(v.value()));
+  const double x = v.value().get<double>();
+  if (!std::isfinite(x) || x != std::floor(x) || x < min || x > max)
+    v.fail("expected " + range + ", got " + describe(v.value()));
+  return static_cast<int>(x);
+}
+
+int JsonView::integer_or(const std::string& key, int fallback, int min, int max) const {
+  return has(key) ? integer(key, min, max) : fallback;
 }
 
 std::string JsonView::string(const std::string& key) const {

@@ -1,6 +1,7 @@
 // WAMIT numeric-output readers (docs/hydro-format.md; WAMIT v7.4 manual ch. 3 and 15;
 // notes/wamit-format.md §2-§6). Writers are in wamit_write.cpp.
 #include "moorspec/hydro/wamit.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -174,6 +175,7 @@ double drift_scale(int i, double rho, double g, double ulen) { return rho * g * 
 // --- .1 --------------------------------------------------------------------------------------
 
 RadiationData read_radiation(const std::string& path, const ReadOptions& o) {
+  require_valid(o, "wamit read options");
   check_options(o, path);
   const auto rows = read_rows(path, 4, 5, "PER I J Abar [Bbar]");
   struct Block {
@@ -219,6 +221,7 @@ RadiationData read_radiation(const std::string& path, const ReadOptions& o) {
 // --- .2 .3 .4 .8 .9 --------------------------------------------------------------------------
 
 ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOptions& o) {
+  require_valid(o, "wamit read options");
   check_options(o, path);
   const bool drift = kind == ModeFile::drift_momentum_8 || kind == ModeFile::drift_pressure_9 ||
                      kind == ModeFile::drift_control_surface_7;
@@ -273,6 +276,17 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
     if (kind == ModeFile::drift_momentum_8 && !(mode == 0 || mode == 1 || mode == 5))
       fail_line(path, r.line, ".8 (momentum drift) holds only modes 1, 2, 6, found " + std::to_string(idx));
     const double re = r.v[c + 3], im = r.v[c + 4];
+    // The modulus and phase columns repeat Re and Im: they must agree (to 1 % of |X|; the
+    // verification data agree to 1e-5), else the row is corrupt and neither can be trusted.
+    {
+      const double modulus = r.v[c + 1], phase = r.v[c + 2] * units::deg;
+      if (!(modulus >= 0.0)) fail_line(path, r.line, "the modulus column must be >= 0, got " + fmt(modulus));
+      const double mismatch = std::abs(Complex(re, im) - std::polar(modulus, phase));
+      if (!(mismatch <= 0.01 * modulus + 1e-6))
+        fail_line(path, r.line, "Re, Im (" + fmt(re) + ", " + fmt(im) + ") disagree with modulus " + fmt(modulus) +
+                                    " and phase " + fmt(r.v[c + 2]) + " deg (redundant columns must agree to 1 %)");
+    }
+    if (!(std::abs(beta) <= 720.0)) fail_line(path, r.line, "heading " + fmt(beta) + " deg is outside [-720, 720] deg");
     double scale = 1.0;
     switch (kind) {
       case ModeFile::haskind_2:
@@ -376,6 +390,7 @@ ModeGridData read_mode_grid(const std::string& path, ModeFile kind, const ReadOp
 // --- .10d/.11d/.12d, .10s/.11s/.12s -----------------------------------------------------------
 
 QuadraticTransferFunction read_qtf(const std::string& path, QtfKind kind, const ReadOptions& o) {
+  require_valid(o, "wamit read options");
   check_options(o, path);
   const auto rows = read_rows(path, 9, 9, "PER1 PER2 BETA1 BETA2 I |F| phase Re Im");
   QuadraticTransferFunction q;
@@ -686,6 +701,7 @@ MassMatrixFileData read_mass_matrix_file(const std::string& path) {
 // --- .hst ------------------------------------------------------------------------------------
 
 Mat6 read_hydrostatics(const std::string& path, const ReadOptions& o) {
+  require_valid(o, "wamit read options");
   check_options(o, path);
   const auto rows = read_rows(path, 3, 3, "I J Cbar");
   Mat6 c = Mat6::Zero();
@@ -699,6 +715,12 @@ Mat6 read_hydrostatics(const std::string& path, const ReadOptions& o) {
       fail_line(path, r.line, "duplicate entry (I,J) = (" + std::to_string(ii) + "," + std::to_string(jj) + ")");
     c(i, j) = stiffness_scale(ii, jj, o.rho_kg_m3, o.g_m_s2, o.ulen_m) * r.v[2];  // C = rho g L^k Cbar
   }
+  // A truncated file would leave heave, roll and pitch stiffness silently zero: WAMIT writes
+  // every (I, J), zeros included, so the three restoring entries must be there.
+  for (int m : {2, 3, 4})
+    if (!seen.count(m * 6 + m))
+      throw InputError(path, "", "no entry (I,J) = (" + std::to_string(m + 1) + "," + std::to_string(m + 1) + ") (" +
+                                     kModeNames[m] + " stiffness): the file is truncated or not a .hst");
   return c;
 }
 
@@ -771,7 +793,15 @@ ForceControlData read_force_control(const std::string& path, std::optional<doubl
       if (v != 0 && v != 1) fail_line(path, l.line, std::string(what) + " must be 0 or 1, found " + fmt(v));
       return v == 1;
     };
-    if (flag("IMASS")) d.mass_matrix = matrix("mass matrix row");
+    if (flag("IMASS")) {
+      d.mass_matrix = matrix("mass matrix row");
+      // An all-zero (or negative) mass would give the RAOs of a massless body without a word.
+      const Mat6& m = *d.mass_matrix;
+      for (int k = 0; k < 6; ++k)
+        if (!(m(k, k) > 0.0))
+          throw InputError(path, "", "mass matrix diagonal entry (" + std::to_string(k + 1) + "," + std::to_string(k + 1) +
+                                         ") = " + fmt(m(k, k)) + ": every diagonal entry must be > 0 (IMASS = 1)");
+    }
     if (flag("IDAMP")) d.external_damping = matrix("external damping row");
     if (flag("ISTIF")) d.external_stiffness = matrix("external stiffness row");
   } else {
@@ -908,6 +938,7 @@ bool same_grid(const std::vector<double>& a, const std::vector<double>& b, doubl
 }  // namespace
 
 HydroDatabase read_database(const std::string& stem, const ReadOptions& options) {
+  require_valid(options, "wamit read options");
   ReadOptions o = options;
   const std::string f1 = stem + ".1";
   check_options(o, f1);
@@ -1098,6 +1129,21 @@ HydroDatabase read_database(const std::string& stem, const ReadOptions& options)
     throw InputError(stem, "", e.what());
   }
   return db;
+}
+
+}  // namespace moorspec::wamit
+
+namespace moorspec::wamit {
+
+bool ReadOptions::is_valid(std::string* why) const {
+  // water_depth_m: NaN means "not stated, look in the sidecar"; +inf is deep water.
+  return OptionCheck("ReadOptions", why)
+      .greater("ulen_m", ulen_m, 0.0)
+      .greater("rho_kg_m3", rho_kg_m3, 0.0)
+      .greater("g_m_s2", g_m_s2, 0.0)
+      .rule(std::isnan(water_depth_m) || water_depth_m > 0.0, "water_depth_m", format_option_value(water_depth_m),
+            "must be > 0, +inf (deep water) or NaN (from the files)")
+      .in_range("body", body, 1, 1000);
 }
 
 }  // namespace moorspec::wamit

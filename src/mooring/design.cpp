@@ -1,4 +1,5 @@
 #include "moorspec/mooring/design.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <cmath>
 #include <limits>
@@ -37,8 +38,8 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
   c.displacement_kg = 1000.0 * v.number("displacement_t", "t", 1.0, 1e7);
   c.draft_m = v.number("draft_m", "m", 0.1, 40.0);
   if (c.draft_m >= ship.depth_m)
-    v.fail_at("draft_m", "draft " + std::to_string(c.draft_m) + " m must be less than the ship's depth " +
-                             std::to_string(ship.depth_m) + " m");
+    v.fail_at("draft_m", "draft " + format_option_value(c.draft_m) + " m must be less than the ship's depth " +
+                             format_option_value(ship.depth_m) + " m");
   c.kg_m = v.number("kg_m", "m", 0.0, ship.depth_m * 2);
   c.lcg_m = v.number_or("lcg_m", 0.0, "m", -ship.lpp_m / 2, ship.lpp_m / 2);
   c.kxx_m = v.number("kxx_m", "m", 0.01, ship.beam_m * 2);
@@ -269,7 +270,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
         const std::string type = e.string("type");
         if (!d.fender_types.count(type)) e.fail_at("type", "no fender type \"" + type + "\" in /fender_types");
         f.type = d.fender_types.at(type).get();
-        f.units = static_cast<int>(e.number_or("units", 1, "-", 1, 8));
+        f.units = e.integer_or("units", 1, 1, 8);
         const auto p = e.numbers("face_position_m", 3, "m", -5000, 5000);
         f.face_position_m = Vec3(p[0], p[1], p[2]);
         if (e.has("normal")) {
@@ -319,14 +320,14 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
       Vec3 p(e.number("x_from_midship_m", "m", -1e4, 1e4), e.number("y_m", "m", -1e4, 1e4),
              e.number("z_above_keel_m", "m", -1e4, 1e4));
       if (std::abs(p.x()) > half_loa + 1.0)
-        e.fail_at("x_from_midship_m", "fairlead outside the hull: |x| = " + std::to_string(std::abs(p.x())) +
-                                          " m exceeds LOA/2 = " + std::to_string(half_loa) + " m");
+        e.fail_at("x_from_midship_m", "fairlead outside the hull: |x| = " + format_option_value(std::abs(p.x())) +
+                                          " m exceeds LOA/2 = " + format_option_value(half_loa) + " m");
       if (std::abs(p.y()) > 0.5 * d.ship.beam_m + 0.5)
-        e.fail_at("y_m", "fairlead outside the hull: |y| = " + std::to_string(std::abs(p.y())) +
-                             " m exceeds B/2 = " + std::to_string(0.5 * d.ship.beam_m) + " m (+0.5 m)");
+        e.fail_at("y_m", "fairlead outside the hull: |y| = " + format_option_value(std::abs(p.y())) +
+                             " m exceeds B/2 = " + format_option_value(0.5 * d.ship.beam_m) + " m (+0.5 m)");
       if (p.z() < 0 || p.z() > d.ship.depth_m + 5.0)
         e.fail_at("z_above_keel_m", "fairlead outside the hull: z must lie in [0, depth + 5 m] = [0, " +
-                                        std::to_string(d.ship.depth_m + 5.0) + "] m above keel");
+                                        format_option_value(d.ship.depth_m + 5.0) + "] m above keel");
       fairleads[it.key()] = p;
     }
     JsonView lv = root.at("lines");
@@ -336,7 +337,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
       JsonView e = lv.at(i);
       e.allow_only({"id", "group", "fairlead", "dolphin", "segments", "pretension_kN", "pretension_t", "notes"});
       MooringLine line;
-      line.id = static_cast<int>(e.number("id", "-", 1, 1e6));
+      line.id = e.integer("id", 1, 1000000);
       if (!ids.insert(line.id).second) e.fail_at("id", "duplicate line id " + std::to_string(line.id));
       line.group = e.string_or("group", "");
       line.fairlead_name = e.string("fairlead");

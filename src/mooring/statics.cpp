@@ -1,4 +1,5 @@
 #include "moorspec/mooring/statics.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <array>
@@ -103,6 +104,14 @@ MooringModel::MooringModel(const Design& design, const BerthCondition& condition
                                                " % loading is not less than the water depth " + fmt(water_depth, 2) +
                                                " m (water level " + fmt(condition.water_level_m, 2) +
                                                " m, bottom " + fmt(design.jetty.bottom_level_m, 2) + " m)");
+  // A water level at or above a mooring hook puts the jetty under water: no mooring model applies
+  // (the tide study switches off the line-length check that catches it for a single case).
+  for (const MooringLine& line : design.lines) {
+    const Dolphin& d = design.jetty.dolphins[line.dolphin_index];
+    if (!(condition.water_level_m < d.hook_position_m.z()))
+      throw InputError(design.file, "", "water level " + fmt(condition.water_level_m, 2) + " m is not below the hook of dolphin \"" +
+                                            d.id + "\" at " + fmt(d.hook_position_m.z(), 2) + " m (the jetty would be under water)");
+  }
   hydrostatic_ = hydrostatic_stiffness(loading_, design.water_density_kg_m3);
   cog0_ = Vec3(design.berth.midship_X1_m + loading_.lcg_m, design.berth.centreline_X2_m,
                condition.water_level_m - loading_.draft_m + loading_.kg_m);
@@ -358,6 +367,7 @@ void check_restraint(const Mat6& K, const MooringModel& model) {
 
 Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& options,
                               const Eigen::VectorXd* initial_state) {
+  require_valid(options, "solve_equilibrium options");
   if (options.check_line_lengths) model.check_line_lengths();
   const int n = model.dof_count();
   Eigen::VectorXd u = initial_state ? *initial_state : Eigen::VectorXd::Zero(n);
@@ -502,6 +512,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
 }
 
 PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions& options) {
+  require_valid(options, "set_lengths_from_pretension options");
   PretensionResult result;
   BerthCondition ref;
   ref.water_level_m = design.pretension_reference.water_level_m;
@@ -621,6 +632,7 @@ Vec6 natural_periods_s(const Mat6& mass, const Mat6& stiffness, std::vector<std:
 
 std::vector<TideRow> tide_study(const Design& design, const std::vector<double>& levels,
                                 const std::vector<double>& loadings, const StaticOptions& options) {
+  require_valid(options, "tide_study options");
   BerthCondition ref;
   ref.water_level_m = design.pretension_reference.water_level_m;
   ref.loading_pct = design.pretension_reference.loading_pct;
@@ -715,6 +727,17 @@ TideComparison compare_tide_table(const Design& design, const TideReferenceTable
   c.sum_squared_error_t2 = sse;
   c.rms_error_t = std::sqrt(sse / std::max(count, 1));
   return c;
+}
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+bool StaticOptions::is_valid(std::string* why) const {
+  return OptionCheck("StaticOptions", why)
+      .in_range("max_iterations", max_iterations, 1, 100000)
+      .greater("force_tolerance_N", force_tolerance_N, 0.0)
+      .greater("step_tolerance_m", step_tolerance_m, 0.0);
 }
 
 }  // namespace moorspec

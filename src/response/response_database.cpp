@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
+#include "moorspec/core/option_check.hpp"
 #include "moorspec/hydro/wamit.hpp"
 
 namespace moorspec::response {
@@ -135,6 +136,13 @@ void mismatch_warnings(DatabaseChoice& c, std::optional<double> db_draft, double
 }  // namespace
 
 DatabaseChoice choose_database(const std::string& path, double draft_m, double depth_m) {
+  // A water level at or below the sea bed (depth <= 0) used to reach the log of a negative depth
+  // and the first element of an empty candidate list.
+  if (!(std::isfinite(depth_m) && depth_m > 0.0))
+    throw InputError(path, "", "berth water depth " + format_option_value(depth_m) +
+                                   " m: the water level must be above the sea bed (depth > 0 m)");
+  if (!(std::isfinite(draft_m) && draft_m > 0.0))
+    throw InputError(path, "", "ship draft " + format_option_value(draft_m) + " m: must be > 0 m");
   DatabaseChoice c;
   if (fs::is_directory(path)) {
     std::vector<Entry> entries;

@@ -1,4 +1,5 @@
 #include "moorspec/response/yaw.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -38,8 +39,14 @@ Estimate estimate_yaw(const EstimateInputs& in) {
     throw InputError("<command line>", "--tp", "expected a peak period > 8 s (eq. 8.6 has the factor Tp - 8 s)");
   if (!(in.hs_m >= 0) || !std::isfinite(in.hs_m))
     throw InputError("<command line>", "--hs", "expected a significant wave height >= 0 [m]");
-  if (!std::isfinite(in.direction_deg)) throw InputError("<command line>", "--direction", "expected a direction [deg]");
-  if (in.tz_s && !(*in.tz_s > 0)) throw InputError("<command line>", "--tz", "expected a zero-crossing period > 0 [s]");
+  if (!(std::abs(in.direction_deg) <= 720.0))
+    throw InputError("<command line>", "--direction", "expected a direction in [-720, 720] deg, got " + format_option_value(in.direction_deg));
+  if (!(in.c_yaw > 0.0 && in.c_yaw <= 1e-3))
+    throw InputError("<command line>", "--c-yaw", "expected C_yaw in (0, 1e-3] m^-2 s^-2 (report 8.2.2: 7.5e-6), got " +
+                                                    format_option_value(in.c_yaw));
+  if (!std::isfinite(in.duration_s) || !(in.duration_s > 0.0))
+    throw InputError("<command line>", "duration_s", "expected a duration > 0 s, got " + format_option_value(in.duration_s));
+  if (in.tz_s && !(*in.tz_s > 0 && std::isfinite(*in.tz_s))) throw InputError("<command line>", "--tz", "expected a zero-crossing period > 0 [s]");
   Estimate e;
   const double dir = wrap_degrees_360(in.direction_deg);
   // Off-head angle for the head-on windows; waves from aft are mirrored onto them (report 8.2.2:

@@ -1,4 +1,5 @@
 #include "moorspec/waves/sea_state.hpp"
+#include "moorspec/core/option_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,7 +138,7 @@ SpreadingSpec parse_spreading_text(const std::string& text, const std::string& o
 DirectionalSeaState sea_state_from_parameters(double hs_m, double tp_s, double gamma,
                                               double direction_deg, const std::string& spreading,
                                               double shoaling_factor) {
-  check_option(hs_m, 0.0, 100.0, "--hs", "m", true);
+  check_option(hs_m, min_significant_wave_height_m, 100.0, "--hs", "m");
   check_option(tp_s, 0.5, 100.0, "--tp", "s");
   check_option(gamma, 1.0, 20.0, "--gamma", "-");
   check_option(direction_deg, -360.0, 360.0, "--direction", "deg (direction waves travel to, "
@@ -199,7 +200,7 @@ SpreadingSpec read_spreading(const JsonView& v) {
 SpectrumPtr read_spectrum(const JsonView& v, const std::string& type, const std::string& label) {
   try {
     if (type == "jonswap" || type == "pierson-moskowitz") {
-      const double hs = v.number("hs_m", "m", 1e-6, 100);
+      const double hs = v.number("hs_m", "m", min_significant_wave_height_m, 100);
       const int period_keys = v.has("tp_s") + v.has("tz_s") + v.has("tm01_s");
       if (period_keys != 1)
         v.fail("give exactly one of tp_s, tz_s, tm01_s [s] (found " + std::to_string(period_keys) + ")");
@@ -231,7 +232,13 @@ SpectrumPtr read_spectrum(const JsonView& v, const std::string& type, const std:
           v.at(hz ? "frequencies_hz" : "frequencies_rad_s").at(i).fail("frequencies must be strictly increasing");
       if (std::all_of(s.begin(), s.end(), [](double x) { return x == 0.0; }))
         v.fail_at(density_key, "all densities are zero: the spectrum has no wave energy");
-      return std::make_shared<TabulatedSpectrum>(f, s, hz ? FrequencyUnit::hertz : FrequencyUnit::rad_per_s, label);
+      auto tabulated = std::make_shared<TabulatedSpectrum>(f, s, hz ? FrequencyUnit::hertz : FrequencyUnit::rad_per_s, label);
+      // The same lower bound as hs_m and --hs: spectra that underflow stall the adaptive quadrature.
+      const double hs = significant_wave_height_m(*tabulated);
+      if (!(hs >= min_significant_wave_height_m))
+        v.fail_at(density_key, "the tabulated spectrum's Hs = 4 sqrt(m0) = " + format_option_value(hs) + " m is below " +
+                                   format_option_value(min_significant_wave_height_m) + " m");
+      return tabulated;
     }
   } catch (const ModelError& e) {
     v.fail(e.what());
@@ -363,18 +370,11 @@ void require_energy_in_range(const DirectionalSeaState& sea, double omega_min, d
 }
 
 Eigen::VectorXd integration_frequencies(const DirectionalSeaState& sea, const FrequencyGridOptions& opt) {
+  require_valid(opt, "waves::integration_frequencies options");
   const double a = opt.omega_min_rad_s, b = opt.omega_max_rad_s;
   if (!(a >= 0.0) || !(b > a) || !std::isfinite(b))
     throw ModelError("integration_frequencies: the frequency range must satisfy 0 <= omega_min_rad_s < "
                      "omega_max_rad_s < inf, got [" + std::to_string(a) + ", " + std::to_string(b) + "]");
-  if (opt.base_points < 2 || opt.points_per_peak < 0 || opt.points_per_bandwidth < 1 ||
-      !(opt.bandwidths_each_side > 0.0) || !(opt.energy_tail > 0.0 && opt.energy_tail < 0.5))
-    throw ModelError("integration_frequencies: invalid options (base_points >= 2, points_per_peak >= 0, "
-                     "points_per_bandwidth >= 1, bandwidths_each_side > 0, energy_tail in (0, 0.5))");
-  if (!opt.resonance_damping_ratios.empty() &&
-      opt.resonance_damping_ratios.size() != opt.resonance_frequencies_rad_s.size())
-    throw ModelError("integration_frequencies: resonance_damping_ratios must be empty or match "
-                     "resonance_frequencies_rad_s in length");
   std::vector<double> grid;
   auto add_uniform = [&](double lo, double hi, int count) {
     lo = std::max(lo, a);
@@ -430,6 +430,27 @@ Eigen::VectorXd integration_frequencies(const DirectionalSeaState& sea, const Fr
   for (double w : grid)
     if (unique.empty() || w - unique.back() > 1e-9 * std::max(1.0, w)) unique.push_back(w);
   return Eigen::Map<const Eigen::VectorXd>(unique.data(), static_cast<Eigen::Index>(unique.size()));
+}
+
+}  // namespace moorspec::waves
+
+namespace moorspec::waves {
+
+bool FrequencyGridOptions::is_valid(std::string* why) const {
+  OptionCheck check("FrequencyGridOptions", why);
+  check.at_least("omega_min_rad_s", omega_min_rad_s, 0.0)
+      .at_least("omega_max_rad_s", omega_max_rad_s, std::isfinite(omega_min_rad_s) ? omega_min_rad_s : 0.0)
+      .in_range("base_points", base_points, 2, 1000000)
+      .rule(energy_tail > 0.0 && energy_tail < 0.5, "energy_tail", format_option_value(energy_tail), "must be in (0, 0.5)")
+      .in_range("points_per_peak", points_per_peak, 0, 1000000);
+  for (double w : resonance_frequencies_rad_s) check.greater("resonance_frequencies_rad_s", w, 0.0);
+  check.rule(resonance_damping_ratios.empty() || resonance_damping_ratios.size() == resonance_frequencies_rad_s.size(),
+             "resonance_damping_ratios", std::to_string(resonance_damping_ratios.size()) + " values",
+             "must be empty or one per resonance frequency (" + std::to_string(resonance_frequencies_rad_s.size()) + ")");
+  for (double z : resonance_damping_ratios)
+    check.rule(z > 0.0 && z <= 1.0, "resonance_damping_ratios", format_option_value(z), "must be in (0, 1]");
+  return check.in_range("points_per_bandwidth", points_per_bandwidth, 1, 100000)
+      .greater("bandwidths_each_side", bandwidths_each_side, 0.0);
 }
 
 }  // namespace moorspec::waves

@@ -46,6 +46,9 @@ class JsonView {
                                         double min, double max) const;
   /// This value itself as a number.
   double as_number(const std::string& unit, double min, double max) const;
+  /// Whole number in [min, max] (a count or an id: 1.5 is an error, not truncated to 1).
+  int integer(const std::string& key, int min, int max) const;
+  int integer_or(const std::string& key, int fallback, int min, int max) const;
   std::string string(const std::string& key) const;
   std::string string_or(const std::string& key, const std::string& fallback) const;
   bool boolean_or(const std::string& key, bool fallback) const;

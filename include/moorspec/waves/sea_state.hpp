@@ -50,6 +50,10 @@ struct DirectionalSeaState {
   Eigen::MatrixXd sample_densities(const Eigen::VectorXd& omega_rad_s) const;
 };
 
+/// Smallest significant wave height accepted anywhere (sea-state files, --hs, tabulated spectra)
+/// [m]: below about 1e-200 m the spectrum underflows and the adaptive quadrature never converges.
+inline constexpr double min_significant_wave_height_m = 1e-6;
+
 /// Discretises the systems into components (spreading, weights, shoaling).
 DirectionalSeaState make_sea_state(std::vector<WaveSystem> systems, std::string name = "");
 
@@ -98,6 +102,9 @@ struct FrequencyGridOptions {
   std::vector<double> resonance_damping_ratios;
   int points_per_bandwidth = 6;
   double bandwidths_each_side = 6.0;
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Sorted, unique integration frequencies [rad/s] inside the database range, refined near the
