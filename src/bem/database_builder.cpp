@@ -768,8 +768,8 @@ namespace moorspec::bem {
 bool DatabaseBuildOptions::is_valid(std::string* why) const {
   OptionCheck check("DatabaseBuildOptions", why);
   check.rule(water_depth_m > 0.0, "water_depth_m", format_option_value(water_depth_m), "must be > 0 (+inf: deep water)")
-      .rule(!periods_s.empty(), "periods_s", "[]", "at least one wave period is needed")
-      .rule(!headings_rad.empty(), "headings_rad", "[]", "at least one wave heading is needed");
+      .rule(!periods_s.empty(), "periods_s", "[]", "must hold at least one wave period")
+      .rule(!headings_rad.empty(), "headings_rad", "[]", "must hold at least one wave heading");
   for (double p : periods_s) check.in_range("periods_s", p, 0.1, 1000.0);
   // Headings beyond two turns are a unit mistake (degrees read as radians), not a direction.
   for (double b : headings_rad) check.in_range("headings_rad", b, -4.0 * units::pi, 4.0 * units::pi);
@@ -781,8 +781,8 @@ bool DatabaseBuildOptions::is_valid(std::string* why) const {
     const double omega = 2.0 * units::pi / shortest;
     const double kh = omega * omega / gravity_m_s2 * water_depth_m;
     check.rule(kh <= 300.0, "water_depth_m", format_option_value(water_depth_m),
-               "k h = " + format_option_value(kh) + " > 300 at " + format_option_value(shortest) +
-                   " s: this is deep water, give +inf (CLI: --depth inf)");
+               "must give k h <= 300 for the finite-depth Green function (k h = " + format_option_value(kh) + " at " +
+                   format_option_value(shortest) + " s): this is deep water, give +inf (CLI: --depth inf)");
   }
   if (mass.mass_kg) check.greater("mass.mass_kg", *mass.mass_kg, 0.0);
   if (mass.centre_of_gravity_m) check.finite("mass.centre_of_gravity_m", *mass.centre_of_gravity_m);
@@ -790,7 +790,11 @@ bool DatabaseBuildOptions::is_valid(std::string* why) const {
   if (mass.kxx_m) check.greater("mass.kxx_m", *mass.kxx_m, 0.0);
   if (mass.kyy_m) check.greater("mass.kyy_m", *mass.kyy_m, 0.0);
   if (mass.kzz_m) check.greater("mass.kzz_m", *mass.kzz_m, 0.0);
-  return check.finite("external_damping", external_damping)
+  check.finite("external_damping", external_damping);
+  for (int k = 0; k < 6; ++k)
+    check.rule(external_damping(k, k) >= 0.0, "external_damping", format_option_value(external_damping(k, k)),
+               "must have diagonal entries >= 0 (damping removes energy)");
+  return check
       .greater("irregular_frequency_tolerance", irregular_frequency_tolerance, 0.0)
       .greater("energy_identity_tolerance", energy_identity_tolerance, 0.0)
       .greater("haskind_tolerance", haskind_tolerance, 0.0)

@@ -654,7 +654,7 @@ bool ResponseOptions::is_valid(std::string* why) const {
             format_option_value(min_energy_fraction), "must be in (0, 1]")
       .in_range("clip_warning_fraction", clip_warning_fraction, std::isfinite(min_energy_fraction) ? min_energy_fraction : 0.0, 1.0);
   for (const NamedPoint& p : points) {
-    check.rule(!p.name.empty(), "points", "\"\"", "every point needs a name");
+    check.rule(!p.name.empty(), "points", "\"\"", "must be a non-empty name");
     check.finite("points", p.from_cog_m);
   }
   return check.rule(combination == statistics::LfWfCombination::root_sum_square ||

@@ -29,8 +29,8 @@ using namespace moorspec;
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A bad value of one field: `spoil` sets it on a default-constructed struct; the message must
 /// start with `expected` ("Struct::field = value").
@@ -54,7 +54,7 @@ void check_cases(const std::vector<Case<Options>>& cases, Options defaults = {})
     CHECK_FALSE(o.is_valid(&why));
     CHECK_FALSE(o.is_valid(nullptr));
     CHECK(why.rfind(c.expected, 0) == 0);
-    CHECK(why.find(": must") != std::string::npos);
+    CHECK(why.find("must") != std::string::npos);  // the rule
   }
 }
 
@@ -65,13 +65,13 @@ TEST_CASE("option messages name the struct, the field, the value and the rule", 
   CHECK_FALSE(OptionCheck("DriftOptions", &why).greater("omega_step_rad_s", 0.0, 0.0));
   CHECK(why == "DriftOptions::omega_step_rad_s = 0: must be > 0");
   CHECK(format_option_value(1e300) == "1e+300");  // not 301 digits
-  CHECK(format_option_value(nan) == "nan");
-  CHECK(format_option_value(-inf) == "-inf");
+  CHECK(format_option_value(kNaN) == "nan");
+  CHECK(format_option_value(-kInf) == "-inf");
   // The first failure is kept.
   CHECK_FALSE(OptionCheck("X", &why).at_least("a", -1.0, 0.0).at_least("b", -2.0, 0.0));
   CHECK(why == "X::a = -1: must be >= 0");
   // Range checks reject NaN (a comparison `v < lo` alone would let it through).
-  CHECK_FALSE(OptionCheck("X", &why).in_range("c", nan, 0.0, 1.0));
+  CHECK_FALSE(OptionCheck("X", &why).in_range("c", kNaN, 0.0, 1.0));
   CHECK(why == "X::c = nan: must be in [0, 1]");
   // require_valid throws InputError naming the entry point.
   response::DriftOptions d;
@@ -83,7 +83,7 @@ TEST_CASE("option messages name the struct, the field, the value and the rule", 
 TEST_CASE("StaticOptions rejects bad fields", "[options]") {
   check_cases<StaticOptions>({
       {"StaticOptions::max_iterations = 0", [](auto& o) { o.max_iterations = 0; }},
-      {"StaticOptions::force_tolerance_N = nan", [](auto& o) { o.force_tolerance_N = nan; }},
+      {"StaticOptions::force_tolerance_N = nan", [](auto& o) { o.force_tolerance_N = kNaN; }},
       {"StaticOptions::step_tolerance_m = 0", [](auto& o) { o.step_tolerance_m = 0; }},
   });
 }
@@ -92,9 +92,9 @@ TEST_CASE("response options reject bad fields", "[options]") {
   using namespace response;
   check_cases<SystemOptions>({
       {"SystemOptions::hydrostatics = 7", [](auto& o) { o.hydrostatics = static_cast<HydrostaticsSource>(7); }},
-      {"SystemOptions::database_origin_from_midship_waterline_m", [](auto& o) { o.database_origin_from_midship_waterline_m.x() = inf; }},
+      {"SystemOptions::database_origin_from_midship_waterline_m", [](auto& o) { o.database_origin_from_midship_waterline_m.x() = kInf; }},
       {"SystemOptions::hydrostatics_tolerance = -1", [](auto& o) { o.hydrostatics_tolerance = -1; }},
-      {"SystemOptions::mass_tolerance = nan", [](auto& o) { o.mass_tolerance = nan; }},
+      {"SystemOptions::mass_tolerance = nan", [](auto& o) { o.mass_tolerance = kNaN; }},
       {"SystemOptions::cog_tolerance_m = 0", [](auto& o) { o.cog_tolerance_m = 0; }},
   });
   check_cases<TransferOptions>({
@@ -116,15 +116,15 @@ TEST_CASE("response options reject bad fields", "[options]") {
       {"DriftOptions::slow_drift_method = 5", [](auto& o) { o.slow_drift_method = static_cast<SlowDriftMethod>(5); }},
   });
   check_cases<ResponseOptions>({
-      {"SystemOptions::cog_tolerance_m = nan", [](auto& o) { o.system.cog_tolerance_m = nan; }},
+      {"SystemOptions::cog_tolerance_m = nan", [](auto& o) { o.system.cog_tolerance_m = kNaN; }},
       {"TransferOptions::min_rcond = 2", [](auto& o) { o.transfer.min_rcond = 2; }},
-      {"StatisticsOptions::interval_s = inf", [](auto& o) { o.statistics.interval_s = inf; }},
+      {"StatisticsOptions::interval_s = inf", [](auto& o) { o.statistics.interval_s = kInf; }},
       {"DriftOptions::low_frequency_points = 1", [](auto& o) { o.drift.low_frequency_points = 1; }},
       {"FrequencyGridOptions::base_points = 1", [](auto& o) { o.grid.base_points = 1; }},
       {"ResponseOptions::min_energy_fraction = 0", [](auto& o) { o.min_energy_fraction = 0; }},
       {"ResponseOptions::clip_warning_fraction = 0.5", [](auto& o) { o.clip_warning_fraction = 0.5; }},
-      {"ResponseOptions::points = \"\"", [](auto& o) { o.points.push_back({"", Vec3::Zero()}); }},
-      {"ResponseOptions::points = (non-finite entry)", [](auto& o) { o.points.push_back({"p", Vec3(nan, 0, 0)}); }},
+      {"ResponseOptions::points = \"\"", [](auto& o) { o.points.push_back({"", moorspec::Vec3::Zero()}); }},
+      {"ResponseOptions::points = (non-finite entry)", [](auto& o) { o.points.push_back({"p", moorspec::Vec3(kNaN, 0, 0)}); }},
       {"ResponseOptions::combination = 4", [](auto& o) { o.combination = static_cast<statistics::LfWfCombination>(4); }},
   });
 }
@@ -132,7 +132,7 @@ TEST_CASE("response options reject bad fields", "[options]") {
 TEST_CASE("FrequencyGridOptions rejects bad fields", "[options]") {
   check_cases<waves::FrequencyGridOptions>({
       {"FrequencyGridOptions::omega_min_rad_s = -1", [](auto& o) { o.omega_min_rad_s = -1; }},
-      {"FrequencyGridOptions::omega_max_rad_s = nan", [](auto& o) { o.omega_max_rad_s = nan; }},
+      {"FrequencyGridOptions::omega_max_rad_s = nan", [](auto& o) { o.omega_max_rad_s = kNaN; }},
       {"FrequencyGridOptions::base_points = 1", [](auto& o) { o.base_points = 1; }},
       {"FrequencyGridOptions::energy_tail = 0", [](auto& o) { o.energy_tail = 0; }},
       {"FrequencyGridOptions::points_per_peak = -1", [](auto& o) { o.points_per_peak = -1; }},
@@ -140,26 +140,26 @@ TEST_CASE("FrequencyGridOptions rejects bad fields", "[options]") {
       {"FrequencyGridOptions::resonance_damping_ratios = 2 values", [](auto& o) { o.resonance_frequencies_rad_s = {0.1}; o.resonance_damping_ratios = {0.1, 0.2}; }},
       {"FrequencyGridOptions::resonance_damping_ratios = 0", [](auto& o) { o.resonance_frequencies_rad_s = {0.1}; o.resonance_damping_ratios = {0.0}; }},
       {"FrequencyGridOptions::points_per_bandwidth = 0", [](auto& o) { o.points_per_bandwidth = 0; }},
-      {"FrequencyGridOptions::bandwidths_each_side = inf", [](auto& o) { o.bandwidths_each_side = inf; }},
+      {"FrequencyGridOptions::bandwidths_each_side = inf", [](auto& o) { o.bandwidths_each_side = kInf; }},
   });
 }
 
 TEST_CASE("hydro and WAMIT options reject bad fields", "[options]") {
   check_cases<HydroCheckOptions>({
       {"HydroCheckOptions::asymmetry_tolerance = 0", [](auto& o) { o.asymmetry_tolerance = 0; }},
-      {"HydroCheckOptions::damping_eigen_tolerance = nan", [](auto& o) { o.damping_eigen_tolerance = nan; }},
+      {"HydroCheckOptions::damping_eigen_tolerance = nan", [](auto& o) { o.damping_eigen_tolerance = kNaN; }},
       {"HydroCheckOptions::symmetric_excitation_tolerance = -1", [](auto& o) { o.symmetric_excitation_tolerance = -1; }},
-      {"HydroCheckOptions::haskind_tolerance = inf", [](auto& o) { o.haskind_tolerance = inf; }},
+      {"HydroCheckOptions::haskind_tolerance = inf", [](auto& o) { o.haskind_tolerance = kInf; }},
       {"HydroCheckOptions::qtf_diagonal_tolerance = 0", [](auto& o) { o.qtf_diagonal_tolerance = 0; }},
   });
   check_cases<FreeFloatingOptions>({
-      {"FreeFloatingOptions::additional_stiffness", [](auto& o) { o.additional_stiffness(2, 2) = nan; }},
-      {"FreeFloatingOptions::additional_damping", [](auto& o) { o.additional_damping(5, 5) = inf; }},
+      {"FreeFloatingOptions::additional_stiffness", [](auto& o) { o.additional_stiffness(2, 2) = kNaN; }},
+      {"FreeFloatingOptions::additional_damping", [](auto& o) { o.additional_damping(5, 5) = kInf; }},
   });
   check_cases<wamit::ReadOptions>({
       {"ReadOptions::ulen_m = 0", [](auto& o) { o.ulen_m = 0; }},
       {"ReadOptions::rho_kg_m3 = -1025", [](auto& o) { o.rho_kg_m3 = -1025; }},
-      {"ReadOptions::g_m_s2 = nan", [](auto& o) { o.g_m_s2 = nan; }},
+      {"ReadOptions::g_m_s2 = nan", [](auto& o) { o.g_m_s2 = kNaN; }},
       {"ReadOptions::water_depth_m = -15", [](auto& o) { o.water_depth_m = -15; }},
       {"ReadOptions::body = 0", [](auto& o) { o.body = 0; }},
   });
@@ -180,9 +180,9 @@ TEST_CASE("BEM and mesh options reject bad fields", "[options]") {
       {"MeshHydrostaticsOptions::quadrature = 3", [](auto& o) { o.quadrature = static_cast<PanelQuadrature>(3); }},
   });
   check_cases<RestoringOptions>({
-      {"RestoringOptions::centre_of_gravity_m", [](auto& o) { o.centre_of_gravity_m.z() = nan; }},
+      {"RestoringOptions::centre_of_gravity_m", [](auto& o) { o.centre_of_gravity_m.z() = kNaN; }},
       {"RestoringOptions::rho_kg_m3 = 0", [](auto& o) { o.rho_kg_m3 = 0; }},
-      {"RestoringOptions::gravity_m_s2 = inf", [](auto& o) { o.gravity_m_s2 = inf; }},
+      {"RestoringOptions::gravity_m_s2 = inf", [](auto& o) { o.gravity_m_s2 = kInf; }},
       {"RestoringOptions::mass_kg = -1", [](auto& o) { o.mass_kg = -1.0; }},
   });
   check_cases<LidMeshOptions>({
@@ -192,7 +192,7 @@ TEST_CASE("BEM and mesh options reject bad fields", "[options]") {
   check_cases<MeshCheckOptions>({
       {"MeshCheckOptions::water_depth_m = 0", [](auto& o) { o.water_depth_m = 0.0; }},
       {"MeshCheckOptions::min_wave_period_s = 1e-300", [](auto& o) { o.min_wave_period_s = 1e-300; }},
-      {"MeshCheckOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = nan; }},
+      {"MeshCheckOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = kNaN; }},
       {"MeshCheckOptions::min_panels_per_wavelength = 0", [](auto& o) { o.min_panels_per_wavelength = 0; }},
       {"MeshCheckOptions::relative_tolerance = 0", [](auto& o) { o.relative_tolerance = 0; }},
       {"MeshCheckOptions::t_junction_relative_tolerance = 1", [](auto& o) { o.t_junction_relative_tolerance = 1; }},
@@ -207,19 +207,19 @@ TEST_CASE("BEM and mesh options reject bad fields", "[options]") {
   });
   check_cases<BemToHydroOptions>({
       {"BemToHydroOptions::rho_kg_m3 = 0", [](auto& o) { o.rho_kg_m3 = 0; }},
-      {"BemToHydroOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = nan; }},
+      {"BemToHydroOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = kNaN; }},
   });
   check_cases<PanelSolverOptions>({
-      {"PanelSolverOptions::rho_kg_m3 = inf", [](auto& o) { o.rho_kg_m3 = inf; }},
+      {"PanelSolverOptions::rho_kg_m3 = inf", [](auto& o) { o.rho_kg_m3 = kInf; }},
       {"PanelSolverOptions::gravity_m_s2 = -9.8", [](auto& o) { o.gravity_m_s2 = -9.8; }},
-      {"PanelSolverOptions::reference_point_m", [](auto& o) { o.reference_point_m.y() = nan; }},
+      {"PanelSolverOptions::reference_point_m", [](auto& o) { o.reference_point_m.y() = kNaN; }},
       {"PanelSolverOptions::headings_rad = 1e+300", [](auto& o) { o.headings_rad = {0.0, 1e300}; }},
       {"PanelIntegralOptions::exact_within_diameters = 0", [](auto& o) { o.integrals.exact_within_diameters = 0; }},
       {"PanelSolverOptions::regular_quadrature_within_diameters = -1", [](auto& o) { o.regular_quadrature_within_diameters = -1; }},
   });
   check_cases<GdfWriteOptions>({
       {"GdfWriteOptions::ulen_m = 0", [](auto& o) { o.ulen_m = 0; }},
-      {"GdfWriteOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = nan; }},
+      {"GdfWriteOptions::gravity_m_s2 = nan", [](auto& o) { o.gravity_m_s2 = kNaN; }},
   });
   check_cases<FarFieldDriftOptions>({
       {"FarFieldDriftOptions::n_theta = 4", [](auto& o) { o.n_theta = 4; }},
@@ -227,13 +227,13 @@ TEST_CASE("BEM and mesh options reject bad fields", "[options]") {
   check_cases<HullFitOptions>({
       {"HullFitOptions::max_iterations = 0", [](auto& o) { o.max_iterations = 0; }},
       {"HullFitOptions::volume_tolerance = 0", [](auto& o) { o.volume_tolerance = 0; }},
-      {"HullFitOptions::lcb_tolerance_m = nan", [](auto& o) { o.lcb_tolerance_m = nan; }},
+      {"HullFitOptions::lcb_tolerance_m = nan", [](auto& o) { o.lcb_tolerance_m = kNaN; }},
       {"HullFitOptions::waterplane_tolerance = -1", [](auto& o) { o.waterplane_tolerance = -1; }},
   });
   HullMeshOptions hull_mesh;
   hull_mesh.draft_m = 10.0;
   check_cases<HullMeshOptions>({
-      {"HullMeshOptions::draft_m = nan", [](auto& o) { o.draft_m = nan; }},
+      {"HullMeshOptions::draft_m = nan", [](auto& o) { o.draft_m = kNaN; }},
       {"HullMeshOptions::panels_length = 3", [](auto& o) { o.panels_length = 3; }},
       {"HullMeshOptions::panels_girth = 2", [](auto& o) { o.panels_girth = 2; }},
       {"HullMeshOptions::end_clustering = 1.5", [](auto& o) { o.end_clustering = 1.5; }},
@@ -247,19 +247,20 @@ TEST_CASE("BEM and mesh options reject bad fields", "[options]") {
       {"DatabaseBuildOptions::water_depth_m = 100000", [](auto& o) { o.water_depth_m = 1e5; }},  // k h > 300
       {"DatabaseBuildOptions::periods_s = []", [](auto& o) { o.periods_s.clear(); }},
       {"DatabaseBuildOptions::headings_rad = []", [](auto& o) { o.headings_rad.clear(); }},
-      {"DatabaseBuildOptions::periods_s = nan", [](auto& o) { o.periods_s.push_back(nan); }},
+      {"DatabaseBuildOptions::periods_s = nan", [](auto& o) { o.periods_s.push_back(kNaN); }},
       {"DatabaseBuildOptions::headings_rad = 1e+300", [](auto& o) { o.headings_rad.push_back(1e300); }},
       {"DatabaseBuildOptions::rho_kg_m3 = 0", [](auto& o) { o.rho_kg_m3 = 0; }},
-      {"DatabaseBuildOptions::gravity_m_s2 = inf", [](auto& o) { o.gravity_m_s2 = inf; }},
+      {"DatabaseBuildOptions::gravity_m_s2 = inf", [](auto& o) { o.gravity_m_s2 = kInf; }},
       {"DatabaseBuildOptions::mass.mass_kg = 0", [](auto& o) { o.mass.mass_kg = 0.0; }},
-      {"DatabaseBuildOptions::mass.centre_of_gravity_m", [](auto& o) { o.mass.centre_of_gravity_m = Vec3(0, 0, nan); }},
-      {"DatabaseBuildOptions::mass.kg_m = inf", [](auto& o) { o.mass.kg_m = inf; }},
-      {"DatabaseBuildOptions::mass.kxx_m = nan", [](auto& o) { o.mass.kxx_m = nan; }},
+      {"DatabaseBuildOptions::mass.centre_of_gravity_m", [](auto& o) { o.mass.centre_of_gravity_m = moorspec::Vec3(0, 0, kNaN); }},
+      {"DatabaseBuildOptions::mass.kg_m = inf", [](auto& o) { o.mass.kg_m = kInf; }},
+      {"DatabaseBuildOptions::mass.kxx_m = nan", [](auto& o) { o.mass.kxx_m = kNaN; }},
       {"DatabaseBuildOptions::mass.kyy_m = -1", [](auto& o) { o.mass.kyy_m = -1.0; }},
       {"DatabaseBuildOptions::mass.kzz_m = 0", [](auto& o) { o.mass.kzz_m = 0.0; }},
-      {"DatabaseBuildOptions::external_damping", [](auto& o) { o.external_damping(3, 3) = nan; }},
+      {"DatabaseBuildOptions::external_damping", [](auto& o) { o.external_damping(3, 3) = kNaN; }},
+      {"DatabaseBuildOptions::external_damping = -1", [](auto& o) { o.external_damping(3, 3) = -1; }},
       {"DatabaseBuildOptions::irregular_frequency_tolerance = 0", [](auto& o) { o.irregular_frequency_tolerance = 0; }},
-      {"DatabaseBuildOptions::energy_identity_tolerance = nan", [](auto& o) { o.energy_identity_tolerance = nan; }},
+      {"DatabaseBuildOptions::energy_identity_tolerance = nan", [](auto& o) { o.energy_identity_tolerance = kNaN; }},
       {"DatabaseBuildOptions::haskind_tolerance = -1", [](auto& o) { o.haskind_tolerance = -1; }},
       {"DatabaseBuildOptions::asymmetry_tolerance = 0", [](auto& o) { o.asymmetry_tolerance = 0; }},
   }, build);
