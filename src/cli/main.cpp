@@ -27,12 +27,12 @@ std::string printable(const std::string& text) {
 /// moorspec hydro are: info, rao, ...". Empty when the error is about something else.
 std::string unknown_command_message(CLI::App& app, int argc, char** argv) {
   CLI::App* group = &app;
-  std::string path = "moorspec";
+  std::string path;  // "" at the top level, "hydro" for moorspec hydro ...
   for (;;) {
     auto parsed = group->get_subcommands();
     if (parsed.empty()) break;
     group = parsed.front();
-    path += " " + group->get_name();
+    path += (path.empty() ? "" : " ") + group->get_name();
   }
   const auto children = group->get_subcommands([](CLI::App*) { return true; });
   if (children.empty()) return "";
@@ -40,7 +40,7 @@ std::string unknown_command_message(CLI::App& app, int argc, char** argv) {
   // names of the commands that were recognised.
   std::string word;
   std::size_t depth = 0;
-  const std::size_t levels = static_cast<std::size_t>(std::count(path.begin(), path.end(), ' '));
+  const std::size_t levels = path.empty() ? 0 : 1 + static_cast<std::size_t>(std::count(path.begin(), path.end(), ' '));
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (!a.empty() && a[0] == '-') continue;
@@ -50,8 +50,9 @@ std::string unknown_command_message(CLI::App& app, int argc, char** argv) {
   }
   std::string list;
   for (CLI::App* c : children) list += (list.empty() ? "" : ", ") + c->get_name();
-  if (word.empty()) return path + ": a command is required; commands: " + list;
-  return path + ": unknown command \"" + word + "\"; commands: " + list;
+  const std::string prefix = path.empty() ? "" : path + ": ";
+  if (word.empty()) return prefix + "a command is required; commands: " + list;
+  return prefix + "unknown command \"" + word + "\"; commands: " + list;
 }
 
 }  // namespace

@@ -229,7 +229,7 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
   add_json(with("/lines/0/id", 1.5), {"/lines/0/id", "whole number"});
   add_json(with("/lines/0/id", 0), {"/lines/0/id"});
   add_json(with("/lines/1/id", 1), {"/lines/1/id", "duplicate"});
-  add_json(with("/jetty/bottom_level_m", 5.0), {"water depth"});
+  add_json(with("/jetty/bottom_level_m", 5.0), {"/jetty/bottom_level_m"});
   add_json(with("/jetty/dolphins/0/stiffness_kN_per_m", -1), {"/jetty/dolphins/0/stiffness_kN_per_m", "kN/m"});
   add_json(with("/jetty/dolphins/0/type", "floating"), {"/jetty/dolphins/0/type"});
   add_json(with("/lines/0/dolphin", "Z"), {"/lines/0/dolphin"});
@@ -279,7 +279,7 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
 TEST_CASE("catalogue: sea-state files", "[bad-input][catalogue]") {
   const std::string d = design_path();
   const nlohmann::json base = {{"name", "swell"},
-                               {"systems", {{{"spectrum", "jonswap"}, {"hs_m", 1.0}, {"tp_s", 14.0}, {"direction_deg", 160.0}}}}};
+                               {"components", {{{"spectrum", "jonswap"}, {"hs_m", 1.0}, {"tp_s", 14.0}, {"direction_deg", 160.0}}}}};
   std::vector<BadCase> cases;
   int n = 0;
   auto add = [&](const std::string& text, std::vector<std::string> expected) {
@@ -292,45 +292,45 @@ TEST_CASE("catalogue: sea-state files", "[bad-input][catalogue]") {
     j[nlohmann::json::json_pointer(p)] = v;
     return j.dump();
   };
-  add(with("/systems/0/hs_m", 1e-300), {"/systems/0/hs_m", "1e-06"});
-  add(with("/systems/0/hs_m", 0), {"/systems/0/hs_m"});
-  add(with("/systems/0/hs_m", -1), {"/systems/0/hs_m"});
-  add(with("/systems/0/hs_m", "1"), {"/systems/0/hs_m"});
-  add(with("/systems/0/tp_s", 0.1), {"/systems/0/tp_s"});
-  add(with("/systems/0/gamma", 50), {"/systems/0/gamma"});
-  add(with("/systems/0/direction_deg", 1e300), {"/systems/0/direction_deg"});
-  add(with("/systems/0/spectrum", "bretschneider"), {"/systems/0/spectrum"});
-  add(with("/systems/0/colour", "blue"), {"/systems/0/colour", "unknown key"});
-  add(with("/systems/0/spreading", {{"type", "cos2s"}, {"s", 0}}), {"/systems/0/spreading/s"});
-  add(with("/systems/0/spreading", {{"type", "cos2s"}, {"s", 10}, {"headings", 2.5}}), {"/systems/0/spreading/headings"});
-  add(with("/systems/0/spreading", {{"type", "fan"}}), {"/systems/0/spreading/type"});
-  add(with("/systems/0/shoaling_factor", -1), {"/systems/0/shoaling_factor"});
-  add(with("/systems", nlohmann::json::array()), {"/systems"});
+  add(with("/components/0/hs_m", 1e-300), {"/components/0/hs_m", "1e-06"});
+  add(with("/components/0/hs_m", 0), {"/components/0/hs_m"});
+  add(with("/components/0/hs_m", -1), {"/components/0/hs_m"});
+  add(with("/components/0/hs_m", "1"), {"/components/0/hs_m"});
+  add(with("/components/0/tp_s", 0.1), {"/components/0/tp_s"});
+  add(with("/components/0/gamma", 50), {"/components/0/gamma"});
+  add(with("/components/0/direction_deg", 1e300), {"/components/0/direction_deg"});
+  add(with("/components/0/spectrum", "bretschneider"), {"/components/0/spectrum"});
+  add(with("/components/0/colour", "blue"), {"/components/0/colour", "unknown key"});
+  add(with("/components/0/spreading", {{"type", "cos2s"}, {"s", 0}}), {"/components/0/spreading/s"});
+  add(with("/components/0/spreading", {{"type", "cos2s"}, {"s", 10}, {"headings", 2.5}}), {"/components/0/spreading/headings"});
+  add(with("/components/0/spreading", {{"type", "fan"}}), {"/components/0/spreading/type"});
+  add(with("/components/0/shoaling_factor", -1), {"/components/0/shoaling_factor"});
+  add(with("/components", nlohmann::json::array()), {"/components"});
   {
     nlohmann::json j = base;
-    j["systems"][0].erase("tp_s");
+    j["components"][0].erase("tp_s");
     add(j.dump(), {"tp_s"});
   }
   {
     nlohmann::json j = base;
-    j["systems"][0]["tz_s"] = 10.0;
+    j["components"][0]["tz_s"] = 10.0;
     add(j.dump(), {"exactly one"});
   }
   {
     nlohmann::json j = base;
-    j["systems"][0] = {{"spectrum", "tabulated"}, {"frequencies_rad_s", {0.3, 0.4, 0.5}}, {"density_m2_s_per_rad", {1e-300, 1e-300, 1e-300}},
+    j["components"][0] = {{"spectrum", "tabulated"}, {"frequencies_rad_s", {0.3, 0.4, 0.5}}, {"density_m2_s_per_rad", {1e-300, 1e-300, 1e-300}},
                        {"direction_deg", 180.0}};
     add(j.dump(), {"density_m2_s_per_rad", "Hs"});
-    j["systems"][0]["density_m2_s_per_rad"] = {0.0, 0.0, 0.0};
+    j["components"][0]["density_m2_s_per_rad"] = {0.0, 0.0, 0.0};
     add(j.dump(), {"no wave energy"});
-    j["systems"][0]["density_m2_s_per_rad"] = {1.0, 2.0};
+    j["components"][0]["density_m2_s_per_rad"] = {1.0, 2.0};
     add(j.dump(), {"density_m2_s_per_rad"});
-    j["systems"][0]["density_m2_s_per_rad"] = {1.0, 2.0, 1.0};
-    j["systems"][0]["frequencies_rad_s"] = {0.3, 0.3, 0.5};
+    j["components"][0]["density_m2_s_per_rad"] = {1.0, 2.0, 1.0};
+    j["components"][0]["frequencies_rad_s"] = {0.3, 0.3, 0.5};
     add(j.dump(), {"frequencies_rad_s/1", "increasing"});
   }
   add("{\"name\": \"a\", \"name\": \"b\", \"systems\": []}", {"duplicate key"});
-  add(with("/systems/0/hs_m", 1.0).replace(with("/systems/0/hs_m", 1.0).find("1.0"), 3, "1e400"), {"number overflow"});
+  add(with("/components/0/hs_m", 1.0).replace(with("/components/0/hs_m", 1.0).find("1.0"), 3, "1e400"), {"number overflow"});
   add("{\"systems\": [", {"malformed JSON"});
   REQUIRE(cases.size() >= 20);
   run_catalogue(cases);
