@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "moorspec/hydro/wamit.hpp"
+#include "registry.hpp"
 
 namespace moorspec::cli::hydro {
 
@@ -33,7 +34,7 @@ inline void add_read_options(CLI::App* sub, const std::shared_ptr<ReadArgs>& a) 
   sub->add_option("--ulen", a->ulen_m, "WAMIT length scale ULEN [m] (default 1)");
   sub->add_option("--rho", a->rho_kg_m3, "water density used to dimensionalise [kg/m^3] (default 1025)");
   sub->add_option("--g", a->g_m_s2, "gravity used to dimensionalise [m/s^2] (default 9.80665)");
-  sub->add_option("--depth", a->depth, "water depth [m] or 'inf' when the files do not state it");
+  allow_infinite(sub->add_option("--depth", a->depth, "water depth [m] or 'inf' when the files do not state it"));
   sub->add_option("--producer", a->producer, "wamit | hams (HAMS .4 is not a WAMIT .4)");
   sub->add_option("--hams-rao", a->hams_rao, "with --producer hams: reject | convert | ignore the .4");
   sub->add_option("--first-column", a->first_column, "period (WAMIT) | omega (HAMS Output_frequency_type 3)");
