@@ -41,6 +41,9 @@ CommandRegistration reg([](CLI::App& app) {
         case_request(*sub, a->design, a->water_level_m, a->loading_pct, a->hydro, a->force_hydro, true));
     SystemOptions so;
     so.hydrostatics = a->hydrostatics == "database" ? HydrostaticsSource::database : HydrostaticsSource::design;
+    for (double h : a->headings_deg)
+      if (!(std::abs(h) <= 720.0))
+        throw InputError("<command line>", "--heading", "heading must be in [-720, 720] deg, got " + std::to_string(h).substr(0, 12));
     const MooredRaos raos = run_rao_case(c, a->headings_deg, so);
     if (a->json) print_json(to_json(c, raos));
     else std::cout << full_report(c, raos);

@@ -9,6 +9,7 @@
 
 #include "hydro_internal.hpp"
 #include "moorspec/hydro/hydro.hpp"
+#include "moorspec/core/option_check.hpp"
 
 namespace moorspec {
 
@@ -111,6 +112,7 @@ using hydro_internal::fmt;
 
 Diagnostics check_database(const HydroDatabase& db, const HydroCheckOptions& opt) {
   Diagnostics warnings;
+  require_valid(opt, "check_database options");
   db.validate();
 
   // Per-mode scale over the whole table, S_i = max_w |M_ii(w)| (floored, see mode_scales):
@@ -328,6 +330,19 @@ std::vector<QtfDiagonalCheck> check_qtf_diagonal(const HydroDatabase& db) {
     out.push_back(c);
   }
   return out;
+}
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+bool HydroCheckOptions::is_valid(std::string* why) const {
+  return OptionCheck("HydroCheckOptions", why)
+      .greater("asymmetry_tolerance", asymmetry_tolerance, 0.0)
+      .greater("damping_eigen_tolerance", damping_eigen_tolerance, 0.0)
+      .greater("symmetric_excitation_tolerance", symmetric_excitation_tolerance, 0.0)
+      .greater("haskind_tolerance", haskind_tolerance, 0.0)
+      .greater("qtf_diagonal_tolerance", qtf_diagonal_tolerance, 0.0);
 }
 
 }  // namespace moorspec

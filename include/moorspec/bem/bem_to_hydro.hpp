@@ -15,6 +15,9 @@ struct BemToHydroOptions {
   double gravity_m_s2 = units::gravity_m_s2;
   bool port_starboard_symmetric = false;        // the mesh was y-symmetric
   bool irregular_frequency_lid = false;         // the solver used a waterplane lid (for the notes)
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
 };
 
 /// Builds a validated HydroDatabase from per-frequency results (any order). Results with
