@@ -7,7 +7,7 @@ Design load_prepared_design(const std::string& path, std::vector<std::string>* w
   Design design = load_design(path);
   const PretensionResult pre = set_lengths_from_pretension(design);
   if (warnings)
-    for (const auto& w : pre.warnings) warnings->push_back("pretension: " + w);
+    for (const auto& w : pre.warnings) warnings->push_back("pretension: " + w.message);
   return design;
 }
 

@@ -183,7 +183,7 @@ nlohmann::json build_database_set(const DefaultDatabaseSpec& spec, const std::st
         }
         e.stored_panels = r.stored_panels;
         e.wall_time_s = r.wall_time_s;
-        e.warnings = r.warnings;
+        e.warnings = messages(r.warnings);
         if (options.progress)
           options.progress(e.stem + ": " + g4(r.wall_time_s) + " s, " + std::to_string(r.warnings.size()) + " warnings");
       } catch (const std::exception& ex) {

@@ -105,7 +105,7 @@ CommandRegistration reg([](CLI::App& app) {
     const OcimfResult r = ocimf_check(design, c, wind, current, o);
     if (!a->json) {
       print_table(r);
-      for (const auto& w : pre.warnings) std::cout << " warning: pretension: " << w << "\n";
+      for (const auto& w : pre.warnings) std::cout << " warning: pretension: " << w.message << "\n";
       return;
     }
     nlohmann::json out;
@@ -126,7 +126,7 @@ CommandRegistration reg([](CLI::App& app) {
     out["worst_case"] = case_json(r, r.cases[r.worst_case]);
     out["passes"] = r.passes;
     nlohmann::json warnings = nlohmann::json::array();
-    for (const auto& w : pre.warnings) warnings.push_back("pretension: " + w);
+    for (const auto& w : pre.warnings) warnings.push_back("pretension: " + w.message);
     out["warnings"] = warnings;
     print_json(out);
   });

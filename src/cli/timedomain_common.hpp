@@ -80,9 +80,12 @@ inline std::string case_hydro_path(const CaseArgs& a) {
 }
 
 /// Forwards library warnings into the command's list (one place: the warning type may change).
+inline const std::string& warning_text(const std::string& w) { return w; }
+inline const std::string& warning_text(const Diagnostic& w) { return w.message; }
+
 template <typename List>
 void forward_warnings(std::vector<std::string>& out, const List& in, const std::string& prefix = "") {
-  for (const auto& w : in) out.push_back(prefix + std::string(w));
+  for (const auto& w : in) out.push_back(prefix + warning_text(w));
 }
 
 /// Time-domain statistics in the keys of `response` (motions: unit deg for rotations; forces: kN/t).

@@ -11,6 +11,10 @@ void forward_warnings(std::vector<std::string>& to, const std::string& prefix, c
   for (const auto& w : from) to.push_back(prefix + w);
 }
 
+void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const Diagnostics& from) {
+  for (const auto& w : from) to.push_back(prefix + w.message);
+}
+
 void set_line_lengths(Design& design, std::vector<std::string>* warnings) {
   StaticOptions o;
   o.check_line_lengths = false;

@@ -177,7 +177,12 @@ DesignAssessment DesignAssessor::assess(const std::vector<double>& point) const 
   if (!c.static_water_levels_m.empty()) {
     // Table B.1 check: line lengths fixed at the pretension reference, tide and loading changed.
     try {
-      const std::vector<TideRow> rows = tide_study(design, c.static_water_levels_m, c.static_loadings_pct);
+      // A tide/loading case without equilibrium makes the design infeasible here (handled below).
+      std::vector<TideRow> rows;
+      for (const auto& outcome : tide_study(design, c.static_water_levels_m, c.static_loadings_pct)) {
+        if (!outcome.ok()) throw ModelError(outcome.failure->message);
+        rows.push_back(*outcome.value);
+      }
       BerthCondition ref;
       ref.water_level_m = design.pretension_reference.water_level_m;
       ref.loading_pct = design.pretension_reference.loading_pct;

@@ -23,8 +23,8 @@ BerthCase load_berth_case(const std::string& design_path, const std::string& hyd
   c.condition.loading_pct = loading_pct;
   c.warnings.push_back("hydro database used: " + c.database.description + "; berth depth " + fixed2(c.water_depth_m) +
                        " m, ship draft " + fixed2(c.loading.draft_m) + " m");
-  for (const auto& w : c.database.warnings) c.warnings.push_back(w);
-  for (const auto& w : pre.warnings) c.warnings.push_back("pretension: " + w);
+  for (const auto& w : c.database.warnings) c.warnings.push_back(w.message);
+  for (const auto& w : pre.warnings) c.warnings.push_back("pretension: " + w.message);
   return c;
 }
 

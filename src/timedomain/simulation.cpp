@@ -176,7 +176,7 @@ SimulationResult simulate_case(const Design& design, const BerthCondition& condi
     }
   res.columns.resize(n, static_cast<Eigen::Index>(cols.size()));
   for (std::size_t c = 0; c < cols.size(); ++c) res.columns.col(static_cast<Eigen::Index>(c)) = cols[c];
-  for (const auto& w : fd.warnings) res.warnings.push_back(w);
+  for (const auto& w : fd.warnings) res.warnings.push_back(w.message);
   return res;
 }
 

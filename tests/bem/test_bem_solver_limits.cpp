@@ -165,7 +165,7 @@ TEST_CASE("panel solver rejects invalid options and degenerate meshes with preci
   options.integrals.quadrature_within_diameters = 1.0;  // below exact_within_diameters
   CHECK_FALSE(options.is_valid(&why));
   CHECK(why.find("quadrature_within_diameters") != std::string::npos);
-  CHECK_THROWS_AS(PanelSolver(test::hemisphere_mesh(1.0, 4, 8, true), options), ModelError);
+  CHECK_THROWS_AS(PanelSolver(test::hemisphere_mesh(1.0, 4, 8, true), options), InputError);
 
   Mesh empty;
   empty.name = "empty";

@@ -329,7 +329,7 @@ TEST_CASE("invalid arguments are rejected", "[green][errors]") {
   o.table_points_per_length = 1;
   std::string why;
   CHECK_FALSE(o.is_valid(&why));
-  CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, 16.0, o), ModelError);
+  CHECK_THROWS_AS(FiniteDepthGreenFunction(0.5, 16.0, o), InputError);
 }
 
 TEST_CASE("HAMS kernel values (capytaine_kernel_checks): G - 1/r at panel centroids", "[green][hams]") {

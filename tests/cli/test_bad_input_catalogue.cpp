@@ -159,7 +159,7 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"rao " + d + " --water-level -40", {"above the sea bed"}},
       {"static " + d + " --water-level -17", {"water depth"}},
       {"static " + d + " --water-level 30", {"hook", "30"}},
-      {"tide " + d + " --levels 0,30", {"hook", "30"}},
+      {"tide " + d + " --levels 30", {"hook", "30"}},  // alone: a study with good rows keeps them (exit 0)
       {"static " + d + " --loading 101", {"loading"}},
       {"static " + d + " --loading -1", {"loading"}},
       {"static " + d + " --external-force 1,2,3", {"--external-force"}},

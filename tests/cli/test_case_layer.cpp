@@ -90,7 +90,10 @@ TEST_CASE("conditions default to the design's pretension reference and every out
 }
 
 TEST_CASE("without any database found, static falls back to the estimate and response refuses", "[cli][hydro]") {
-  const std::string design = source_path("designs/withnell-bay/design.json");
+  // The Withnell Bay design without its "hydro" field (and so without a database of its own).
+  nlohmann::json withnell = nlohmann::json::parse(moorspec::test::slurp(source_path("designs/withnell-bay/design.json")));
+  withnell.erase("hydro");
+  const std::string design = write_small_design("nohydro_design", withnell);
   const std::string cli = moorspec::test::cli_path();
   // An empty MOORSPEC_HYDRO means "not set": nothing in the design file, nothing installed beside build/.
   const std::string env = "env MOORSPEC_HYDRO= ";
@@ -107,4 +110,5 @@ TEST_CASE("without any database found, static falls back to the estimate and res
   CHECK(WEXITSTATUS(rc) == 2);
   CHECK(moorspec::test::slurp(file).find("no hydro database found") != std::string::npos);
   std::remove(file.c_str());
+  std::remove(design.c_str());
 }

@@ -443,7 +443,10 @@ TEST_CASE("grids ending on the database's end points are accepted for any period
     REQUIRE_NOTHROW(compute_transfer(db, s, raw, Eigen::MatrixXd::Zero(0, 6)));
   }
   INFO("grids overshooting the table by rounding: " << overshooting_grids << " of 400");
-  CHECK(overshooting_grids > 0);  // the case of the issue is exercised
+  // The grid's uniform part now ends exactly on its end point (waves/sea_state.cpp add_uniform):
+  // no raw grid overshoots any more (before that fix, 4 of these 400 did); snap_to_range stays as
+  // the guard and is exercised by the synthetic excursion below.
+  CHECK(overshooting_grids == 0);
   // A real excursion is still an error.
   const HydroDatabase db = synthetic_database(linspace(0.2, 2.0, 10), {0.0, kPi}, 2, 1.0e5);
   Eigen::VectorXd w(2);
@@ -512,7 +515,7 @@ TEST_CASE("high-frequency tail: short waves left out when the ship provably does
   CHECK(r.high_frequency_tail_bound > 0);
   CHECK(r.high_frequency_tail_bound < o.high_frequency_tail_tolerance);
   bool stated = false;
-  for (const auto& w : r.warnings) stated |= w.find("high-frequency tail left out") != std::string::npos;
+  for (const auto& w : r.warnings) stated |= w.message.find("high-frequency tail left out") != std::string::npos;
   CHECK(stated);
   SECTION("the bound holds against the database's own 5-6 s band") {
     // Independent check: drop the 5 s row, so the database ends at 6 s. Its tail bound (RAOs held

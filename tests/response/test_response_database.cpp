@@ -65,7 +65,7 @@ TEST_CASE("database choice: stored depths are exact, depths between them interpo
     const double t = (16.0 - 15.0) / 1.5;
     const Eigen::Vector4d expect = (1 - t) * sample(a) + t * sample(b), got = sample(c.database);
     for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(1e-12));
-    for (const auto& w : c.warnings) CHECK(w.find("differs from the berth") == std::string::npos);
+    for (const auto& w : c.warnings) CHECK(w.message.find("differs from the berth") == std::string::npos);
   }
   SECTION("continuous across the stored depths and where the nearest-depth choice used to step") {
     // 15.73 m is the log-midpoint of 15 and 16.5 m, where the nearest-depth rule switched sets.
@@ -97,7 +97,7 @@ TEST_CASE("database choice: stored depths are exact, depths between them interpo
     CHECK(c.description.find("nearest depth") != std::string::npos);
     CHECK(c.database.water_depth_m == 20.0);
     bool warned = false;
-    for (const auto& w : c.warnings) warned |= w.find("differs from the berth") != std::string::npos;
+    for (const auto& w : c.warnings) warned |= w.message.find("differs from the berth") != std::string::npos;
     CHECK(warned);
   }
 }

@@ -146,7 +146,7 @@ TEST_CASE("response warns where the linearisation study found the frequency doma
   auto warned = [&](double hs) {
     const auto r = response::analyse(design, condition, db, waves::sea_state_from_parameters(hs, 14.0, 3.3, 189.0, "cos2s:6.3:9"));
     for (const auto& w : r.warnings)
-      if (std::string(w).find("frequency domain not reliable") != std::string::npos) return true;
+      if (w.message.find("frequency domain not reliable") != std::string::npos) return true;
     return false;
   };
   // docs/linearisation.md: FD within 7 % of the non-linear time domain at Hs 0.1 m, 9-21 % low from 0.25 m

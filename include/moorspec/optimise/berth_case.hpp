@@ -40,5 +40,6 @@ void set_line_lengths(Design& design, std::vector<std::string>* warnings = nullp
 /// Appends library warnings with a prefix: the one place warnings are forwarded (their type will
 /// change to a structured diagnostic).
 void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const std::vector<std::string>& from);
+void forward_warnings(std::vector<std::string>& to, const std::string& prefix, const Diagnostics& from);
 
 }  // namespace moorspec::optimise
