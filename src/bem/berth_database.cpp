@@ -9,17 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "moorspec/waves/dispersion.hpp"
 
 namespace moorspec::bem {
 
 namespace {
 
-std::string g4(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string g4(double v) { return format::significant(v, 4); }
 
 bool fail(std::string* why, const std::string& text) {
   if (why) *why = "BerthDatabaseRequest::" + text;

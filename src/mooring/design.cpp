@@ -9,17 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/format.hpp"
 #include "moorspec/core/json_input.hpp"
 
 namespace moorspec {
 
 namespace {
 
-std::string fmt_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string fmt_number(double v) { return format::fixed(v, 2); }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

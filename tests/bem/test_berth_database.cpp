@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "moorspec/bem/berth_database.hpp"
@@ -84,7 +85,7 @@ TEST_CASE("berth database request: bad input names the field and the rule", "[be
 }
 
 TEST_CASE("hydro build end to end on a coarse mesh: static and response choose from the directory", "[bem][hydro-build][cli]") {
-  const std::string dir = (std::filesystem::temp_directory_path() / "moorspec_test_hydro_build").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("moorspec_test_hydro_build_" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(dir);
   std::string out, err;
   // 16 x 6 panels (largest ~15 m): a test resolution; 5 s shortest period by hand.

@@ -186,6 +186,14 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"hydro solve --hull " + h + " --draft 9 --depth 15 --periods 0 --headings 180 --out " + out + "/never", {"--periods"}},
       {"hydro solve --hull " + h + " --draft 9 --depth 15 --periods 8 --headings 1e300 --out " + out + "/never", {"--headings"}},
       {"hydro solve --draft 9 --depth 15 --periods 8 --headings 180 --out " + out + "/never", {"--mesh/--hull"}},
+      // hydro build (the databases of a berth): request fields under their options.
+      {"hydro build " + d + " --hull " + h + " --loadings 120 --list", {"--loadings", "loadings_pct"}},
+      {"hydro build " + d + " --hull " + h + " --loadings nan --list", {"--loadings"}},
+      {"hydro build " + d + " --hull " + h + " --depth-step 0 --list", {"--depth-step", "max_depth_step_m"}},
+      {"hydro build " + d + " --hull " + h + " --panels-length 3 --list", {"--panels-length", "panels_length"}},
+      {"hydro build " + d + " --hull " + h + " --shortest-period 30 --list", {"--shortest-period", "shortest_period_s"}},
+      {"hydro build " + d + " --hull " + h + " --levels=-20 --list", {"sea bed"}},
+      {"hydro build " + d + " --list", {"--hull"}},
       // Commands and usage.
       {"respose " + d, {"unknown command \"respose\"", "static", "response"}},
       {"hydro slove", {"unknown command \"slove\"", "solve", "info"}},
@@ -227,6 +235,8 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
     return j;
   };
   add_json(with("/lines/0/id", 1.5), {"/lines/0/id", "whole number"});
+  add_json(with("/line_types/wire-42mm/material", "nylon"), {"/line_types/wire-42mm/material", "synthetic"});
+  add_json(with("/berth/side", "port"), {"/jetty/dolphins/0", "mirror"});  // side flipped, jetty not mirrored
   add_json(with("/lines/0/id", 0), {"/lines/0/id"});
   add_json(with("/lines/1/id", 1), {"/lines/1/id", "duplicate"});
   add_json(with("/jetty/bottom_level_m", 5.0), {"/jetty/bottom_level_m"});
