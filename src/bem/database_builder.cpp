@@ -788,12 +788,13 @@ DefaultDatabaseSpec default_database_spec() {
        11.30, 18.94, 17.56, 62.16, 60.0},
   };
   s.water_depths_m = {15.0, 16.5, 17.7, 20.0};
-  // Periods (34): 5, 6, 7, 8, 10 s (wind sea; 5-6 s is the irregular-frequency band of this
-  // hull), 12-22 s every 0.5 s (swell band; yaw natural period ~16 s), 24, 27, 30, 35, 40 s, and
-  // 60, 100, 150 s for the low-frequency behaviour (no omega -> 0 row in finite depth). Sized
-  // for the 30-minute budget on 2 shared cores (~4.5 s per frequency at 1200 half-hull panels).
-  for (double t : {5.0, 6.0, 7.0, 8.0, 10.0}) s.periods_s.push_back(t);
-  for (int i = 0; i <= 20; ++i) s.periods_s.push_back(12.0 + 0.5 * i);
+  // Periods (42): 5 s, then 6-22 s every 0.5 s (wind sea and short swell below 12 s, where the
+  // earlier 6/7/8/10 s rows moved line tensions by up to 2.5 % in a leave-one-out test, issue 13
+  // item 3; 5-6 s is the irregular-frequency band of this hull; yaw natural period ~16 s), 24,
+  // 27, 30, 35, 40 s, and 60, 100, 150 s for the low-frequency behaviour (no omega -> 0 row in
+  // finite depth). About 2 min per database on 2 idle cores at 1200 half-hull panels.
+  s.periods_s.push_back(5.0);
+  for (int i = 0; i <= 32; ++i) s.periods_s.push_back(6.0 + 0.5 * i);
   for (double t : {24.0, 27.0, 30.0, 35.0, 40.0, 60.0, 100.0, 150.0}) s.periods_s.push_back(t);
   // 0-180 deg every 10 deg: the hulls are port/starboard symmetric and readers complete the
   // circle by reflection (complete_headings_by_symmetry); keeps hydro/ small.
