@@ -122,13 +122,11 @@ Vec3 MooringModel::fairlead_ship_frame(int i) const {
   return Vec3(f.x() - loading_.lcg_m, f.y(), f.z() - loading_.kg_m);
 }
 
-void MooringModel::check_line_lengths() const {
-  const Eigen::VectorXd u = Eigen::VectorXd::Zero(dof_count());
+void MooringModel::check_line_lengths(const Eigen::VectorXd* u) const {
+  const std::vector<LineState> states = line_states(u ? *u : Eigen::VectorXd::Zero(dof_count()));
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const MooringLine& line = lines_[i];
-    const Vec3 p = cog0_ + fairlead_ship_frame(static_cast<int>(i));
-    const Vec3 h = design_->jetty.dolphins[line.dolphin_index].hook_position_m;
-    const double distance = (h - p).norm();
+    const double distance = states[i].distance_m;
     const double l0 = line.unstretched_length_m();
     if (l0 <= 0) continue;  // not yet set (pretension inverse problem pending)
     const double strain = distance / l0 - 1.0;
@@ -363,12 +361,34 @@ void check_restraint(const Mat6& K, const MooringModel& model) {
   }
 }
 
+Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticOptions& options,
+                                        const Eigen::VectorXd* initial_state);
+
 }  // namespace
 
 Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& options,
                               const Eigen::VectorXd* initial_state) {
   require_valid(options, "solve_equilibrium options");
-  if (options.check_line_lengths) model.check_line_lengths();
+  if (!options.check_line_lengths) return solve_equilibrium_unchecked(model, options, initial_state);
+  // A line too short for its hook is bad input, but only at the equilibrium: from the reference
+  // position a stiff line (wire, or any line stiffened x 1.8 and more) can need more than its strain
+  // at MBL while the ship's equilibrium offset of a few decimetres leaves it well below (issue 9).
+  // When the iteration itself fails, the reach from the reference position names the likely cause.
+  Equilibrium eq;
+  try {
+    eq = solve_equilibrium_unchecked(model, options, initial_state);
+  } catch (const ModelError&) {
+    model.check_line_lengths();
+    throw;
+  }
+  model.check_line_lengths(&eq.state);
+  return eq;
+}
+
+namespace {
+
+Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticOptions& options,
+                                        const Eigen::VectorXd* initial_state) {
   const int n = model.dof_count();
   Eigen::VectorXd u = initial_state ? *initial_state : Eigen::VectorXd::Zero(n);
   Eigen::SparseMatrix<double> K;
@@ -527,6 +547,8 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
   return eq;
 }
 
+}  // namespace
+
 PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions& options) {
   require_valid(options, "set_lengths_from_pretension options");
   PretensionResult result;
@@ -541,29 +563,47 @@ PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions
   result.free_length_m.assign(lines.size(), std::numeric_limits<double>::quiet_NaN());
   if (targeted.empty()) return result;
 
+  // The free-segment length that gives line i its target tension over a fairlead-hook distance D.
+  auto length_for_target = [&](int i, double D) {
+    const MooringLine& line = lines[i];
+    const double T = *line.pretension_N;
+    double fixed = 0;
+    for (const auto& s : line.segments)
+      if (!s.length_from_pretension) fixed += s.unstretched_length_m * (1 + s.type->strain(T));
+    return std::make_pair((D - fixed) / (1 + line.free_segment()->type->strain(T)), fixed);
+  };
   // First guess: lengths that give the target tension at the reference position.
   for (int i : targeted) {
     MooringLine& line = lines[i];
     const Vec3 p = model.reference_cog_m() + model.fairlead_ship_frame(i);
     const double D = (design.jetty.dolphins[line.dolphin_index].hook_position_m - p).norm();
     const double T = *line.pretension_N;
-    double fixed = 0;
-    for (const auto& s : line.segments)
-      if (!s.length_from_pretension) fixed += s.unstretched_length_m * (1 + s.type->strain(T));
-    LineSegment* free = line.free_segment();
-    const double l = (D - fixed) / (1 + free->type->strain(T));
+    if (!(T < line.mbl_N()))
+      throw InputError(design.file, "/lines/" + std::to_string(i) + "/pretension",
+                       "line " + std::to_string(line.id) + ": pretension " + fmt(T / 1000, 1) +
+                           " kN is not below the line's MBL " + fmt(line.mbl_N() / 1000, 1) + " kN");
+    const auto [l, fixed] = length_for_target(i, D);
     if (!(l > 0.5))
       throw InputError(design.file, "/lines/" + std::to_string(i) + "/segments",
                        "line " + std::to_string(line.id) + ": its fixed segments (" + fmt(fixed, 2) +
                            " m stretched) are longer than the fairlead-hook distance " + fmt(D, 2) +
                            " m at the pretension reference state");
-    free->unstretched_length_m = l;
+    line.free_segment()->unstretched_length_m = l;
   }
 
+  // The reach check belongs to the lengths the user gave and to this first guess (each targeted
+  // line reaches its hook at its target tension from the reference position). The iterates below
+  // are not checked: the ship's equilibrium moves away from the reference position, so a converged
+  // stiff line (stiffness x 1.8 and more, issue 9) can be too short to reach its hook from there
+  // although it holds exactly its target at equilibrium; the targets themselves are held to the
+  // MBL once converged.
+  if (options.check_line_lengths) model.check_line_lengths();
+  StaticOptions iterate_options = options;
+  iterate_options.check_line_lengths = false;
   const int m = static_cast<int>(targeted.size());
   Eigen::VectorXd state;
   for (int it = 0; it < 60; ++it) {
-    const Equilibrium eq = solve_equilibrium(model, options, it == 0 ? nullptr : &state);
+    const Equilibrium eq = solve_equilibrium(model, iterate_options, it == 0 ? nullptr : &state);
     state = eq.state;
     Eigen::VectorXd r(m);
     for (int a = 0; a < m; ++a) r[a] = eq.lines[targeted[a]].tension_N - *lines[targeted[a]].pretension_N;
@@ -603,6 +643,12 @@ PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions
     const double maxstep = dl.cwiseAbs().maxCoeff();
     if (maxstep > 1.0) dl *= 1.0 / maxstep;
     for (int a = 0; a < m; ++a) lines[targeted[a]].free_segment()->unstretched_length_m += dl[a];
+    // A targeted line gone slack has no tension sensitivity (its Jacobian row is zero) and the
+    // Newton step cannot take it up again: stiff lines (x 4) do that once the ship moves to its
+    // equilibrium. Re-take it to its target over its present distance, as the first guess did.
+    for (int a = 0; a < m; ++a)
+      if (eq.lines[targeted[a]].slack)
+        lines[targeted[a]].free_segment()->unstretched_length_m = length_for_target(targeted[a], eq.lines[targeted[a]].distance_m).first;
   }
   if (result.max_error_N >= 1.0) {
     result.warnings.push_back(warning("pretension_not_reached", "pretension",

@@ -246,6 +246,7 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
   add_json(with("/lines/0/fairlead", "F99"), {"/lines/0/fairlead"});
   add_json(with("/lines/0/segments/0/type", "rope"), {"/lines/0/segments/0/type"});
   add_json(with("/lines/0/pretension_t", -3), {"/lines/0/pretension_t"});
+  add_json(with("/lines/0/pretension_t", 500), {"/lines/0/pretension", "MBL"});  // above any line's MBL
   add_json(with("/water_density_kg_m3", 0), {"/water_density_kg_m3"});
   add_json(with("/ship/colour", "red"), {"/ship/colour", "unknown key"});
   add_json(with("/pretension_reference/loading_pct", 150), {"/pretension_reference/loading_pct"});

@@ -2,6 +2,10 @@
 // inverse problem, hydrostatics, natural periods, and the Withnell Bay reconstruction vs Table B.1.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "moorspec/mooring/statics.hpp"
 #include "small_design.hpp"
 #include "test_paths.hpp"
@@ -26,6 +30,11 @@ constexpr double kSmallLoadLinearRelTol = 0.05;
 constexpr double kReportK66RelTol = 0.15;
 constexpr double kReportLineStiffnessRelTol = 0.30;
 constexpr double kReportFenderStiffnessRelTol = 0.25;
+/// Ship position with every line at its pretension target: the targets are met to 1 N and the
+/// fenders take ~2.7e6 N/m, so the position is fixed to ~1e-6 m; 1 mm / 1e-5 rad leaves room
+/// for the equilibrium's own force tolerance (0.5 N, moments / 100 m) over the softer DOFs.
+constexpr double kPositionAtTargetsTol_m = 1e-3;
+constexpr double kAngleAtTargetsTol_rad = 1e-5;
 
 Design small_design_with_lengths() {
   Design d = design_from_json(test::small_design_json(), "small.json");
@@ -308,4 +317,52 @@ TEST_CASE("fender reaction above its rating is a structured statics warning with
   for (const auto& f : eq.fenders) any_contact |= f.in_contact && f.force_N > 1.0;
   CHECK(found == any_contact);
   CHECK(any_contact);
+}
+
+TEST_CASE("stiff lines: the pretension lengths hold their targets although the lines cannot reach from the reference position",
+          "[statics][pretension]") {
+  // Every line characteristic k x stiffer (strain / k). With every line at its target tension the
+  // ship's equilibrium position is where the targets balance the fenders and hydrostatics, which
+  // does not depend on the line stiffness: the same position for every k is an independent check.
+  // Two failures found here (issue 9): the reach check at the reference position rejected the
+  // converged lengths (x 1.8: at MBL the wire stretches less than the ship's offset moves it), and a
+  // targeted line going slack during the iteration stalled it (x 4 and 8: 127 kN missed).
+  const nlohmann::json base = nlohmann::json::parse(std::ifstream(test::source_path("designs/withnell-bay/design.json")));
+  auto solved = [&](double k, bool* unreachable_from_reference) {
+    nlohmann::json j = base;
+    for (auto& [name, type] : j["line_types"].items())
+      for (auto& strain : type["strain_pct"]) strain = strain.get<double>() / k;
+    Design d = design_from_json(j, "stiff.json");
+    const PretensionResult pre = set_lengths_from_pretension(d);
+    INFO("stiffness x " << k);
+    CHECK(pre.max_error_N < 1.0);
+    const MooringModel model(d, BerthCondition{d.pretension_reference.water_level_m, d.pretension_reference.loading_pct, Vec6::Zero()});
+    try {
+      model.check_line_lengths();
+      *unreachable_from_reference = false;
+    } catch (const InputError&) {
+      *unreachable_from_reference = true;
+    }
+    const Equilibrium eq = solve_equilibrium(model);  // checked at the equilibrium
+    for (std::size_t i = 0; i < d.lines.size(); ++i)
+      if (d.lines[i].pretension_N) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(2.0));
+    return eq.displacement;
+  };
+  bool unreachable = false;
+  const Vec6 reference = solved(1.0, &unreachable);
+  CHECK_FALSE(unreachable);
+  for (double k : {1.8, 4.0, 8.0}) {
+    const Vec6 u = solved(k, &unreachable);
+    INFO("stiffness x " << k << ": displacement " << u.transpose() << " vs " << reference.transpose());
+    if (k >= 4.0) CHECK(unreachable);  // the converged lengths the old check refused (x 1.8: an iterate)
+    CHECK((u.head<3>() - reference.head<3>()).cwiseAbs().maxCoeff() < kPositionAtTargetsTol_m);
+    CHECK((u.tail<3>() - reference.tail<3>()).cwiseAbs().maxCoeff() < kAngleAtTargetsTol_rad);
+  }
+}
+
+TEST_CASE("a line far too short for its hook is still refused, at the equilibrium", "[statics][pretension]") {
+  Design d = small_design_with_lengths();
+  d.lines[0].segments.back().unstretched_length_m *= 0.5;  // needs ~100 % strain
+  CHECK_THROWS_WITH(solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()})),
+                    Catch::Contains("too short"));
 }

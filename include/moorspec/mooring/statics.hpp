@@ -122,8 +122,10 @@ class MooringModel {
   std::vector<LineState> line_states(const Eigen::VectorXd& u) const;
   std::vector<FenderState> fender_states(const Eigen::VectorXd& u) const;
 
-  /// Checks that lines can reach their hooks; throws InputError naming the line.
-  void check_line_lengths() const;
+  /// Checks that every line reaches its hook without exceeding its MBL with the ship at state u
+  /// (generalised displacements, m and rad; nullptr: the reference position); throws InputError
+  /// naming the line, its length and the strain it would need.
+  void check_line_lengths(const Eigen::VectorXd* u = nullptr) const;
 
  private:
   const Design* design_;
