@@ -4,6 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 
 #include "moorspec/response/response.hpp"
 #include "moorspec/hydro/wamit.hpp"
@@ -133,4 +137,66 @@ TEST_CASE("response varies continuously with the water level across stored depth
       CHECK(std::abs(a[q] - 2 * m[q] + b[q]) < 1e-3 * m[q]);
     }
   }
+}
+
+namespace {
+
+/// Copies the database STEM to OUT without the rows of period `period_s` (first column of the
+/// .1/.2/.3/.8 records): a leave-one-out database.
+void copy_without_period(const std::string& stem, const std::string& out, double period_s) {
+  for (const char* ext : {".1", ".2", ".3", ".8", ".frc", ".hst", ".json"}) {
+    std::ifstream in(stem + ext);
+    if (!in) continue;
+    std::ofstream o(out + ext);
+    const bool records = ext[1] >= '0' && ext[1] <= '9';
+    for (std::string line; std::getline(in, line);) {
+      double per = 0;
+      if (records && (std::istringstream(line) >> per) && std::abs(per - period_s) < 1e-9) continue;
+      o << line << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("period spacing below 12 s: a stored row left out moves line std by less than 4 x the 1 % target",
+          "[response][database][periods]") {
+  // Issue 13 item 3: the interpolation error of the stored grid below 12 s must stay under 1 %.
+  // Leaving one row out doubles the local step; linear interpolation errors grow with the square
+  // of the step, so the doubled-step change bounds the stored grid's error at a quarter of it:
+  // < 4 % doubled means < 1 % stored. Measured 1.25 % at 8 s, 162 deg (docs/default-database.md 5b).
+  constexpr double kDoubledStepBound = 0.04;
+  const std::string stem = kHydro + "/nw-laden-t10.95-h16.5";
+  const HydroDatabase full = wamit::read_database(stem);
+  // The stored grid is 0.5 s from 6 to 12 s.
+  for (double t = 6.0; t <= 12.0 + 1e-9; t += 0.5) {
+    bool stored = false;
+    for (double w : full.omega_rad_s) stored |= std::abs(2 * units::pi / w - t) < 1e-6;
+    INFO("period " << t << " s");
+    CHECK(stored);
+  }
+  const std::string dir = (std::filesystem::temp_directory_path() / ("moorspec-loo-" + std::to_string(getpid()))).string();
+  std::filesystem::create_directories(dir);
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  BerthCondition c;
+  c.loading_pct = 100;
+  c.water_level_m = 0.0;
+  ResponseOptions o;
+  o.low_frequency = false;
+  for (double tp : {8.0, 10.0}) {
+    copy_without_period(stem, dir + "/cut", tp);
+    const HydroDatabase cut = wamit::read_database(dir + "/cut");
+    REQUIRE(cut.frequency_count() + 1 == full.frequency_count());
+    const auto sea = waves::sea_state_from_parameters(1.0, tp, 3.3, 162.0, "cos2s:10:15");
+    const ResponseResult a = analyse(design, c, full, sea, o), b = analyse(design, c, cut, sea, o);
+    double worst = 0;
+    for (std::size_t q = 0; q < a.quantities.size(); ++q)
+      if (a.quantities[q].quantity.kind == QuantityKind::line && a.quantities[q].combined.std > 0)
+        worst = std::max(worst, std::abs(b.quantities[q].combined.std / a.quantities[q].combined.std - 1));
+    INFO("Tp " << tp << " s: largest line std change " << 100 * worst << " %");
+    CHECK(worst > 0);  // the row mattered: the comparison is not vacuous
+    CHECK(worst < kDoubledStepBound);
+  }
+  std::filesystem::remove_all(dir);
 }
