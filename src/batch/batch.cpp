@@ -82,20 +82,20 @@ void BatchRunner::build_condition(ConditionModel& m) const {
     const double depth = m.water_level_m - design_.jetty.bottom_level_m;
     response::DatabaseChoice choice = response::choose_database(options_.hydro, loading.draft_m, depth);
     m.database_description = choice.description;
-    m.warnings = messages(choice.warnings);
+    m.warnings = choice.warnings;
     m.database = std::make_shared<const HydroDatabase>(std::move(choice.database));
     m.database->validate();
     BerthCondition bc;
     bc.water_level_m = m.water_level_m;
     bc.loading_pct = m.loading_pct;
     m.equilibrium = solve_equilibrium(MooringModel(design_, bc));
-    for (const auto& w : m.equilibrium.warnings) m.warnings.push_back("statics: " + w.message);
+    append(m.warnings, m.equilibrium.warnings, "statics: ");
     // analyse() builds its own system per case (mean drift in the statics); the quantities' kinds,
     // names and order are the same, which is all the measures read.
     m.quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
     if (options_.full_response) return;
     m.system = response::make_motion_system(design_, m.equilibrium, *m.database, options_.system);
-    for (const auto& w : m.system.warnings) m.warnings.push_back(w.message);
+    append(m.warnings, m.system.warnings);
     m.modes = response::natural_modes(*m.database, m.system);
     const Eigen::VectorXd omega = batch_frequency_grid(m.database->omega_rad_s.front(), m.database->omega_rad_s.back(),
                                                        options_.omega_step_rad_s, m.modes,

@@ -155,7 +155,8 @@ nlohmann::json results_json(const BatchRunner& runner, const ResultContext& ctx,
   for (const ConditionModel* m : runner.conditions()) {
     nlohmann::json c = {{"water_level_m", m->water_level_m}, {"loading_pct", m->loading_pct}, {"database", m->database_description}};
     if (!m->error.empty()) c["error"] = m->error;
-    c["warnings"] = m->warnings;
+    c["warnings"] = messages(m->warnings);
+    c["diagnostics"] = diagnostics_json(m->warnings);
     conds.push_back(c);
   }
   doc["conditions"] = conds;

@@ -3,11 +3,10 @@
 
 namespace moorspec::batch {
 
-Design load_prepared_design(const std::string& path, std::vector<std::string>* warnings) {
+Design load_prepared_design(const std::string& path, Diagnostics* warnings) {
   Design design = load_design(path);
   const PretensionResult pre = set_lengths_from_pretension(design);
-  if (warnings)
-    for (const auto& w : pre.warnings) warnings->push_back("pretension: " + w.message);
+  if (warnings) append(*warnings, pre.warnings, "pretension: ");
   return design;
 }
 

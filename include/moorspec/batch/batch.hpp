@@ -61,7 +61,7 @@ struct ConditionModel {
   double loading_pct = 50.0;
   std::string error;  ///< non-empty: the set-up failed; every case of this condition fails with it
   std::string database_description;
-  std::vector<std::string> warnings;  ///< database choice, statics, system
+  Diagnostics warnings;  ///< database choice, statics ("statics: " prefix), system
   std::shared_ptr<const HydroDatabase> database;
   Equilibrium equilibrium;
   response::MotionSystem system;

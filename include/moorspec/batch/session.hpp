@@ -22,7 +22,7 @@ struct BatchJob {
 
 /// The design read from `path` with the free segment lengths set from the pretension targets;
 /// the pretension warnings go to `warnings` (may be null).
-Design load_prepared_design(const std::string& path, std::vector<std::string>* warnings = nullptr);
+Design load_prepared_design(const std::string& path, Diagnostics* warnings = nullptr);
 
 class BatchSession {
  public:
@@ -39,7 +39,7 @@ class BatchSession {
   const std::vector<SeaCase>& cases() const { return cases_; }
   const Design& design() const { return design_; }
   ResultContext context() const { return {job_.design_file, job_.cases_file, job_.shard}; }
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  const Diagnostics& warnings() const { return warnings_; }  ///< the pretension's
 
  private:
   void start();
@@ -48,7 +48,7 @@ class BatchSession {
   std::optional<criteria::CriteriaSet> criteria_;
   std::vector<SeaCase> cases_;
   std::unique_ptr<BatchRunner> runner_;
-  std::vector<std::string> warnings_;
+  Diagnostics warnings_;
 };
 
 }  // namespace moorspec::batch
