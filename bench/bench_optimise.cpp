@@ -7,8 +7,8 @@
 #include <iostream>
 
 #include "moorspec/core/json_input.hpp"
-#include "moorspec/optimise/berth_case.hpp"
 #include "moorspec/optimise/design_optimiser.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "source_dir.hpp"
 
 using namespace moorspec;
@@ -26,10 +26,18 @@ int main(int argc, char** argv) {
   const nlohmann::json design_json = parse_json_file(design_file);
   OptimisationSpec spec = read_optimisation_spec(root + "/designs/withnell-bay/optimisation-swell.json", design_json, design_file);
   spec.seas = read_design_sea_states_file(root + "/designs/withnell-bay/swell-seas.json");
-  const BerthCase c = load_berth_case(design_file, root + "/hydro", spec.berth);
+  response::CaseRequest request;
+  request.design_path = design_file;
+  request.design_json = design_json;
+  request.hydro = root + "/hydro";
+  request.water_level_m = spec.berth.water_level_m;
+  request.loading_pct = spec.berth.loading_pct;
+  request.require_database = true;
+  request.check_reach_at_converged_lengths_only = true;
+  const response::BerthCase c = response::prepare_case(request);
 
   auto t0 = Clock::now();
-  const SpectralEvaluator ev(c.design, c.condition, c.database.database, spec.seas);
+  const SpectralEvaluator ev(c.design, c.condition, c.database->database, spec.seas);
   const double t_setup = seconds_since(t0);
   const DesignAssessor assessor(c.design_json, design_file, spec, ev);
   const std::vector<double> x = baseline_point(spec);
@@ -56,7 +64,7 @@ int main(int argc, char** argv) {
   o.mean_drift_in_statics = false;
   t0 = Clock::now();
   for (int i = 0; i < reps; ++i)
-    for (const auto& s : spec.seas) (void)response::analyse(c.design, c.condition, c.database.database, s.sea, o);
+    for (const auto& s : spec.seas) (void)response::analyse(c.design, c.condition, c.database->database, s.sea, o);
   const double t_analyse = seconds_since(t0) / reps;
 
   std::cout << "Withnell Bay, " << spec.seas.size() << " sea states, " << ev.omega_rad_s().size() << " frequencies, "

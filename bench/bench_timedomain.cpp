@@ -10,7 +10,7 @@
 #include <ctime>
 #include <cstdlib>
 
-#include "moorspec/timedomain/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
 #include "source_dir.hpp"
 
@@ -20,7 +20,13 @@ using namespace moorspec::timedomain;
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 10800.0;
   const std::string root = moorspec::configured_source_dir();
-  BerthCase bc = load_berth_case(root + "/designs/withnell-bay/design.json", root + "/hydro", 0.0, 100.0);
+  response::CaseRequest request;
+  request.design_path = root + "/designs/withnell-bay/design.json";
+  request.hydro = root + "/hydro";
+  request.water_level_m = 0.0;
+  request.loading_pct = 100.0;
+  request.require_database = true;
+  const response::BerthCase bc = response::prepare_case(request);
   const auto sea = waves::sea_state_from_parameters(0.3, 14.0, 3.3, 189.0, "cos2s:6.3:9");
   struct Run {
     const char* name;
@@ -35,7 +41,7 @@ int main(int argc, char** argv) {
     o.retardation.memory_s = run.memory_s;
     o.linear = run.linear;
     const std::clock_t c0 = std::clock();
-    const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
+    const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database->database, sea, o);
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // FD + TD, this process
     const double simulated = duration + o.integration.transient_s;
     std::printf("%-34s simulated %7.0f s in %7.2f s wall: %7.1f simulated s per wall s; frequency domain %.3f s; "

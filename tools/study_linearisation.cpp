@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "moorspec/timedomain/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
 #include "source_dir.hpp"
 
@@ -73,7 +73,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string root = moorspec::configured_source_dir();
-  BerthCase bc = load_berth_case(root + "/designs/withnell-bay/design.json", root + "/hydro", 0.0, sc->loading_pct);
+  response::CaseRequest request;
+  request.design_path = root + "/designs/withnell-bay/design.json";
+  request.hydro = root + "/hydro";
+  request.water_level_m = 0.0;
+  request.loading_pct = sc->loading_pct;
+  request.require_database = true;
+  const response::BerthCase bc = response::prepare_case(request);
   // cos-2s with s from the spreading's std sigma: s = 2/sigma^2 - 1 (sigma in rad), 9 headings
   const double sigma = units::to_rad(sc->spreading_deg);
   const double s_param = 2.0 / (sigma * sigma) - 1.0;
@@ -96,7 +102,7 @@ int main(int argc, char** argv) {
         o.waves.seed = static_cast<std::uint64_t>(seed);
         o.linear = m.linear;
         o.mooring.fender_friction = m.friction;
-        const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
+        const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database->database, sea, o);
         if (std::string(m.key) == "nonlinear") {
           out["frequency_domain_t"] = group_mean_max(r.quantities, bc.design, false);
           out["frequency_domain_wall_s"] = r.frequency_domain_wall_s;

@@ -5,7 +5,6 @@
 
 #include "registry.hpp"
 #include "timedomain_common.hpp"
-#include "moorspec/timedomain/berth_case.hpp"
 #include "moorspec/timedomain/time_series.hpp"
 
 namespace moorspec::cli {
@@ -49,22 +48,22 @@ CommandRegistration reg([](CLI::App& app) {
     if (!(a->segment_s > 0) || a->segment_s > record_s)
       throw InputError("<command line>", "--welch-segment", "expected a positive length no longer than the record (" +
                                                                 fixed(record_s, 1) + " s)");
-    timedomain::BerthCase bc =
-        timedomain::load_berth_case(a->c.design, case_hydro_path(a->c), a->c.water_level_m, a->c.loading_pct);
-    const response::ResponseResult fd =
-        response::analyse(bc.design, bc.condition, bc.database.database, sea, case_response_options(a->c));
+    const response::BerthCase bc = prepare_berth_case(a->c, *sub);
+    const response::ResponseResult fd = response::run_response_case(bc, sea, case_response_options(a->c));
     std::vector<timedomain::RecordColumn> cols;
     for (const auto& c : table.columns) cols.push_back({c.quantity, c.values});
     const std::vector<timedomain::QuantityComparison> cmp = timedomain::compare_records(fd, cols, table.time_step_s);
-    std::vector<std::string> warnings;
-    forward_warnings(warnings, bc.warnings);
-    forward_warnings(warnings, fd.warnings);
+    Diagnostics warnings = response::case_warnings(bc);
+    append(warnings, fd.warnings);
     for (const auto& c : table.columns) {
       bool used = false;
       for (const auto& q : cmp) used = used || q.quantity.name == c.quantity;
-      if (!used) warnings.push_back("column \"" + c.file_column + "\": no quantity \"" + c.quantity + "\" in the design (skipped)");
+      if (!used)
+        warnings.push_back(warning("column_skipped", "column " + c.file_column,
+                                   "column \"" + c.file_column + "\": no quantity \"" + c.quantity + "\" in the design (skipped)"));
     }
-    for (const auto& i : ignored) warnings.push_back("column \"" + i + "\" ignored (not a response quantity)");
+    for (const auto& i : ignored)
+      warnings.push_back(warning("column_ignored", "column " + i, "column \"" + i + "\" ignored (not a response quantity)"));
     if (cmp.empty()) throw InputError(a->timeseries, "header", "no column matches a quantity of the design");
     auto index_of = [&](const std::string& name) {
       for (std::size_t i = 0; i < fd.quantities.size(); ++i)
@@ -77,7 +76,7 @@ CommandRegistration reg([](CLI::App& app) {
       out["timeseries"] = a->timeseries;
       out["record_s"] = record_s;
       out["time_step_s"] = table.time_step_s;
-      out["hydro"] = bc.database.description;
+      out["hydro"] = bc.database->description;
       out["sea"] = waves::sea_state_summary_json(sea);
       out["water_level_m"] = a->c.water_level_m;
       out["loading_pct"] = a->c.loading_pct;
@@ -109,7 +108,7 @@ CommandRegistration reg([](CLI::App& app) {
                         {"units", "(unit of the quantity)^2 s/rad"}};
         return j;
       });
-      out["warnings"] = warnings;
+      response::add_diagnostics(out, warnings);
       print_json(out);
     } else {
       std::cout << "quantity            mean TD     FD  |  std TD      FD    diff% | mean max 10min TD    FD  diff% | max 3h TD   FD  diff%\n";
@@ -127,7 +126,7 @@ CommandRegistration reg([](CLI::App& app) {
                   << "\n";
       }
       std::cout << " units: m, deg, t; spectra with --json\n";
-      for (const auto& w : warnings) std::cout << " warning: " << w << "\n";
+      for (const auto& w : warnings) std::cout << " warning: " << w.message << "\n";
     }
   });
 });

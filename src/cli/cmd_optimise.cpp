@@ -4,11 +4,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "case_request.hpp"
 #include "common.hpp"
-#include "moorspec/optimise/berth_case.hpp"
 #include "moorspec/optimise/design_optimiser.hpp"
 #include "registry.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
@@ -26,22 +25,27 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("design", a->design, "berth design file (JSON)")->required();
   sub->add_option("--spec", a->spec, "optimisation file (JSON, docs/optimisation.md)")->required();
   sub->add_option("--seas", a->seas, "design sea states (JSON: sea_states list or scatter table); replaces the spec's");
-  sub->add_option("--hydro", a->hydro, "hydro database stem or directory (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a->hydro, kHydroHelp);
   sub->add_option("--out", a->out, "write the optimised design file here")->required();
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
-  sub->callback([a] {
+  sub->callback([a, sub] {
     const auto t0 = std::chrono::steady_clock::now();
     const nlohmann::json design_json = parse_json_file(a->design);
     OptimisationSpec spec = read_optimisation_spec(a->spec, design_json, a->design);
     if (!a->seas.empty()) spec.seas = read_design_sea_states_file(a->seas);
     if (spec.seas.empty())
       throw InputError(a->spec, "sea_states", "no design sea states: give \"sea_states\"/\"scatter\" in the file or --seas");
-    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
-    BerthCase c = load_berth_case(a->design, hydro, spec.berth);
+    response::CaseRequest request = case_request(*sub, a->design, spec.berth.water_level_m, spec.berth.loading_pct,
+                                                 a->hydro, false, true);
+    request.design_json = design_json;
+    request.water_level_m = spec.berth.water_level_m;
+    request.loading_pct = spec.berth.loading_pct;
+    request.check_reach_at_converged_lengths_only = true;
+    const response::BerthCase c = response::prepare_case(request);
     EvaluatorOptions eo;
     eo.omega_step_rad_s = spec.frequency_step_rad_s;
-    const SpectralEvaluator evaluator(c.design, c.condition, c.database.database, spec.seas, eo);
+    const SpectralEvaluator evaluator(c.design, c.condition, c.database->database, spec.seas, eo);
     const DesignAssessor assessor(c.design_json, a->design, spec, evaluator);
     auto last = std::chrono::steady_clock::now();
     auto progress = [&](const OptimisationProgress& p) {
@@ -69,7 +73,7 @@ CommandRegistration reg([](CLI::App& app) {
       out["design"] = a->design;
       out["spec"] = a->spec;
       out["optimised_design"] = a->out;
-      out["hydro"] = c.database.description;
+      out["hydro"] = c.database->description;
       out["berth"] = {{"water_level_m", spec.berth.water_level_m}, {"loading_pct", spec.berth.loading_pct},
                       {"water_depth_m", c.water_depth_m}};
       nlohmann::json seas = nlohmann::json::array();
@@ -108,7 +112,7 @@ CommandRegistration reg([](CLI::App& app) {
                         {"failed", h.failed}});
       out["history"] = hist;
       out["notes"] = r.notes;
-      out["warnings"] = c.warnings;
+      response::add_diagnostics(out, response::case_warnings(c));
       out["first_order_only"] = "objective and constraints from the wave-frequency response; slow drift and mean drift "
                                 "are not in the optimisation (rerun `response` on the written design for them)";
       print_json(out);

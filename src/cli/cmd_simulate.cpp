@@ -5,7 +5,6 @@
 
 #include "registry.hpp"
 #include "timedomain_common.hpp"
-#include "moorspec/timedomain/berth_case.hpp"
 #include "moorspec/timedomain/time_series.hpp"
 
 namespace moorspec::cli {
@@ -51,8 +50,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (a->duration_s < 1200.0)
       throw InputError("<command line>", "--duration", "at least 1200 s: the statistics need two 10-minute intervals");
     const waves::DirectionalSeaState sea = case_sea_state(a->c, sub);
-    timedomain::BerthCase bc =
-        timedomain::load_berth_case(a->c.design, case_hydro_path(a->c), a->c.water_level_m, a->c.loading_pct);
+    const response::BerthCase bc = prepare_berth_case(a->c, *sub);
     timedomain::SimulationOptions o;
     o.response = case_response_options(a->c);
     o.integration.duration_s = a->duration_s;
@@ -63,15 +61,14 @@ CommandRegistration reg([](CLI::App& app) {
     o.waves.seed = static_cast<std::uint64_t>(a->seed);
     o.linear = a->linear;
     o.mooring.fender_friction = !a->no_friction;
-    const timedomain::SimulationResult r = timedomain::simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
-    std::vector<std::string> warnings;
-    forward_warnings(warnings, bc.warnings);
-    forward_warnings(warnings, r.warnings);
+    const timedomain::SimulationResult r = timedomain::simulate_case(bc.design, bc.condition, bc.database->database, sea, o);
+    Diagnostics warnings = response::case_warnings(bc);
+    append(warnings, r.warnings);
     if (!a->csv.empty()) timedomain::write_time_series_csv(a->csv, r.column_names, r.columns);
     if (a->c.json) {
       nlohmann::json out;
       out["design"] = a->c.design;
-      out["hydro"] = bc.database.description;
+      out["hydro"] = bc.database->description;
       out["hydrostatics"] = r.frequency_domain.system.hydrostatics_source;
       out["sea"] = waves::sea_state_summary_json(sea);
       out["water_level_m"] = a->c.water_level_m;
@@ -92,7 +89,7 @@ CommandRegistration reg([](CLI::App& app) {
                            {"max_added_mass_error", r.reconstruction.max_added_mass_error},
                            {"worst_omega_rad_s", r.reconstruction.worst_omega_rad_s}}}};
       if (!a->csv.empty()) out["csv"] = a->csv;
-      out["warnings"] = warnings;
+      response::add_diagnostics(out, warnings);
       print_json(out);
     } else {
       std::cout << "quantity              TD mean    TD std   FD std   TD mean max 10min  FD   TD max 3h  FD  [m, deg, t]\n";
@@ -108,7 +105,7 @@ CommandRegistration reg([](CLI::App& app) {
                   << fixed(c * q.frequency_domain.combined.max_duration, 3) << "\n";
       }
       std::cout << " simulated " << a->duration_s + a->transient_s << " s in " << fixed(r.time_domain_wall_s, 1) << " s wall\n";
-      for (const auto& w : warnings) std::cout << " warning: " << w << "\n";
+      for (const auto& w : warnings) std::cout << " warning: " << w.message << "\n";
     }
   });
 });

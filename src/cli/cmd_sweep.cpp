@@ -2,10 +2,10 @@
 // --steps N: the curve of the report's figure 8.5 (yaw, sway, line-force maxima, natural periods).
 #include <iostream>
 
+#include "case_request.hpp"
 #include "common.hpp"
 #include "moorspec/optimise/sweep.hpp"
 #include "registry.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
@@ -22,12 +22,6 @@ struct SweepArgs {
   bool json = false, quiet = false;
 };
 
-nlohmann::json periods_json(const Vec6& p) {
-  nlohmann::json j;
-  for (int i = 0; i < 6; ++i) j[kModeNames[i]] = std::isfinite(p[i]) ? nlohmann::json(p[i]) : nlohmann::json(nullptr);
-  return j;
-}
-
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* sub = app.add_subcommand("sweep", "Response maxima and natural periods against k66, a group's stiffness or pretension (fig. 8.5)");
@@ -36,7 +30,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--from", a->from, "first value")->required();
   sub->add_option("--to", a->to, "last value")->required();
   sub->add_option("--steps", a->steps, "number of values (>= 2)")->required();
-  sub->add_option("--hydro", a->hydro, "hydro database stem or directory (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a->hydro, kHydroHelp);
   sub->add_option("--sea", a->sea, "sea-state JSON file");
   sub->add_option("--hs", a->hs_m, "single system: significant wave height [m]");
   sub->add_option("--tp", a->tp_s, "single system: peak period [s]");
@@ -60,15 +54,18 @@ CommandRegistration reg([](CLI::App& app) {
     BerthCondition c;
     c.water_level_m = a->water_level_m;
     c.loading_pct = a->loading_pct;
-    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
-    const BerthCase berth = load_berth_case(a->design, hydro, c);
-    const SpectralEvaluator ev(berth.design, c, berth.database.database, seas);
+    response::CaseRequest request = case_request(*sub, a->design, c.water_level_m, c.loading_pct, a->hydro, false, true);
+    request.water_level_m = c.water_level_m;
+    request.loading_pct = c.loading_pct;
+    request.check_reach_at_converged_lengths_only = true;
+    const response::BerthCase berth = response::prepare_case(request);
+    const SpectralEvaluator ev(berth.design, c, berth.database->database, seas);
     if (!a->quiet && a->steps > 50) std::cerr << "sweep: " << a->steps << " evaluations of " << a->vary << "\n";
     const SweepResult r = run_sweep(berth, ev, a->vary, a->from, a->to, a->steps);
     if (a->json) {
       nlohmann::json out;
       out["design"] = a->design;
-      out["hydro"] = berth.database.description;
+      out["hydro"] = berth.database->description;
       out["vary"] = r.vary;
       out["unit"] = r.unit;
       out["sea"] = waves::sea_state_summary_json(seas.front().sea);
@@ -82,8 +79,8 @@ CommandRegistration reg([](CLI::App& app) {
         if (!p.failure.empty())
           pts.push_back({{"value", p.value}, {"failure", p.failure}});
         else
-        pts.push_back({{"value", p.value}, {"k66_GN_m_rad", p.k66_GN_m_rad}, {"natural_periods_s", periods_json(p.natural_periods_s)},
-                       {"damping_ratio", periods_json(p.damping_ratio)},
+        pts.push_back({{"value", p.value}, {"k66_GN_m_rad", p.k66_GN_m_rad}, {"natural_periods_s", response::natural_periods_json(p.natural_periods_s)},
+                       {"damping_ratio", response::natural_periods_json(p.damping_ratio)},
                        {"yaw_significant_deg", p.yaw_significant_deg}, {"yaw_max_3h_deg", p.yaw_max_3h_deg},
                        {"sway_significant_m", p.sway_significant_m}, {"sway_max_3h_m", p.sway_max_3h_m},
                        {"manifold_surge_max_3h_m", p.manifold_surge_max_3h_m}, {"manifold_sway_max_3h_m", p.manifold_sway_max_3h_m},
@@ -98,7 +95,7 @@ CommandRegistration reg([](CLI::App& app) {
       out["sway_peak"] = peak(r.sway_peak);
       out["breast_peak"] = peak(r.breast_peak);
       out["notes"] = r.notes;
-      out["warnings"] = berth.warnings;
+      response::add_diagnostics(out, response::case_warnings(berth));
       out["first_order_only"] = "wave-frequency response (no slow drift)";
       print_json(out);
       return;
@@ -116,7 +113,7 @@ CommandRegistration reg([](CLI::App& app) {
     std::cout << " yaw maximum at " << fixed(yp.value, 3) << " " << r.unit << ": yaw natural period " << fixed(yp.natural_periods_s[5], 2)
               << " s, sea peak period " << fixed(r.sea_peak_period_s, 2) << " s\n";
     for (const auto& n : r.notes) std::cout << " note: " << n << "\n";
-    for (const auto& w : berth.warnings) std::cout << " warning: " << w << "\n";
+    for (const auto& w : response::case_warnings(berth)) std::cout << " warning: " << w.message << "\n";
   });
 });
 

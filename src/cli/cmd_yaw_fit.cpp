@@ -5,8 +5,8 @@
 #include "common.hpp"
 #include "moorspec/optimise/yaw_fit.hpp"
 #include "moorspec/response/yaw.hpp"
+#include "case_request.hpp"
 #include "registry.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
@@ -25,7 +25,7 @@ CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<YawFitArgs>();
   CLI::App* sub = app.add_subcommand("yaw-fit", "Re-derive C_yaw of the quick yaw expression (eq. 8.6) for this ship and mooring");
   sub->add_option("design", a->design, "berth design file (JSON)")->required();
-  sub->add_option("--hydro", a->hydro, "hydro database directory (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a->hydro, kHydroHelp);
   sub->add_option("--depths", a->depths, "water depths [m], comma-separated (default 15,16.5,17.7,20)");
   sub->add_option("--directions", a->directions, "wave directions [deg], comma-separated (default 140..170, 190..220)");
   sub->add_option("--tp", a->tp, "JONSWAP peak periods [s], comma-separated (default 12..22)");
@@ -41,11 +41,10 @@ CommandRegistration reg([](CLI::App& app) {
     if (!a->tp.empty()) a->options.tp_s = parse_number_list(a->tp, "--tp");
     if (!(a->options.failure_threshold > 0 && a->options.failure_threshold < 10))
       throw InputError("<command line>", "--fail-threshold", "expected a fraction in (0, 10)");
-    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
     if (!a->quiet)
       std::cerr << "yaw-fit: " << a->options.depths_m.size() * a->options.directions_deg.size() * a->options.tp_s.size()
                 << " spectral runs over " << a->options.depths_m.size() << " depths\n";
-    const YawFitResult r = fit_yaw_expression(a->design, hydro, a->options);
+    const YawFitResult r = fit_yaw_expression(a->design, a->hydro, a->options);
     if (a->json) {
       nlohmann::json out;
       out["design"] = a->design;
@@ -70,7 +69,7 @@ CommandRegistration reg([](CLI::App& app) {
                         {"yaw_natural_period_s", x.yaw_natural_period_s}});
       out["runs"] = runs;
       out["use"] = "moorspec yaw-estimate ... --c-yaw " + std::to_string(r.c_mean);
-      out["warnings"] = r.warnings;
+      response::add_diagnostics(out, r.warnings);
       print_json(out);
       return;
     }

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "case_request.hpp"
 #include "common.hpp"
 #include "moorspec/timedomain/simulation.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 
@@ -23,13 +23,14 @@ struct CaseArgs {
   std::string hydrostatics = "design";
   std::string slow_drift = "auto";
   double lf_damping_pct = 0.0;
-  bool no_drift = false, json = false;
+  bool no_drift = false, json = false, force_hydro = false;
 };
 
 /// Adds the options of `moorspec response` (same names, same help) to `sub`.
 inline void add_case_options(CLI::App* sub, CaseArgs& a) {
   sub->add_option("design", a.design, "berth design file (JSON)")->required();
-  sub->add_option("--hydro", a.hydro, "hydro database stem or directory of databases with sidecars (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a.hydro, kHydroHelp);
+  sub->add_flag("--force-hydro", a.force_hydro, kForceHydroHelp);
   sub->add_option("--sea", a.sea, "sea-state JSON file (docs/waves-and-statistics.md)");
   sub->add_option("--hs", a.hs_m, "single system: significant wave height [m]");
   sub->add_option("--tp", a.tp_s, "single system: peak period [s]");
@@ -75,17 +76,14 @@ inline response::ResponseOptions case_response_options(const CaseArgs& a) {
   return o;
 }
 
-inline std::string case_hydro_path(const CaseArgs& a) {
-  return a.hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a.hydro;
-}
-
-/// Forwards library warnings into the command's list (one place: the warning type may change).
-inline const std::string& warning_text(const std::string& w) { return w; }
-inline const std::string& warning_text(const Diagnostic& w) { return w.message; }
-
-template <typename List>
-void forward_warnings(std::vector<std::string>& out, const List& in, const std::string& prefix = "") {
-  for (const auto& w : in) out.push_back(prefix + warning_text(w));
+/// The case (response::prepare_case, the hydro search path of `response`). The berth condition is
+/// always the options' (defaults: water level 0 m, loading 50 %), not the design's pretension
+/// reference; a database is required.
+inline response::BerthCase prepare_berth_case(const CaseArgs& a, const CLI::App& sub) {
+  response::CaseRequest r = case_request(sub, a.design, a.water_level_m, a.loading_pct, a.hydro, a.force_hydro, true);
+  r.water_level_m = a.water_level_m;
+  r.loading_pct = a.loading_pct;
+  return response::prepare_case(r);
 }
 
 /// Time-domain statistics in the keys of `response` (motions: unit deg for rotations; forces: kN/t).

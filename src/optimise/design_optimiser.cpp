@@ -48,7 +48,7 @@ DesignAssessor::DesignAssessor(nlohmann::json design_json, std::string design_fi
 
 Design DesignAssessor::design_at(const std::vector<double>& point) const {
   Design d = design_from_json(apply_design_point(design_json_, *spec_, point), design_file_ + " (optimisation point)");
-  set_line_lengths(d);
+  response::set_lengths_from_pretension_checked(d);
   return d;
 }
 

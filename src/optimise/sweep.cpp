@@ -35,7 +35,7 @@ void fill_point(SweepPoint& p, const MooringEvaluation& e, const std::vector<sta
 
 }  // namespace
 
-SweepResult run_sweep(const BerthCase& berth, const SpectralEvaluator& ev, const std::string& vary_in, double from,
+SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator& ev, const std::string& vary_in, double from,
                       double to, int steps) {
   if (steps < 2 || steps > 10000) throw InputError("<command line>", "--steps", "expected 2 to 10000 steps");
   if (!std::isfinite(from) || !std::isfinite(to) || from == to)
@@ -84,8 +84,8 @@ SweepResult run_sweep(const BerthCase& berth, const SpectralEvaluator& ev, const
       fill_point(p, base, &moments, ev.options().statistics);
     } else {
       try {
-        Design d = design_from_json(apply_design_point(berth.design_json, spec, {p.value}), berth.design_file + " (sweep)");
-        set_line_lengths(d);
+        Design d = design_from_json(apply_design_point(berth.design_json, spec, {p.value}), berth.design.file + " (sweep)");
+        response::set_lengths_from_pretension_checked(d);
         const MooringEvaluation e = ev.evaluate(d);
         p.k66_GN_m_rad = e.equilibrium.mooring_stiffness(5, 5) / 1e9;
         p.natural_periods_s = e.modes.period_s;

@@ -37,15 +37,23 @@ YawFitResult fit_yaw_expression(const std::string& design_file, const std::strin
     c.water_level_m = bottom + depth;
     c.loading_pct = o.loading_pct;
     dj["pretension_reference"] = {{"water_level_m", c.water_level_m}, {"loading_pct", o.loading_pct}};
-    const BerthCase bc = berth_case_from_json(dj, design_file + " (depth " + std::to_string(depth) + " m)", hydro, c);
-    forward_warnings(r.warnings, "depth " + std::to_string(depth) + " m: ", bc.warnings);
+    response::CaseRequest request;
+    request.design_path = design_file + " (depth " + std::to_string(depth) + " m)";
+    request.design_json = std::move(dj);
+    request.water_level_m = c.water_level_m;
+    request.loading_pct = c.loading_pct;
+    request.hydro = hydro;
+    request.require_database = true;
+    request.check_reach_at_converged_lengths_only = true;
+    const response::BerthCase bc = response::prepare_case(request);
+    append(r.warnings, response::case_warnings(bc), "depth " + std::to_string(depth) + " m: ");
     std::vector<DesignSeaState> seas;
     for (double dir : o.directions_deg)
       for (double tp : o.tp_s)
         seas.push_back({"", 1.0, waves::sea_state_from_parameters(o.hs_m, tp, o.gamma, dir, "none")});
     EvaluatorOptions eo;
     eo.omega_step_rad_s = o.frequency_step_rad_s;
-    const SpectralEvaluator ev(bc.design, c, bc.database.database, seas, eo);
+    const SpectralEvaluator ev(bc.design, c, bc.database->database, seas, eo);
     const MooringEvaluation e = ev.evaluate(bc.design);
     std::size_t s = 0;
     for (double dir : o.directions_deg)

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/format.hpp"
+#include "moorspec/core/json_input.hpp"
 #include "moorspec/core/json_output.hpp"
 #include "moorspec/environment/gust.hpp"
 #include "moorspec/hydro/wamit.hpp"
@@ -112,10 +113,23 @@ std::string BerthCase::condition_summary() const {
          " m; added mass: " + added_mass_source;
 }
 
+PretensionResult set_lengths_from_pretension_checked(Design& design) {
+  StaticOptions o;
+  o.check_line_lengths = false;
+  PretensionResult pre = set_lengths_from_pretension(design, o);
+  BerthCondition ref;
+  ref.water_level_m = design.pretension_reference.water_level_m;
+  ref.loading_pct = design.pretension_reference.loading_pct;
+  MooringModel(design, ref).check_line_lengths();
+  return pre;
+}
+
 BerthCase prepare_case(const CaseRequest& request) {
   BerthCase c;
-  c.design = load_design(request.design_path);
-  c.pretension = set_lengths_from_pretension(c.design);
+  c.design_json = request.design_json ? *request.design_json : parse_json_file(request.design_path);
+  c.design = design_from_json(c.design_json, request.design_path);
+  c.pretension = request.check_reach_at_converged_lengths_only ? set_lengths_from_pretension_checked(c.design)
+                                                               : set_lengths_from_pretension(c.design);
   append(c.warnings, c.pretension.warnings, "pretension: ");
   c.condition.water_level_m = request.water_level_m.value_or(c.design.pretension_reference.water_level_m);
   if (request.water_depth_m) {
@@ -154,6 +168,10 @@ BerthCase prepare_case(const CaseRequest& request) {
                                                     "): natural periods use the design's added-mass estimate"));
     return c;
   }
+  if (!(c.water_depth_m > c.loading.draft_m))
+    throw InputError(request.design_path, "jetty/bottom_level_m",
+                     "water depth " + fixed(c.water_depth_m, 2) + " m at the berth condition is not above the draft " +
+                         fixed(c.loading.draft_m, 2) + " m");
   c.database = choose_database(path, c.loading.draft_m, c.water_depth_m);
   c.hydro_path = path;
   append(c.warnings, c.database->warnings);
@@ -305,12 +323,22 @@ ResponseResult run_response_case(const BerthCase& c, const waves::DirectionalSea
   return analyse(c.design, c.condition, c.database->database, sea, options);
 }
 
+namespace {
+std::string database_used(const BerthCase& c) {
+  return "hydro database used: " + (c.database ? c.database->description : std::string("none")) + "; berth depth " +
+         fixed(c.water_depth_m, 2) + " m, ship draft " + fixed(c.loading.draft_m, 2) + " m";
+}
+}  // namespace
+
+Diagnostics case_warnings(const BerthCase& c) {
+  Diagnostics w{note("hydro_database_used", "database", database_used(c))};
+  append(w, c.warnings);
+  return w;
+}
+
 Diagnostics response_case_warnings(const BerthCase& c, const ResponseResult& r) {
-  Diagnostics w;
-  w.push_back(note("hydro_database_used", "database",
-                   "hydro database used: " + (c.database ? c.database->description : std::string("none")) +
-                       "; berth depth " + fixed(c.water_depth_m, 2) + " m, ship draft " + fixed(c.loading.draft_m, 2) +
-                       " m; hydrostatics from the " + r.system.hydrostatics_source));
+  Diagnostics w{note("hydro_database_used", "database",
+                     database_used(c) + "; hydrostatics from the " + r.system.hydrostatics_source)};
   append(w, c.warnings);
   append(w, r.warnings);
   return w;

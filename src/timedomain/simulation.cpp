@@ -77,7 +77,7 @@ SimulationResult simulate_case(const Design& design, const BerthCondition& condi
   wo.interpolation = o.response.transfer.interpolation;
   const WaveRealisation waves(db, fd.system.cog_from_database_origin_m, sea, wo);
   check_resolution(waves, io, o.statistics);
-  for (const auto& n : waves.notes()) res.warnings.push_back("waves: " + n);
+  for (const auto& n : waves.notes()) res.warnings.push_back(warning("wave_realisation", "waves", "waves: " + n));
 
   // The mean drift is applied as a constant from the start (the statics already balance it), only
   // the fluctuating part is ramped in: no slowly decaying start-up of the lightly damped LF modes.
@@ -176,7 +176,7 @@ SimulationResult simulate_case(const Design& design, const BerthCondition& condi
     }
   res.columns.resize(n, static_cast<Eigen::Index>(cols.size()));
   for (std::size_t c = 0; c < cols.size(); ++c) res.columns.col(static_cast<Eigen::Index>(c)) = cols[c];
-  for (const auto& w : fd.warnings) res.warnings.push_back(w.message);
+  append(res.warnings, fd.warnings);
   return res;
 }
 

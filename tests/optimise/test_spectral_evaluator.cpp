@@ -8,9 +8,9 @@
 #include <cstdlib>
 
 #include "moorspec/core/json_input.hpp"
-#include "moorspec/optimise/berth_case.hpp"
 #include "moorspec/optimise/optimisation_spec.hpp"
 #include "moorspec/optimise/spectral_evaluator.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -52,17 +52,30 @@ double max_sigma_difference(const MooringEvaluation& e, const std::vector<Design
   return worst;
 }
 
+// The optimise commands' case: the repository's design and hydro/, the line reach checked at the
+// converged pretension lengths.
+response::BerthCase withnell_bay_case(const BerthCondition& c) {
+  response::CaseRequest r;
+  r.design_path = test::source_path("designs/withnell-bay/design.json");
+  r.hydro = test::source_path("hydro");
+  r.water_level_m = c.water_level_m;
+  r.loading_pct = c.loading_pct;
+  r.require_database = true;
+  r.check_reach_at_converged_lengths_only = true;
+  return response::prepare_case(r);
+}
+
 }  // namespace
 
 TEST_CASE("the fixed-grid re-solve matches response::analyse for the design and a softer mooring") {
   BerthCondition c;
   c.water_level_m = 0.0;
   c.loading_pct = 50.0;
-  BerthCase bc = load_berth_case(test::source_path("designs/withnell-bay/design.json"), test::source_path("hydro"), c);
+  const response::BerthCase bc = withnell_bay_case(c);
   const auto seas = swell();
-  const SpectralEvaluator ev(bc.design, c, bc.database.database, seas);
+  const SpectralEvaluator ev(bc.design, c, bc.database->database, seas);
   const MooringEvaluation e = ev.evaluate(bc.design);
-  const double d0 = max_sigma_difference(e, seas, bc.design, c, bc.database.database);
+  const double d0 = max_sigma_difference(e, seas, bc.design, c, bc.database->database);
   INFO("design: largest sigma difference " << d0);
   CHECK(d0 < 1e-3);  // measured 1.8e-4 (surge, long-crested Tp 16 s)
 
@@ -76,7 +89,7 @@ TEST_CASE("the fixed-grid re-solve matches response::analyse for the design and 
   set_lengths_from_pretension(soft);
   const MooringEvaluation es = ev.evaluate(soft);
   CHECK(es.equilibrium.mooring_stiffness(5, 5) < 0.95 * e.equilibrium.mooring_stiffness(5, 5));
-  const double d1 = max_sigma_difference(es, seas, soft, c, bc.database.database);
+  const double d1 = max_sigma_difference(es, seas, soft, c, bc.database->database);
   INFO("softer breast lines: largest sigma difference " << d1);
   CHECK(d1 < 1e-3);  // measured 0.9e-4
 
@@ -84,19 +97,19 @@ TEST_CASE("the fixed-grid re-solve matches response::analyse for the design and 
   response::ResponseOptions o;
   o.low_frequency = false;
   o.mean_drift_in_statics = false;
-  const auto r = response::analyse(soft, c, bc.database.database, seas[0].sea, o);
+  const auto r = response::analyse(soft, c, bc.database->database, seas[0].sea, o);
   for (int i : {0, 1, 5}) CHECK(relative(es.modes.period_s[i], r.modes.period_s[i]) < 1e-9);
 }
 
 TEST_CASE("the fixed frequency grid is converged: halving the step changes sigma by < 0.1 %") {
   BerthCondition c;
-  BerthCase bc = load_berth_case(test::source_path("designs/withnell-bay/design.json"), test::source_path("hydro"), c);
+  const response::BerthCase bc = withnell_bay_case(c);
   const auto seas = swell();
   EvaluatorOptions coarse, fine;
   coarse.omega_step_rad_s = 0.004;
   fine.omega_step_rad_s = 0.002;
-  const MooringEvaluation a = SpectralEvaluator(bc.design, c, bc.database.database, seas, coarse).evaluate(bc.design);
-  const MooringEvaluation b = SpectralEvaluator(bc.design, c, bc.database.database, seas, fine).evaluate(bc.design);
+  const MooringEvaluation a = SpectralEvaluator(bc.design, c, bc.database->database, seas, coarse).evaluate(bc.design);
+  const MooringEvaluation b = SpectralEvaluator(bc.design, c, bc.database->database, seas, fine).evaluate(bc.design);
   double worst = 0;
   for (std::size_t s = 0; s < seas.size(); ++s)
     for (std::size_t q = 0; q < a.quantities.size(); ++q)
@@ -107,6 +120,6 @@ TEST_CASE("the fixed frequency grid is converged: halving the step changes sigma
 
 TEST_CASE("an empty sea-state set is bad input") {
   BerthCondition c;
-  BerthCase bc = load_berth_case(test::source_path("designs/withnell-bay/design.json"), test::source_path("hydro"), c);
-  CHECK_THROWS_AS(SpectralEvaluator(bc.design, c, bc.database.database, {}), InputError);
+  const response::BerthCase bc = withnell_bay_case(c);
+  CHECK_THROWS_AS(SpectralEvaluator(bc.design, c, bc.database->database, {}), InputError);
 }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/optimise/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/optimise/minimiser.hpp"
 #include "moorspec/optimise/optimisation_spec.hpp"
 #include "moorspec/optimise/spectral_evaluator.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/optimise/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/optimise/spectral_evaluator.hpp"
 
 namespace moorspec::optimise {
@@ -46,7 +46,7 @@ struct SweepResult {
 /// are those of the evaluator's first sea state. A value whose design cannot be solved (e.g. lines
 /// too stiff to take their pretension) is kept as a failed point with the reason. InputError for an unknown variable or group, a
 /// step count below 2 or a non-finite range.
-SweepResult run_sweep(const BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
+SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
                       double to, int steps);
 
 }  // namespace moorspec::optimise

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/optimise/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 
 namespace moorspec::optimise {
 
@@ -50,7 +50,7 @@ struct YawFitResult {
   double exponent_depth = 0, exponent_direction = 0, exponent_tp = 0;  ///< log-linear fit
   double log_fit_rms = 0;           ///< rms residual of the log fit [-] (natural log)
   std::vector<AxisMean> axis_means;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;             ///< each depth's case warnings, "depth D m: " before each
 };
 
 /// The runs and the fit. InputError for empty or non-positive axes, Tp <= 8 s (eq. 8.6 is zero or

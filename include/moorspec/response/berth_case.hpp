@@ -2,8 +2,9 @@
 // set the line lengths from the pretension targets, take the berth condition (default: the
 // design's pretension reference, the state the design describes), find the hydrodynamic database
 // by a documented search path, check that it is of this ship, and record where the added mass
-// comes from. The CLI commands (static, response, rao, yaw-estimate), batch, optimisation and
-// validation all start here, so none of them repeats the set-up.
+// comes from. The CLI commands (static, response, rao, yaw-estimate, simulate, compare, optimise,
+// sweep, yaw-fit), batch, optimisation and validation all start here, so none of them repeats the
+// set-up.
 //
 // Hydro database search (first that applies; docs/design-format.md "hydro"):
 //   1. the explicit path (`--hydro STEM|DIR`); "none" means no database (the design's added-mass
@@ -19,6 +20,7 @@
 // (code database_mismatch) unless forced; above `warn_fraction` it is a warning.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -43,7 +45,12 @@ struct DatabaseMatchOptions {
 
 /// What a case needs to be set up.
 struct CaseRequest {
+  /// The design file; with `design_json` it only names the design in messages and anchors the
+  /// design's relative "hydro" field.
   std::string design_path;
+  /// The design document already parsed, possibly modified (an optimisation variant, a yaw-fit
+  /// depth): used instead of reading design_path.
+  std::optional<nlohmann::json> design_json;
   std::optional<double> water_level_m;  ///< [m] chart datum; default: the pretension reference
   std::optional<double> loading_pct;    ///< [%] 0 ballast .. 100 laden; default: the reference
   /// [m] water depth instead of a water level (level = jetty bottom level + depth); not with water_level_m
@@ -53,11 +60,16 @@ struct CaseRequest {
   std::string hydro;
   /// True: a database is required (response, rao): InputError when none is found.
   bool require_database = false;
+  /// Pretension lengths: true checks that every line reaches its hook only at the converged
+  /// lengths (set_lengths_from_pretension_checked; optimisation variants with stiff lines), false at
+  /// every Gauss-Newton iterate (set_lengths_from_pretension's default).
+  bool check_reach_at_converged_lengths_only = false;
   DatabaseMatchOptions match;
 };
 
 /// A case ready to run.
 struct BerthCase {
+  nlohmann::json design_json;    ///< the design document as read (optimisation writes variants of it)
   Design design;                 ///< line lengths set from the pretension targets
   PretensionResult pretension;
   BerthCondition condition;
@@ -73,9 +85,20 @@ struct BerthCase {
   std::string condition_summary() const;
 };
 
-/// Sets up a case (see the file comment). InputError for bad files; ModelError database_mismatch
-/// for a database of another ship (unless forced).
+/// Sets up a case (see the file comment). InputError for bad files and for a berth depth not above
+/// the draft when a database is to be chosen; ModelError database_mismatch for a database of
+/// another ship (unless forced).
 BerthCase prepare_case(const CaseRequest& request);
+
+/// "hydro database used: <description>; berth depth D m, ship draft T m" (code hydro_database_used,
+/// severity info) followed by the case's warnings: what a command that runs the case lists first.
+Diagnostics case_warnings(const BerthCase& c);
+
+/// Free segment lengths from the pretension targets (set_lengths_from_pretension) without the
+/// line-reach check inside the Gauss-Newton iterations (for stiff lines its first guesses can
+/// overstretch a line that the converged lengths do not), then the check on the converged lengths
+/// at the pretension reference state (InputError naming the line, as load_design).
+PretensionResult set_lengths_from_pretension_checked(Design& design);
 
 /// The database search path for a design file (step 2-4 above) ("" when nothing is found);
 /// `found_by` receives which step gave it.

@@ -45,7 +45,9 @@ struct SimulationResult {
   ReconstructionError reconstruction;
   std::string added_mass_infinite_source;
   double frequency_domain_wall_s = 0, time_domain_wall_s = 0;
-  std::vector<std::string> warnings;
+  /// The wave realisation's notes (code wave_realisation, "waves: " prefix), then the frequency
+  /// domain's warnings.
+  Diagnostics warnings;
 };
 
 /// Checks that the step and duration resolve the sea state: ModelError when the output step's
