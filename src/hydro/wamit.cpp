@@ -58,20 +58,25 @@ std::vector<std::string> split_tokens(std::string& text) {
   return tokens;
 }
 
-std::vector<Row> read_rows(const std::string& path, std::size_t min_cols, std::size_t max_cols,
-                           const char* layout) {
+// Calls on_line(text, line_number) for every line of a text file (numbered from 1); InputError
+// when the file cannot be opened. The one reading loop of the WAMIT row files and the .frc file.
+template <typename OnLine>
+void for_each_line(const std::string& path, OnLine&& on_line) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open file");
-  std::vector<Row> rows;
   std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
+  for (int line = 1; std::getline(in, text); ++line) on_line(text, line);
+}
+
+std::vector<Row> read_rows(const std::string& path, std::size_t min_cols, std::size_t max_cols,
+                           const char* layout) {
+  std::vector<Row> rows;
+  for_each_line(path, [&](std::string& text, int line) {
     const std::vector<std::string> tokens = split_tokens(text);
-    if (tokens.empty()) continue;
+    if (tokens.empty()) return;
     double first = 0;
     if (!parse_number(tokens[0], first)) {
-      if (rows.empty()) continue;  // header line(s) before the data (NUMHDR = 1)
+      if (rows.empty()) return;  // header line(s) before the data (NUMHDR = 1)
       fail_line(path, line, "expected a numeric row (" + std::string(layout) + "), found text '" +
                                 text.substr(0, 60) + "'");
     }
@@ -91,7 +96,7 @@ std::vector<Row> read_rows(const std::string& path, std::size_t min_cols, std::s
       r.v.push_back(v);
     }
     rows.push_back(std::move(r));
-  }
+  });
   if (rows.empty()) throw InputError(path, "", "no numeric rows (expected " + std::string(layout) + ")");
   return rows;
 }
@@ -734,14 +739,9 @@ struct FrcLine {
 };
 
 std::vector<FrcLine> read_frc_lines(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open file");
   std::vector<FrcLine> out;
-  std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    if (line == 1) continue;  // title line
+  for_each_line(path, [&](const std::string& text, int line) {
+    if (line == 1) return;  // title line
     std::istringstream ss(text);
     FrcLine fl;
     fl.line = line;
@@ -752,7 +752,7 @@ std::vector<FrcLine> read_frc_lines(const std::string& path) {
       fl.v.push_back(v);
     }
     if (!fl.v.empty()) out.push_back(fl);
-  }
+  });
   return out;
 }
 
