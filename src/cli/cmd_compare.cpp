@@ -4,7 +4,8 @@
 #include <iostream>
 
 #include "registry.hpp"
-#include "timedomain_common.hpp"
+#include "case_args.hpp"
+#include "moorspec/timedomain/case_output.hpp"
 #include "moorspec/timedomain/time_series.hpp"
 
 namespace moorspec::cli {
@@ -16,29 +17,15 @@ struct CompareArgs {
   double segment_s = 1200.0;
 };
 
-double pct(double td, double fd) { return fd != 0 ? 100.0 * (td - fd) / std::abs(fd) : 0.0; }
-
-/// FD spectrum (WF + LF) interpolated on w [SI^2 s/rad].
-double fd_density(const response::ResponseResult& r, Eigen::Index q, double w) {
-  auto interp = [&](const Eigen::VectorXd& grid, const Eigen::MatrixXd& s) {
-    if (grid.size() < 2 || w < grid[0] || w > grid[grid.size() - 1]) return 0.0;
-    const auto it = std::upper_bound(grid.data(), grid.data() + grid.size(), w);
-    const Eigen::Index u = std::min<Eigen::Index>(it - grid.data(), grid.size() - 1), l = u - 1;
-    const double t = (w - grid[l]) / (grid[u] - grid[l]);
-    return (1 - t) * s(q, l) + t * s(q, u);
-  };
-  return interp(r.omega_rad_s, r.wave_spectra) + interp(r.mu_rad_s, r.low_frequency_spectra);
-}
-
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   CLI::App* sub = app.add_subcommand("compare", "Statistics of a time series from any tool next to the frequency-domain prediction");
-  add_case_options(sub, a->c);
+  add_case_options(sub, a->c, CaseCommand::time_domain);
   sub->add_option("--timeseries", a->timeseries, "CSV record (columns NAME_UNIT, or see --map)")->required();
   sub->add_option("--map", a->map, "JSON mapping of the file's columns and units to quantities (docs/timedomain.md)");
   sub->add_option("--welch-segment", a->segment_s, "Welch segment length [s] (default 1200)");
   sub->callback([a, sub] {
-    const waves::DirectionalSeaState sea = case_sea_state(a->c, sub);
+    const waves::DirectionalSeaState sea = case_sea_state(a->c, *sub);
     std::vector<std::string> ignored;
     const timedomain::TimeSeriesTable table = timedomain::read_time_series_csv(a->timeseries, a->map, &ignored);
     const double record_s = table.time_step_s * static_cast<double>(table.time_s.size());
@@ -48,7 +35,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (!(a->segment_s > 0) || a->segment_s > record_s)
       throw InputError("<command line>", "--welch-segment", "expected a positive length no longer than the record (" +
                                                                 fixed(record_s, 1) + " s)");
-    const response::BerthCase bc = prepare_berth_case(a->c, *sub);
+    const response::BerthCase bc = prepare_time_domain_case(a->c, *sub);
     const response::ResponseResult fd = response::run_response_case(bc, sea, case_response_options(a->c));
     std::vector<timedomain::RecordColumn> cols;
     for (const auto& c : table.columns) cols.push_back({c.quantity, c.values});
@@ -65,51 +52,9 @@ CommandRegistration reg([](CLI::App& app) {
     for (const auto& i : ignored)
       warnings.push_back(warning("column_ignored", "column " + i, "column \"" + i + "\" ignored (not a response quantity)"));
     if (cmp.empty()) throw InputError(a->timeseries, "header", "no column matches a quantity of the design");
-    auto index_of = [&](const std::string& name) {
-      for (std::size_t i = 0; i < fd.quantities.size(); ++i)
-        if (fd.quantities[i].quantity.name == name) return static_cast<Eigen::Index>(i);
-      return Eigen::Index(-1);
-    };
     if (a->c.json) {
-      nlohmann::json out;
-      out["design"] = a->c.design;
-      out["timeseries"] = a->timeseries;
-      out["record_s"] = record_s;
-      out["time_step_s"] = table.time_step_s;
-      out["hydro"] = bc.database->description;
-      out["sea"] = waves::sea_state_summary_json(sea);
-      out["water_level_m"] = a->c.water_level_m;
-      out["loading_pct"] = a->c.loading_pct;
-      grouped_json(out, cmp, [&](const timedomain::QuantityComparison& q) {
-        const auto& f = q.frequency_domain.combined;
-        const auto& t = q.time_domain;
-        const bool force = q.quantity.unit == "N";
-        const double c = force ? 1.0 / units::kN : q.quantity.unit == "rad" ? 180.0 / units::pi : 1.0;
-        nlohmann::json j;
-        j["name"] = q.quantity.name;
-        j["unit"] = force ? "kN" : q.quantity.unit == "rad" ? "deg" : "m";
-        j["time_domain"] = series_json(q.quantity, t);
-        j["frequency_domain"] = {{"mean", c * q.quantity.mean}, {"std", c * f.std}, {"tz_s", f.tz_s},
-                                 {"mean_max_10min", c * f.mean_max_interval}, {"std_max_10min", c * f.std_max_interval},
-                                 {"max_3h", c * f.max_duration},
-                                 {"max_3h_form", f.form == response::MaximumForm::eq_6_4_narrow_band ? "eq. 6.4" : "eq. 6.5"}};
-        j["difference"] = {{"mean", c * (t.mean - q.quantity.mean)}, {"std_pct", pct(t.std, f.std)},
-                           {"mean_max_10min_pct", pct(t.mean_max_interval, f.mean_max_interval)},
-                           {"max_3h_pct", pct(t.max_duration, f.max_duration)}};
-        const timedomain::WelchSpectrum w = timedomain::welch_spectrum(q.series, table.time_step_s, a->segment_s);
-        const Eigen::Index qi = index_of(q.quantity.name);
-        nlohmann::json om = nlohmann::json::array(), sw = nlohmann::json::array(), sf = nlohmann::json::array();
-        for (Eigen::Index k = 1; k < w.omega_rad_s.size() && w.omega_rad_s[k] <= 2.0; ++k) {
-          om.push_back(w.omega_rad_s[k]);
-          sw.push_back(c * c * w.density[k]);
-          sf.push_back(c * c * fd_density(fd, qi, w.omega_rad_s[k]));
-        }
-        j["spectra"] = {{"omega_rad_s", om}, {"welch", sw}, {"frequency_domain", sf}, {"segments", w.segments},
-                        {"units", "(unit of the quantity)^2 s/rad"}};
-        return j;
-      });
-      response::add_diagnostics(out, warnings);
-      print_json(out);
+      print_json(timedomain::comparison_json(bc, sea, {a->timeseries, record_s, table.time_step_s}, fd, cmp, a->segment_s,
+                                             warnings));
     } else {
       std::cout << "quantity            mean TD     FD  |  std TD      FD    diff% | mean max 10min TD    FD  diff% | max 3h TD   FD  diff%\n";
       for (const auto& q : cmp) {
@@ -119,10 +64,10 @@ CommandRegistration reg([](CLI::App& app) {
         const double c = force ? units::N_to_tonnef(1.0) : q.quantity.unit == "rad" ? 180.0 / units::pi : 1.0;
         std::cout << "  " << std::left << std::setw(14) << q.quantity.name << std::right << std::setw(9) << fixed(c * t.mean, 3)
                   << std::setw(9) << fixed(c * q.quantity.mean, 3) << std::setw(9) << fixed(c * t.std, 3) << std::setw(9)
-                  << fixed(c * f.std, 3) << std::setw(8) << fixed(pct(t.std, f.std), 1) << std::setw(12)
+                  << fixed(c * f.std, 3) << std::setw(8) << fixed(timedomain::difference_pct(t.std, f.std), 1) << std::setw(12)
                   << fixed(c * t.mean_max_interval, 3) << std::setw(9) << fixed(c * f.mean_max_interval, 3) << std::setw(8)
-                  << fixed(pct(t.mean_max_interval, f.mean_max_interval), 1) << std::setw(10) << fixed(c * t.max_duration, 3)
-                  << std::setw(8) << fixed(c * f.max_duration, 3) << std::setw(8) << fixed(pct(t.max_duration, f.max_duration), 1)
+                  << fixed(timedomain::difference_pct(t.mean_max_interval, f.mean_max_interval), 1) << std::setw(10) << fixed(c * t.max_duration, 3)
+                  << std::setw(8) << fixed(c * f.max_duration, 3) << std::setw(8) << fixed(timedomain::difference_pct(t.max_duration, f.max_duration), 1)
                   << "\n";
       }
       std::cout << " units: m, deg, t; spectra with --json\n";

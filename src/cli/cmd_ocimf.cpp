@@ -6,6 +6,7 @@
 #include "common.hpp"
 #include "environment_args.hpp"
 #include "moorspec/environment/ocimf.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -20,56 +21,6 @@ struct OcimfArgs {
   bool json = false;
   EnvironmentArgs environment;
 };
-
-nlohmann::json case_json(const OcimfResult& r, const OcimfCase& k) {
-  nlohmann::json j = {{"wind_direction_deg", k.wind_alpha_deg},
-                      {"current", k.current},
-                      {"current_direction_deg", k.current_alpha_deg},
-                      {"load", {{"surge_kN", k.load[0] / units::kN}, {"sway_kN", k.load[1] / units::kN},
-                                {"yaw_kNm", k.load[5] / units::kN}}},
-                      {"converged", k.converged},
-                      {"passes", k.passes}};
-  if (!k.converged) {
-    j["failure"] = k.failure;
-    return j;
-  }
-  j["offset"] = {{"surge_m", k.displacement[0]}, {"sway_m", k.displacement[1]}, {"yaw_deg", units::to_deg(k.displacement[5])}};
-  j["worst_line"] = {{"id", k.worst_line_id},
-                     {"tension_kN", k.worst_line_tension_N / units::kN},
-                     {"tension_t", units::N_to_tonnef(k.worst_line_tension_N)},
-                     {"utilisation_pct_wll", k.worst_line_wll_pct},
-                     {"utilisation_pct_mbl", k.worst_line_mbl_pct}};
-  nlohmann::json f = nlohmann::json::object();
-  for (std::size_t i = 0; i < k.fender_force_N.size() && i < r.fender_ids.size(); ++i)
-    f[r.fender_ids[i]] = k.fender_force_N[i] / units::kN;
-  j["fender_force_kN"] = f;
-  j["worst_fender"] = {{"id", k.worst_fender}, {"force_kN", k.worst_fender_force_N / units::kN},
-                       {"utilisation_pct_rated", k.worst_fender_rated_pct}};
-  return j;
-}
-
-void print_table(const OcimfResult& r) {
-  std::cout << "OCIMF standard environment, water depth " << fixed(r.water_depth_m, 2) << " m\n";
-  std::cout << " wind: " << r.wind_source << "\n current: " << r.current_source << "\n";
-  for (const auto& c : r.criteria) std::cout << " criterion " << c.name << ": " << c.limit << " [" << c.source << "]\n";
-  std::cout << "\n wind_to_deg  current                                                         line  %WLL    fender  kN      %rated  pass\n";
-  for (const auto& k : r.cases) {
-    std::cout << "  " << std::setw(8) << fixed(k.wind_alpha_deg, 0) << "   " << std::left << std::setw(62) << k.current
-              << std::right;
-    if (!k.converged) {
-      std::cout << "  no equilibrium: " << k.failure << "\n";
-      continue;
-    }
-    std::cout << std::setw(5) << k.worst_line_id << std::setw(7) << fixed(k.worst_line_wll_pct, 1) << "   " << std::setw(6)
-              << k.worst_fender << std::setw(9) << fixed(k.worst_fender_force_N / units::kN, 0) << std::setw(8)
-              << fixed(k.worst_fender_rated_pct, 1) << "   " << (k.passes ? "yes" : "NO") << "\n";
-  }
-  const OcimfCase& w = r.cases[r.worst_case];
-  std::cout << "\n worst: wind to " << fixed(w.wind_alpha_deg, 0) << " deg with " << w.current << ": "
-            << (w.converged ? "line " + std::to_string(w.worst_line_id) + " at " + fixed(w.worst_line_wll_pct, 1) + " % WLL"
-                            : "no equilibrium")
-            << "; berth " << (r.passes ? "passes" : "does NOT pass") << "\n";
-}
 
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<OcimfArgs>();
@@ -88,12 +39,15 @@ CommandRegistration reg([](CLI::App& app) {
     if (!std::isfinite(a->water_level_m)) throw InputError("<command line>", "--water-level", "expected a finite level [m]");
     response::EnvironmentOptions coefficients;
     a->environment.read_coefficients(coefficients);
-    Design design = load_design(a->design);
-    const PretensionResult pre = set_lengths_from_pretension(design);
-    BerthCondition c;
-    c.water_level_m = a->water_level_m;
-    c.loading_pct = a->loading_pct;
-    const LoadingCondition loading = design.ship.at_loading(a->loading_pct);
+    response::CaseRequest request;
+    request.design_path = a->design;
+    request.water_level_m = a->water_level_m;
+    request.loading_pct = a->loading_pct;
+    request.hydro = "none";  // statics only
+    const response::BerthCase bc = response::prepare_case(request);
+    const Design& design = bc.design;
+    const BerthCondition& c = bc.condition;
+    const LoadingCondition& loading = bc.loading;
     const CoefficientTable wind =
         coefficients.wind_coefficients ? coefficients.wind_coefficients->at_loading(a->loading_pct) : isherwood_wind(design.ship, loading);
     const CoefficientTable current = coefficients.current_coefficients
@@ -104,30 +58,15 @@ CommandRegistration reg([](CLI::App& app) {
     o.wind_step_deg = a->wind_step_deg;
     const OcimfResult r = ocimf_check(design, c, wind, current, o);
     if (!a->json) {
-      print_table(r);
-      for (const auto& w : pre.warnings) std::cout << " warning: pretension: " << w.message << "\n";
+      std::cout << full_report(r);
+      for (const auto& w : bc.warnings) std::cout << " warning: " << w.message << "\n";
       return;
     }
-    nlohmann::json out;
+    nlohmann::json out = to_json(r, o);
     out["design"] = a->design;
     out["water_level_m"] = a->water_level_m;
     out["loading_pct"] = a->loading_pct;
-    out["water_depth_m"] = r.water_depth_m;
-    out["wind_speed_kn"] = a->wind_speed_kn;
-    out["wind_coefficients"] = r.wind_source;
-    out["current_coefficients"] = r.current_source;
-    out["directions"] = "direction the wind/current goes to, relative to the ship: 0 from astern, 90 to port, 180 head-on";
-    nlohmann::json criteria = nlohmann::json::array();
-    for (const auto& k : r.criteria) criteria.push_back({{"criterion", k.name}, {"limit", k.limit}, {"source", k.source}});
-    out["criteria"] = criteria;
-    nlohmann::json cases = nlohmann::json::array();
-    for (const auto& k : r.cases) cases.push_back(case_json(r, k));
-    out["cases"] = cases;
-    out["worst_case"] = case_json(r, r.cases[r.worst_case]);
-    out["passes"] = r.passes;
-    nlohmann::json warnings = nlohmann::json::array();
-    for (const auto& w : pre.warnings) warnings.push_back("pretension: " + w.message);
-    out["warnings"] = warnings;
+    response::add_diagnostics(out, bc.warnings);
     print_json(out);
   });
 });

@@ -69,53 +69,7 @@ CommandRegistration reg([](CLI::App& app) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!a->quiet) std::cerr << "optimise: " << r.evaluations << " evaluations in " << fixed(r.seconds, 2) << " s; wrote " << a->out << "\n";
     if (a->json) {
-      nlohmann::json out;
-      out["design"] = a->design;
-      out["spec"] = a->spec;
-      out["optimised_design"] = a->out;
-      out["hydro"] = c.database->description;
-      out["berth"] = {{"water_level_m", spec.berth.water_level_m}, {"loading_pct", spec.berth.loading_pct},
-                      {"water_depth_m", c.water_depth_m}};
-      nlohmann::json seas = nlohmann::json::array();
-      for (const auto& s : evaluator.sea_states()) seas.push_back({{"name", s.name}, {"probability", s.probability}});
-      out["sea_states"] = seas;
-      out["frequency_grid"] = {{"count", evaluator.omega_rad_s().size()}, {"step_rad_s", spec.frequency_step_rad_s},
-                               {"from_rad_s", evaluator.omega_rad_s()[0]},
-                               {"to_rad_s", evaluator.omega_rad_s()[evaluator.omega_rad_s().size() - 1]}};
-      out["algorithm"] = {{"global", to_string(spec.algorithm.global)}, {"local", to_string(spec.algorithm.local)},
-                          {"max_evaluations", spec.algorithm.max_evaluations}, {"max_time_s", spec.algorithm.max_time_s},
-                          {"seed", spec.algorithm.seed}, {"penalty", spec.algorithm.penalty},
-                          {"discrete", "enumerated: every combination of choices optimised separately"},
-                          {"discrete_combinations", r.combinations}};
-      nlohmann::json vars = nlohmann::json::array();
-      for (std::size_t i = 0; i < spec.variables.size(); ++i) {
-        const auto& v = spec.variables[i];
-        nlohmann::json e = {{"name", v.name}, {"unit", v.unit},
-                            {"baseline", variable_value_json(v, r.baseline_point[i])},
-                            {"optimised", variable_value_json(v, r.best_point[i])}};
-        if (v.discrete) e["choices"] = v.choices;
-        else e["bounds"] = {v.lower, v.upper};
-        vars.push_back(e);
-      }
-      out["variables"] = vars;
-      out["baseline"] = assessment_json(r.baseline, spec);
-      out["optimised"] = assessment_json(r.best, spec);
-      out["evaluations"] = r.evaluations;
-      out["seconds"] = seconds;
-      out["seconds_per_evaluation"] = r.seconds / std::max(1, r.evaluations);
-      out["stages"] = r.stages;
-      nlohmann::json hist = nlohmann::json::array();
-      for (const auto& h : r.history)
-        hist.push_back({{"evaluation", h.evaluation}, {"stage", h.stage}, {"objective", h.objective},
-                        {"max_violation", h.max_violation},
-                        {"best_feasible", std::isfinite(h.best_feasible) ? nlohmann::json(h.best_feasible) : nlohmann::json(nullptr)},
-                        {"failed", h.failed}});
-      out["history"] = hist;
-      out["notes"] = r.notes;
-      response::add_diagnostics(out, response::case_warnings(c));
-      out["first_order_only"] = "objective and constraints from the wave-frequency response; slow drift and mean drift "
-                                "are not in the optimisation (rerun `response` on the written design for them)";
-      print_json(out);
+      print_json(to_json(r, spec, c, evaluator, {a->design, a->spec, a->out}, seconds));
     } else {
       std::cout << "variables:\n";
       for (std::size_t i = 0; i < spec.variables.size(); ++i)

@@ -4,7 +4,8 @@
 #include <iostream>
 
 #include "registry.hpp"
-#include "timedomain_common.hpp"
+#include "case_args.hpp"
+#include "moorspec/timedomain/case_output.hpp"
 #include "moorspec/timedomain/time_series.hpp"
 
 namespace moorspec::cli {
@@ -26,7 +27,7 @@ void positive(CLI::App* sub, const char* name, double v) {
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand("simulate", "Time-domain simulation (Cummins, non-linear mooring) with the statistics of response");
-  add_case_options(sub, a->c);
+  add_case_options(sub, a->c, CaseCommand::time_domain);
   sub->add_option("--duration", a->duration_s, "recorded duration [s] (default 10800 = 3 h)");
   sub->add_option("--seed", a->seed, "random seed of the wave realisation (default 1)");
   sub->add_option("--csv", a->csv, "write the time series here (CSV, units in the column names)");
@@ -49,8 +50,8 @@ CommandRegistration reg([](CLI::App& app) {
       throw InputError("<command line>", "--output-step", "must be a whole multiple of --time-step");
     if (a->duration_s < 1200.0)
       throw InputError("<command line>", "--duration", "at least 1200 s: the statistics need two 10-minute intervals");
-    const waves::DirectionalSeaState sea = case_sea_state(a->c, sub);
-    const response::BerthCase bc = prepare_berth_case(a->c, *sub);
+    const waves::DirectionalSeaState sea = case_sea_state(a->c, *sub);
+    const response::BerthCase bc = prepare_time_domain_case(a->c, *sub);
     timedomain::SimulationOptions o;
     o.response = case_response_options(a->c);
     o.integration.duration_s = a->duration_s;
@@ -66,30 +67,8 @@ CommandRegistration reg([](CLI::App& app) {
     append(warnings, r.warnings);
     if (!a->csv.empty()) timedomain::write_time_series_csv(a->csv, r.column_names, r.columns);
     if (a->c.json) {
-      nlohmann::json out;
-      out["design"] = a->c.design;
-      out["hydro"] = bc.database->description;
-      out["hydrostatics"] = r.frequency_domain.system.hydrostatics_source;
-      out["sea"] = waves::sea_state_summary_json(sea);
-      out["water_level_m"] = a->c.water_level_m;
-      out["loading_pct"] = a->c.loading_pct;
-      out["draft_m"] = bc.loading.draft_m;
-      out["statistics"] = {{"interval_s", 600}, {"duration_s", 10800},
-                           {"maxima", "deviations from the interval average (eq. 6.1), from the record"},
-                           {"max_3h", "eq. 6.4 (bandwidth eps <= 0.6 from the record's crossing/peak counts) or eq. 6.5"}};
-      grouped_json(out, r.quantities, [](const timedomain::QuantityComparison& q) { return series_json(q.quantity, q.time_domain); });
-      out["time_domain"] = {
-          {"model", a->linear ? "linearised (C + K at the equilibrium)" : "non-linear lines, fenders, dolphins, friction"},
-          {"duration_s", a->duration_s}, {"time_step_s", a->time_step_s}, {"output_step_s", a->output_step_s},
-          {"transient_s", a->transient_s}, {"seed", a->seed}, {"steps", r.record.steps},
-          {"wall_s", r.time_domain_wall_s}, {"frequency_domain_wall_s", r.frequency_domain_wall_s},
-          {"simulated_s_per_wall_s", (a->duration_s + a->transient_s) / r.time_domain_wall_s},
-          {"retardation", {{"memory_s", a->memory_s}, {"added_mass_infinite", r.added_mass_infinite_source},
-                           {"max_damping_error", r.reconstruction.max_damping_error},
-                           {"max_added_mass_error", r.reconstruction.max_added_mass_error},
-                           {"worst_omega_rad_s", r.reconstruction.worst_omega_rad_s}}}};
+      nlohmann::json out = timedomain::simulation_json(bc, sea, o, r, warnings);
       if (!a->csv.empty()) out["csv"] = a->csv;
-      response::add_diagnostics(out, warnings);
       print_json(out);
     } else {
       std::cout << "quantity              TD mean    TD std   FD std   TD mean max 10min  FD   TD max 3h  FD  [m, deg, t]\n";

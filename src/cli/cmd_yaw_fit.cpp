@@ -19,8 +19,6 @@ struct YawFitArgs {
   bool json = false, quiet = false;
 };
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 CommandRegistration reg([](CLI::App& app) {
   auto a = std::make_shared<YawFitArgs>();
   CLI::App* sub = app.add_subcommand("yaw-fit", "Re-derive C_yaw of the quick yaw expression (eq. 8.6) for this ship and mooring");
@@ -46,31 +44,7 @@ CommandRegistration reg([](CLI::App& app) {
                 << " spectral runs over " << a->options.depths_m.size() << " depths\n";
     const YawFitResult r = fit_yaw_expression(a->design, a->hydro, a->options);
     if (a->json) {
-      nlohmann::json out;
-      out["design"] = a->design;
-      out["expression"] = "X6,s = C_yaw d |theta - 180| Tp (Tp - 8 s) Hs (eq. 8.6), X6,s = 2 sigma_yaw in deg (eq. 8.7)";
-      out["c_yaw"] = {{"mean", r.c_mean}, {"std", r.c_std}, {"min", r.c_min}, {"max", r.c_max},
-                      {"least_squares", r.c_least_squares}, {"report", yaw::kCyawReport},
-                      {"coefficient_of_variation", r.c_std / r.c_mean}};
-      out["log_fit"] = {{"exponent_depth", number_or_null(r.exponent_depth)},
-                        {"exponent_direction", number_or_null(r.exponent_direction)},
-                        {"exponent_tp_tp_minus_8", number_or_null(r.exponent_tp)},
-                        {"rms_log_residual", r.log_fit_rms},
-                        {"form_requires", "all three exponents 1"}};
-      nlohmann::json axes = nlohmann::json::array();
-      for (const auto& m : r.axis_means)
-        axes.push_back({{"axis", m.axis}, {"value", m.value}, {"c_mean", m.c_mean}, {"ratio_to_overall", m.ratio_to_overall},
-                        {"form_fails", m.fails}});
-      out["axis_means"] = axes;
-      nlohmann::json runs = nlohmann::json::array();
-      for (const auto& x : r.runs)
-        runs.push_back({{"depth_m", x.depth_m}, {"direction_deg", x.direction_deg}, {"tp_s", x.tp_s},
-                        {"yaw_significant_deg", x.yaw_significant_deg}, {"c_yaw", x.c_yaw},
-                        {"yaw_natural_period_s", x.yaw_natural_period_s}});
-      out["runs"] = runs;
-      out["use"] = "moorspec yaw-estimate ... --c-yaw " + std::to_string(r.c_mean);
-      response::add_diagnostics(out, r.warnings);
-      print_json(out);
+      print_json(to_json(r, a->design));
       return;
     }
     std::cout << "C_yaw mean " << r.c_mean << " m^-2 s^-2 (std " << r.c_std << ", min " << r.c_min << ", max " << r.c_max

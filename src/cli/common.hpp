@@ -1,4 +1,5 @@
-// Helpers shared by the CLI commands (parsing lists, formatting tables, JSON of matrices).
+// Helpers shared by the CLI commands (parsing lists, formatting tables); JSON of matrices and
+// vectors is the library's (core/json_output.hpp).
 #pragma once
 
 #include <Eigen/Dense>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/core/json_output.hpp"
 
 namespace moorspec::cli {
 
@@ -30,24 +32,6 @@ inline std::vector<double> parse_number_list(const std::string& text, const std:
   }
   if (out.empty()) throw InputError("<command line>", option, "expected at least one number");
   return out;
-}
-
-template <typename Derived>
-nlohmann::json matrix_json(const Eigen::MatrixBase<Derived>& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-template <typename Derived>
-nlohmann::json vector_json(const Eigen::MatrixBase<Derived>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
 }
 
 inline std::string fixed(double v, int precision) {

@@ -1,7 +1,11 @@
 #include "moorspec/environment/ocimf.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "core/format.hpp"
 
 namespace moorspec::environment {
 
@@ -118,6 +122,80 @@ OcimfResult ocimf_check(const Design& design, const BerthCondition& condition, c
   r.passes = true;
   for (const auto& k : r.cases) r.passes = r.passes && k.passes;
   return r;
+}
+
+namespace {
+
+nlohmann::json case_json(const OcimfResult& r, const OcimfCase& k) {
+  nlohmann::json j = {{"wind_direction_deg", k.wind_alpha_deg},
+                      {"current", k.current},
+                      {"current_direction_deg", k.current_alpha_deg},
+                      {"load", {{"surge_kN", k.load[0] / units::kN}, {"sway_kN", k.load[1] / units::kN},
+                                {"yaw_kNm", k.load[5] / units::kN}}},
+                      {"converged", k.converged},
+                      {"passes", k.passes}};
+  if (!k.converged) {
+    j["failure"] = k.failure;
+    return j;
+  }
+  j["offset"] = {{"surge_m", k.displacement[0]}, {"sway_m", k.displacement[1]}, {"yaw_deg", units::to_deg(k.displacement[5])}};
+  j["worst_line"] = {{"id", k.worst_line_id},
+                     {"tension_kN", k.worst_line_tension_N / units::kN},
+                     {"tension_t", units::N_to_tonnef(k.worst_line_tension_N)},
+                     {"utilisation_pct_wll", k.worst_line_wll_pct},
+                     {"utilisation_pct_mbl", k.worst_line_mbl_pct}};
+  nlohmann::json f = nlohmann::json::object();
+  for (std::size_t i = 0; i < k.fender_force_N.size() && i < r.fender_ids.size(); ++i)
+    f[r.fender_ids[i]] = k.fender_force_N[i] / units::kN;
+  j["fender_force_kN"] = f;
+  j["worst_fender"] = {{"id", k.worst_fender}, {"force_kN", k.worst_fender_force_N / units::kN},
+                       {"utilisation_pct_rated", k.worst_fender_rated_pct}};
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const OcimfResult& r, const OcimfOptions& o) {
+  nlohmann::json out;
+  out["water_depth_m"] = r.water_depth_m;
+  out["wind_speed_kn"] = o.wind_speed_kn;
+  out["wind_coefficients"] = r.wind_source;
+  out["current_coefficients"] = r.current_source;
+  out["directions"] = "direction the wind/current goes to, relative to the ship: 0 from astern, 90 to port, 180 head-on";
+  nlohmann::json criteria = nlohmann::json::array();
+  for (const auto& k : r.criteria) criteria.push_back({{"criterion", k.name}, {"limit", k.limit}, {"source", k.source}});
+  out["criteria"] = criteria;
+  nlohmann::json cases = nlohmann::json::array();
+  for (const auto& k : r.cases) cases.push_back(case_json(r, k));
+  out["cases"] = cases;
+  out["worst_case"] = case_json(r, r.cases[r.worst_case]);
+  out["passes"] = r.passes;
+  return out;
+}
+
+std::string full_report(const OcimfResult& r) {
+  std::ostringstream o;
+  o << "OCIMF standard environment, water depth " << format::fixed(r.water_depth_m, 2) << " m\n";
+  o << " wind: " << r.wind_source << "\n current: " << r.current_source << "\n";
+  for (const auto& c : r.criteria) o << " criterion " << c.name << ": " << c.limit << " [" << c.source << "]\n";
+  o << "\n wind_to_deg  current                                                         line  %WLL    fender  kN      %rated  pass\n";
+  for (const auto& k : r.cases) {
+    o << "  " << std::setw(8) << format::fixed(k.wind_alpha_deg, 0) << "   " << std::left << std::setw(62) << k.current
+              << std::right;
+    if (!k.converged) {
+      o << "  no equilibrium: " << k.failure << "\n";
+      continue;
+    }
+    o << std::setw(5) << k.worst_line_id << std::setw(7) << format::fixed(k.worst_line_wll_pct, 1) << "   " << std::setw(6)
+              << k.worst_fender << std::setw(9) << format::fixed(k.worst_fender_force_N / units::kN, 0) << std::setw(8)
+              << format::fixed(k.worst_fender_rated_pct, 1) << "   " << (k.passes ? "yes" : "NO") << "\n";
+  }
+  const OcimfCase& w = r.cases[r.worst_case];
+  o << "\n worst: wind to " << format::fixed(w.wind_alpha_deg, 0) << " deg with " << w.current << ": "
+            << (w.converged ? "line " + std::to_string(w.worst_line_id) + " at " + format::fixed(w.worst_line_wll_pct, 1) + " % WLL"
+                            : "no equilibrium")
+            << "; berth " << (r.passes ? "passes" : "does NOT pass") << "\n";
+  return o.str();
 }
 
 }  // namespace moorspec::environment

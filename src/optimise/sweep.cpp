@@ -117,4 +117,42 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
   return r;
 }
 
+nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, const waves::DirectionalSeaState& sea) {
+  nlohmann::json out;
+  out["design"] = berth.design.file;
+  out["hydro"] = berth.database->description;
+  out["vary"] = r.vary;
+  out["unit"] = r.unit;
+  out["sea"] = waves::sea_state_summary_json(sea);
+  out["sea_peak_period_s"] = r.sea_peak_period_s;
+  out["water_level_m"] = berth.condition.water_level_m;
+  out["loading_pct"] = berth.condition.loading_pct;
+  out["line_ids"] = r.line_ids;
+  out["line_groups"] = r.line_groups;
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : r.points)
+    if (!p.failure.empty())
+      pts.push_back({{"value", p.value}, {"failure", p.failure}});
+    else
+    pts.push_back({{"value", p.value}, {"k66_GN_m_rad", p.k66_GN_m_rad}, {"natural_periods_s", response::natural_periods_json(p.natural_periods_s)},
+                   {"damping_ratio", response::natural_periods_json(p.damping_ratio)},
+                   {"yaw_significant_deg", p.yaw_significant_deg}, {"yaw_max_3h_deg", p.yaw_max_3h_deg},
+                   {"sway_significant_m", p.sway_significant_m}, {"sway_max_3h_m", p.sway_max_3h_m},
+                   {"manifold_surge_max_3h_m", p.manifold_surge_max_3h_m}, {"manifold_sway_max_3h_m", p.manifold_sway_max_3h_m},
+                   {"breast_max_3h_t", p.breast_max_3h_t}, {"line_max_3h_t", p.line_max_3h_t},
+                   {"line_total_max_3h_t", p.line_total_max_3h_t}});
+  out["points"] = pts;
+  auto peak = [&](int i) {
+    const auto& p = r.points[static_cast<std::size_t>(i)];
+    return nlohmann::json{{"value", p.value}, {"yaw_period_s", p.natural_periods_s[5]}, {"sway_period_s", p.natural_periods_s[1]}};
+  };
+  out["yaw_peak"] = peak(r.yaw_peak);
+  out["sway_peak"] = peak(r.sway_peak);
+  out["breast_peak"] = peak(r.breast_peak);
+  out["notes"] = r.notes;
+  response::add_diagnostics(out, response::case_warnings(berth));
+  out["first_order_only"] = "wave-frequency response (no slow drift)";
+  return out;
+}
+
 }  // namespace moorspec::optimise

@@ -8,6 +8,7 @@
 
 #include "moorspec/core/json_input.hpp"
 #include "moorspec/optimise/spectral_evaluator.hpp"
+#include "moorspec/response/yaw.hpp"
 
 namespace moorspec::optimise {
 
@@ -116,6 +117,38 @@ YawFitResult fit_yaw_expression(const std::string& design_file, const std::strin
   axis("direction_deg", [](const YawFitRun& x) { return x.direction_deg; }, o.directions_deg);
   axis("tp_s", [](const YawFitRun& x) { return x.tp_s; }, o.tp_s);
   return r;
+}
+
+namespace {
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
+nlohmann::json to_json(const YawFitResult& r, const std::string& design_file) {
+  nlohmann::json out;
+  out["design"] = design_file;
+  out["expression"] = "X6,s = C_yaw d |theta - 180| Tp (Tp - 8 s) Hs (eq. 8.6), X6,s = 2 sigma_yaw in deg (eq. 8.7)";
+  out["c_yaw"] = {{"mean", r.c_mean}, {"std", r.c_std}, {"min", r.c_min}, {"max", r.c_max},
+                  {"least_squares", r.c_least_squares}, {"report", yaw::kCyawReport},
+                  {"coefficient_of_variation", r.c_std / r.c_mean}};
+  out["log_fit"] = {{"exponent_depth", number_or_null(r.exponent_depth)},
+                    {"exponent_direction", number_or_null(r.exponent_direction)},
+                    {"exponent_tp_tp_minus_8", number_or_null(r.exponent_tp)},
+                    {"rms_log_residual", r.log_fit_rms},
+                    {"form_requires", "all three exponents 1"}};
+  nlohmann::json axes = nlohmann::json::array();
+  for (const auto& m : r.axis_means)
+    axes.push_back({{"axis", m.axis}, {"value", m.value}, {"c_mean", m.c_mean}, {"ratio_to_overall", m.ratio_to_overall},
+                    {"form_fails", m.fails}});
+  out["axis_means"] = axes;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& x : r.runs)
+    runs.push_back({{"depth_m", x.depth_m}, {"direction_deg", x.direction_deg}, {"tp_s", x.tp_s},
+                    {"yaw_significant_deg", x.yaw_significant_deg}, {"c_yaw", x.c_yaw},
+                    {"yaw_natural_period_s", x.yaw_natural_period_s}});
+  out["runs"] = runs;
+  out["use"] = "moorspec yaw-estimate ... --c-yaw " + std::to_string(r.c_mean);
+  response::add_diagnostics(out, r.warnings);
+  return out;
 }
 
 }  // namespace moorspec::optimise

@@ -10,6 +10,7 @@
 // the flow goes to, 0 = from astern): alpha = 180 - theta, both sides of the ship.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -71,5 +72,13 @@ std::vector<OcimfCurrentCase> standard_current_cases(const CoefficientTable& cur
 /// Runs the check. `design` must have its line lengths set (set_lengths_from_pretension).
 OcimfResult ocimf_check(const Design& design, const BerthCondition& condition, const CoefficientTable& wind,
                         const CoefficientTable& current, const OcimfOptions& options = {});
+
+/// The results part of the `ocimf --json` object (units in the keys): water depth, wind speed,
+/// coefficient sources, the direction convention, the criteria with sources, every case, the
+/// worst case, and whether the berth passes. The caller adds the design, condition and warnings.
+nlohmann::json to_json(const OcimfResult& r, const OcimfOptions& options);
+
+/// The `ocimf` text table: criteria, one row per case, the worst case.
+std::string full_report(const OcimfResult& r);
 
 }  // namespace moorspec::environment

@@ -106,4 +106,17 @@ OptimisationResult optimise_design(const DesignAssessor& assessor,
 /// JSON of an assessment (units in the keys: t, deg, m, s).
 nlohmann::json assessment_json(const DesignAssessment& a, const OptimisationSpec& spec);
 
+/// The files an optimisation run names in its output.
+struct OptimisationFiles {
+  std::string design;            ///< the design file optimised
+  std::string spec;              ///< the optimisation file
+  std::string optimised_design;  ///< where the optimised design was written
+};
+
+/// The `optimise --json` object: files, case, sea states, frequency grid, algorithm, variables
+/// (baseline and optimised), both assessments, history, notes and the case warnings; `seconds` is
+/// the command's wall time [s].
+nlohmann::json to_json(const OptimisationResult& r, const OptimisationSpec& spec, const response::BerthCase& c,
+                       const SpectralEvaluator& evaluator, const OptimisationFiles& files, double seconds);
+
 }  // namespace moorspec::optimise

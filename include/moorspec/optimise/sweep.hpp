@@ -49,4 +49,8 @@ struct SweepResult {
 SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
                       double to, int steps);
 
+/// The `sweep --json` object: the case, the sea state, and per point the value, k66, natural periods,
+/// damping ratios and the maxima (or the point's failure), the peaks, notes and the case warnings.
+nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, const waves::DirectionalSeaState& sea);
+
 }  // namespace moorspec::optimise

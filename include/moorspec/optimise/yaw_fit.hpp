@@ -58,4 +58,8 @@ struct YawFitResult {
 YawFitResult fit_yaw_expression(const std::string& design_file, const std::string& hydro_stem_or_directory,
                                 const YawFitOptions& options);
 
+/// The `yaw-fit --json` object: C_yaw statistics beside the report's, the log-linear fit, the
+/// per-axis means, every run, and the warnings.
+nlohmann::json to_json(const YawFitResult& r, const std::string& design_file);
+
 }  // namespace moorspec::optimise
