@@ -20,6 +20,28 @@ namespace {
 
 constexpr double kPi = units::pi;
 
+// Tolerances, each with where it comes from.
+/// Two evaluations of the same algebra (the closed-form SDOF transfer function and the solver's
+/// solve; two exact rigid-body transports): they differ by double round-off only.
+constexpr double kRoundOffRelTol = 1e-12;
+/// The same exact transport through 6x6 complex solves of different conditioning (CoG system moved
+/// to the origin vs the hydro module's solve about the origin; a database re-referenced 20 m away):
+/// round-off amplified by the systems' condition numbers, well inside 1e-8.
+constexpr double kTransportRelTol = 1e-8;
+/// The solver's integration grid (refined at the resonance, zeta 0.01) against an exact or
+/// 400 000-interval Simpson integral of the same closed-form spectrum: the grid's quadrature error
+/// at the peak is held to 0.2 %.
+constexpr double kGridQuadratureRelTol = 2e-3;
+/// The tanker's RAOs solved here from its WAMIT .1/.3/.frc against WAMIT's own .4: the same data,
+/// the .4 printed to a few significant digits; median and 90th percentile within 1 %.
+constexpr double kWamitRaoRelTol = 0.01;
+/// Trapezoidal m0 of the Jacobian quadratic form on the response grid vs the solver's line std: the
+/// same sum in another order (round-off of a few hundred terms).
+constexpr double kQuadraticFormRelTol = 1e-9;
+/// Fixed-point natural periods: the iteration stops at a relative period change below 1e-7
+/// (natural_modes), an order of magnitude inside this.
+constexpr double kFixedPointPeriodRelTol = 1e-6;
+
 // A body with no hydrodynamics: constant mass, stiffness, damping per mode; excitation F0 in one
 // mode only (the same for every heading unless `heading_dependent`).
 HydroDatabase synthetic_database(const std::vector<double>& omega, const std::vector<double>& headings, int mode,
@@ -75,7 +97,7 @@ TEST_CASE("SDOF mass-spring-damper matches its closed form", "[response]") {
     worst = std::max(worst, std::abs(xi - exact) / std::abs(exact));
     for (int i : {0, 1, 3, 4, 5}) REQUIRE(std::abs(t.motion[f * t.heading_count()][i]) == 0.0);
   }
-  CHECK(worst < 1e-12);
+  CHECK(worst < kRoundOffRelTol);
 }
 
 TEST_CASE("response variance by the solver's grid equals quadrature of the closed form", "[response]") {
@@ -85,6 +107,20 @@ TEST_CASE("response variance by the solver's grid equals quadrature of the close
   const HydroDatabase db = synthetic_database(omega, {0.0, kPi}, 2, f0);
   const MotionSystem s = sdof_system(m, k, c);
   auto h2 = [&](double x) { return f0 * f0 / (std::pow(k - m * x * x, 2) + c * c * x * x); };
+  // Heave variance m0 by the solver's own chain: integration grid over 0.05-8 rad/s refined at the
+  // resonance, transfer functions, response spectra, moments. `grid` receives the frequencies.
+  auto solver_m0 = [&](const waves::DirectionalSeaState& sea, Eigen::VectorXd* grid) {
+    waves::FrequencyGridOptions g;
+    g.omega_min_rad_s = 0.05;
+    g.omega_max_rad_s = 8.0;
+    g.resonance_frequencies_rad_s = {wn};
+    g.resonance_damping_ratios = {zeta};
+    *grid = waves::integration_frequencies(sea, g);
+    const TransferTable t = compute_transfer(db, s, *grid, Eigen::MatrixXd::Identity(6, 6));
+    SpectrumWorkspace ws;
+    response_spectra(t, sea, ws);
+    return row_moments(*grid, ws.spectra, 2).m0;
+  };
 
   SECTION("white noise over a wide band vs pi S0 F0^2 / (2 k c)") {
     const double s0 = 0.01;  // m^2 s/rad
@@ -94,16 +130,8 @@ TEST_CASE("response variance by the solver's grid equals quadrature of the close
     sys.spectrum = spec;
     sys.direction_rad = kPi;
     const auto sea = waves::make_sea_state({sys});
-    waves::FrequencyGridOptions g;
-    g.omega_min_rad_s = 0.05;
-    g.omega_max_rad_s = 8.0;
-    g.resonance_frequencies_rad_s = {wn};
-    g.resonance_damping_ratios = {zeta};
-    const Eigen::VectorXd w = waves::integration_frequencies(sea, g);
-    const TransferTable t = compute_transfer(db, s, w, Eigen::MatrixXd::Identity(6, 6));
-    SpectrumWorkspace ws;
-    response_spectra(t, sea, ws);
-    const double m0 = row_moments(w, ws.spectra, 2).m0;
+    Eigen::VectorXd w;
+    const double m0 = solver_m0(sea, &w);
     // Closed form over (0, inf) minus the (tiny) parts outside the band, by fine quadrature.
     double outside = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -116,7 +144,7 @@ TEST_CASE("response variance by the solver's grid equals quadrature of the close
     }
     const double exact = s0 * (f0 * f0 * kPi / (2 * k * c) - outside);
     INFO("grid points " << w.size() << " m0 " << m0 << " exact " << exact);
-    CHECK(std::abs(m0 / exact - 1) < 2e-3);
+    CHECK(std::abs(m0 / exact - 1) < kGridQuadratureRelTol);
   }
 
   SECTION("narrow JONSWAP near the resonance vs composite Simpson") {
@@ -124,16 +152,8 @@ TEST_CASE("response variance by the solver's grid equals quadrature of the close
     sys.spectrum = waves::make_jonswap({1.0, 2 * kPi / 1.9, 7.0});
     sys.direction_rad = kPi;
     const auto sea = waves::make_sea_state({sys});
-    waves::FrequencyGridOptions g;
-    g.omega_min_rad_s = 0.05;
-    g.omega_max_rad_s = 8.0;
-    g.resonance_frequencies_rad_s = {wn};
-    g.resonance_damping_ratios = {zeta};
-    const Eigen::VectorXd w = waves::integration_frequencies(sea, g);
-    const TransferTable t = compute_transfer(db, s, w, Eigen::MatrixXd::Identity(6, 6));
-    SpectrumWorkspace ws;
-    response_spectra(t, sea, ws);
-    const double m0 = row_moments(w, ws.spectra, 2).m0;
+    Eigen::VectorXd w;
+    const double m0 = solver_m0(sea, &w);
     const int n = 400000;
     const double a = 0.05, b = 8.0, hstep = (b - a) / n;
     double simpson = 0;
@@ -144,7 +164,7 @@ TEST_CASE("response variance by the solver's grid equals quadrature of the close
     }
     simpson *= hstep / 3;
     INFO("grid points " << w.size() << " m0 " << m0 << " simpson " << simpson);
-    CHECK(std::abs(m0 / simpson - 1) < 2e-3);
+    CHECK(std::abs(m0 / simpson - 1) < kGridQuadratureRelTol);
   }
 }
 
@@ -184,13 +204,13 @@ TEST_CASE("tanker: WAMIT .4 RAOs through the solver, transport to the origin", "
       }
     }
   INFO("max |T xi_G - xi_O(hydro)| / |xi_O| = " << transport_error);
-  CHECK(transport_error < 1e-8);
+  CHECK(transport_error < kTransportRelTol);
   const RaoComparison cmp = compare_raos(db, at_origin, db.reference_rao, 5.0, 0.01);
   INFO("components " << cmp.component_count << " median " << cmp.median_relative_error << " p90 "
                      << cmp.p90_relative_error << " p99 " << cmp.p99_relative_error);
   CHECK(cmp.component_count > 2000);
-  CHECK(cmp.median_relative_error < 0.01);
-  CHECK(cmp.p90_relative_error < 0.01);
+  CHECK(cmp.median_relative_error < kWamitRaoRelTol);
+  CHECK(cmp.p90_relative_error < kWamitRaoRelTol);
 
   SECTION("the CoG RAO of a database referenced elsewhere equals the rigid-body transport") {
     // Re-reference the whole database to a point P (r_P = 20 m aft, 3 m to starboard, 5 m down):
@@ -219,7 +239,7 @@ TEST_CASE("tanker: WAMIT .4 RAOs through the solver, transport to the origin", "
         const Vec6c& b = t2.motion[f * t2.heading_count() + h];
         worst = std::max(worst, (b - a).norm() / std::max(1e-12, a.norm()));
       }
-    CHECK(worst < 1e-8);
+    CHECK(worst < kTransportRelTol);
   }
 }
 
@@ -306,7 +326,7 @@ TEST_CASE("Withnell design + tanker database: line std is the Jacobian quadratic
       const double b = (j.cast<Complex>().transpose() * sxx[f + 1] * j.cast<Complex>())(0, 0).real();
       m0 += 0.5 * (a + b) * (r.omega_rad_s[f + 1] - r.omega_rad_s[f]);
     }
-    CHECK(q.wave_frequency.std == Approx(std::sqrt(m0)).epsilon(1e-9));
+    CHECK(q.wave_frequency.std == Approx(std::sqrt(m0)).epsilon(kQuadraticFormRelTol));
     ++checked;
   }
   CHECK(checked == 16);
@@ -470,8 +490,8 @@ TEST_CASE("natural modes: labelled by energy, followed by shape through the fixe
   for (int i = 0; i < 6; ++i) {
     const double t = nm.period_s[i], w = 2 * kPi / t;
     INFO("mode " << i << " T " << t);
-    CHECK(t == Approx(2 * kPi * std::sqrt((m[i] + a0[i] * (1 + 0.5 * w)) / k[i])).epsilon(1e-6));
-    CHECK(nm.energy_fraction(i, i) == Approx(1.0).epsilon(1e-12));
+    CHECK(t == Approx(2 * kPi * std::sqrt((m[i] + a0[i] * (1 + 0.5 * w)) / k[i])).epsilon(kFixedPointPeriodRelTol));
+    CHECK(nm.energy_fraction(i, i) == Approx(1.0).epsilon(kRoundOffRelTol));
     CHECK(nm.shape(i, i) == 1.0);
   }
   SECTION("coupled sway-roll-yaw: labels follow the dominant energy, fractions sum to 1") {
@@ -479,7 +499,7 @@ TEST_CASE("natural modes: labelled by energy, followed by shape through the fixe
     s.hydrostatic_stiffness(1, 5) = s.hydrostatic_stiffness(5, 1) = 0.3 * std::sqrt(k[1] * k[5]);
     const NaturalModes c = natural_modes(db, s);
     for (int i = 0; i < 6; ++i) {
-      CHECK(c.energy_fraction.col(i).sum() == Approx(1.0).epsilon(1e-12));
+      CHECK(c.energy_fraction.col(i).sum() == Approx(1.0).epsilon(kRoundOffRelTol));
       Eigen::Index dom = 0;
       c.energy_fraction.col(i).maxCoeff(&dom);
       CHECK(c.shape(dom, i) == 1.0);

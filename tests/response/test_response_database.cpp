@@ -17,6 +17,17 @@ namespace {
 const std::string kHydro = test::source_path("hydro");
 constexpr double kLaden = 10.95;
 
+// Tolerances, each with where it comes from.
+/// The interpolated database against the same linear (bilinear) combination computed here: one
+/// weighted sum in another order, round-off only.
+constexpr double kInterpolationRelTol = 1e-12;
+/// A jump across +-1e-6 m of depth, as a fraction of the whole 15 -> 16.5 m change: continuity leaves
+/// 2e-6 / 1.5 ~ 1.3e-6 of it; a step (the old nearest-depth rule) would be of order 1.
+constexpr double kContinuityFraction = 1e-5;
+/// Second difference of a response std over +-1 cm of water level, relative to the std: a smooth
+/// curve leaves far less; the old nearest-depth step was 4-9 % (issue 13).
+constexpr double kSmoothnessFraction = 1e-3;
+
 double max_abs_difference(const HydroDatabase& a, const HydroDatabase& b) {
   double d = 0;
   REQUIRE(a.added_mass.size() == b.added_mass.size());
@@ -64,7 +75,7 @@ TEST_CASE("database choice: stored depths are exact, depths between them interpo
     CHECK(c.database.water_depth_m == 16.0);
     const double t = (16.0 - 15.0) / 1.5;
     const Eigen::Vector4d expect = (1 - t) * sample(a) + t * sample(b), got = sample(c.database);
-    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(1e-12));
+    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(kInterpolationRelTol));
     for (const auto& w : c.warnings) CHECK(w.message.find("differs from the berth") == std::string::npos);
   }
   SECTION("continuous across the stored depths and where the nearest-depth choice used to step") {
@@ -76,7 +87,7 @@ TEST_CASE("database choice: stored depths are exact, depths between them interpo
                                      sample(choose_database(kHydro, kLaden, 16.5).database);
       INFO("depth " << h);
       // A step would be of the size of the 15 -> 16.5 m change; continuity leaves ~2e-6 / 1.5 of it.
-      for (int i = 0; i < 4; ++i) CHECK(std::abs(hi[i] - lo[i]) < 1e-5 * std::abs(across[i]));
+      for (int i = 0; i < 4; ++i) CHECK(std::abs(hi[i] - lo[i]) < kContinuityFraction * std::abs(across[i]));
     }
   }
   SECTION("between drafts and depths: bilinear") {
@@ -89,7 +100,7 @@ TEST_CASE("database choice: stored depths are exact, depths between them interpo
     const Eigen::Vector4d expect = (1 - t) * ((1 - u) * at("nw-ballast-t9.00-h15.0") + u * at("nw-laden-t10.95-h15.0")) +
                                    t * ((1 - u) * at("nw-ballast-t9.00-h16.5") + u * at("nw-laden-t10.95-h16.5"));
     const Eigen::Vector4d got = sample(c.database);
-    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(1e-12));
+    for (int i = 0; i < 4; ++i) CHECK(got[i] == Approx(expect[i]).epsilon(kInterpolationRelTol));
   }
   SECTION("outside the stored depths: the nearest, with the mismatch warning") {
     const DatabaseChoice c = choose_database(kHydro, kLaden, 25.0);
@@ -130,7 +141,7 @@ TEST_CASE("response varies continuously with the water level across stored depth
     for (Eigen::Index q = 0; q < a.size(); ++q) {
       if (!(m[q] > 0)) continue;
       INFO("level " << level << " quantity " << q << ": " << a[q] << " " << m[q] << " " << b[q]);
-      CHECK(std::abs(a[q] - 2 * m[q] + b[q]) < 1e-3 * m[q]);
+      CHECK(std::abs(a[q] - 2 * m[q] + b[q]) < kSmoothnessFraction * m[q]);
     }
   }
 }
