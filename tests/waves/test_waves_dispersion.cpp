@@ -12,6 +12,33 @@ using namespace moorspec::waves;
 namespace {
 constexpr double g = units::gravity_m_s2;
 constexpr double pi = units::pi;
+
+// Tolerances, each with where it comes from.
+/// Exact identities evaluated in double precision (deep-water k = omega^2/g, same-depth shoaling
+/// 1): a few ulps (2.2e-16 each).
+constexpr double kExactRelTol = 1e-15;
+/// Relative residual of omega^2 = g k tanh(kh) at the root found: the safeguarded Newton iteration
+/// stops at a step of 4 ulp (dispersion.cpp); 1e-13 leaves ~500 ulps for tanh and the products.
+constexpr double kDispersionResidualRelTol = 1e-13;
+/// Reciprocity K(h1 -> h2) K(h2 -> h1) = 1 and kh = 408 against deep water (tanh(408) = 1 in
+/// double): round-off of two roots and a product.
+constexpr double kRoundOffRelTol = 1e-14;
+/// kh << 1 series kh = sqrt(nu h)(1 + nu h / 6): the next term is O((nu h)^2) = 4e-14 at nu h = 2e-7.
+constexpr double kShallowSeriesRelTol = 1e-12;
+/// Phase and group velocity against sqrt(g h) at nu h = 2e-7: the first correction is ~nu h / 6 of
+/// kh, 3e-8; 1e-6 bounds it.
+constexpr double kShallowCelerityRelTol = 1e-6;
+/// Central difference of k(omega) with step 1e-5 omega: truncation O(step^2) ~ 1e-10, round-off
+/// ~ 1e-16 / 1e-5 = 1e-11; 1e-8 bounds both.
+constexpr double kCentralDifferenceRelTol = 1e-8;
+/// Residual of m tan(m h) = -nu for the evanescent roots, relative to max(nu, 1/h): the bracketed
+/// Newton iteration stops at a step of 4 ulp of n pi; the steep tan near its poles turns that into
+/// residuals far above round-off of nu, held to 1e-9 for n <= 60.
+constexpr double kEvanescentResidualRelTol = 1e-9;
+/// Green's law is the long-wave limit: at T = 2000 s, kh = 2.9e-3 (8.5 m) and 3.9e-3 (15.5 m), and
+/// c_g = sqrt(g h)(1 - (kh)^2 / 2 + ...) puts the correction to (h1/h2)^(1/4) near
+/// ((kh2)^2 - (kh1)^2) / 4 ~ 2e-6, inside 1e-5.
+constexpr double kGreensLawRelTol = 1e-5;
 }  // namespace
 
 TEST_CASE("wave number satisfies omega^2 = g k tanh(kh) for kh from 1e-4 to 1e3", "[dispersion]") {
@@ -21,27 +48,27 @@ TEST_CASE("wave number satisfies omega^2 = g k tanh(kh) for kh from 1e-4 to 1e3"
     const double k = wavenumber_rad_m(omega, h);
     const double residual = (g * k * std::tanh(k * h) - omega * omega) / (omega * omega);
     INFO("nu h = " << nu_h << ", kh = " << k * h);
-    CHECK(std::abs(residual) < 1e-13);
+    CHECK(std::abs(residual) < kDispersionResidualRelTol);
   }
 }
 
 TEST_CASE("deep and shallow water limits", "[dispersion]") {
   SECTION("infinite depth is k = omega^2 / g exactly") {
     const double omega = 0.7;
-    CHECK(wavenumber_rad_m(omega, kDeepWater) == Approx(omega * omega / g).epsilon(1e-15));
-    CHECK(group_velocity_m_s(omega, kDeepWater) == Approx(0.5 * g / omega).epsilon(1e-15));
+    CHECK(wavenumber_rad_m(omega, kDeepWater) == Approx(omega * omega / g).epsilon(kExactRelTol));
+    CHECK(group_velocity_m_s(omega, kDeepWater) == Approx(0.5 * g / omega).epsilon(kExactRelTol));
   }
   SECTION("kh >> 1 tends to the deep-water value") {
     const double omega = 2.0;  // k0 h = 408 at h = 1000 m
-    CHECK(wavenumber_rad_m(omega, 1000.0) == Approx(omega * omega / g).epsilon(1e-14));
+    CHECK(wavenumber_rad_m(omega, 1000.0) == Approx(omega * omega / g).epsilon(kRoundOffRelTol));
   }
   SECTION("kh << 1: kh = sqrt(nu h) (1 + nu h / 6 + O(nu h ^2))") {
     const double h = 2.0, omega = 1e-3;  // nu h = 2e-7
     const double nu_h = omega * omega / g * h;
     const double k = wavenumber_rad_m(omega, h);
-    CHECK(k * h == Approx(std::sqrt(nu_h) * (1.0 + nu_h / 6.0)).epsilon(1e-12));
-    CHECK(phase_velocity_m_s(omega, h) == Approx(std::sqrt(g * h)).epsilon(1e-6));
-    CHECK(group_velocity_m_s(omega, h) == Approx(std::sqrt(g * h)).epsilon(1e-6));
+    CHECK(k * h == Approx(std::sqrt(nu_h) * (1.0 + nu_h / 6.0)).epsilon(kShallowSeriesRelTol));
+    CHECK(phase_velocity_m_s(omega, h) == Approx(std::sqrt(g * h)).epsilon(kShallowCelerityRelTol));
+    CHECK(group_velocity_m_s(omega, h) == Approx(std::sqrt(g * h)).epsilon(kShallowCelerityRelTol));
   }
 }
 
@@ -51,7 +78,7 @@ TEST_CASE("group velocity equals d omega / dk by central differences", "[dispers
       const double omega = 2 * pi / period, d = 1e-5 * omega;
       const double fd = 2 * d / (wavenumber_rad_m(omega + d, h) - wavenumber_rad_m(omega - d, h));
       INFO("h = " << h << " m, T = " << period << " s");
-      CHECK(group_velocity_m_s(omega, h) == Approx(fd).epsilon(1e-8));
+      CHECK(group_velocity_m_s(omega, h) == Approx(fd).epsilon(kCentralDifferenceRelTol));
     }
   }
 }
@@ -68,7 +95,7 @@ TEST_CASE("evanescent wave numbers: residual, brackets and large-n asymptote", "
       CHECK(mn * h > (n - 0.5) * pi);
       CHECK(mn * h < n * pi);
       // m tan(m h) = -nu, relative to nu
-      CHECK(std::abs(mn * std::tan(mn * h) + nu) < 1e-9 * std::max(nu, 1.0 / h));
+      CHECK(std::abs(mn * std::tan(mn * h) + nu) < kEvanescentResidualRelTol * std::max(nu, 1.0 / h));
     }
     // Large n: m_n h = n pi - t with (n pi - t) tan t = nu h; with x = nu h / (n pi) and
     // tan t = t + t^3/3 + ..., t = x + x^2/(n pi) - x^3/3 + O(x^5, x^3/(n pi)).
@@ -91,12 +118,12 @@ TEST_CASE("invalid arguments are errors, not NaN", "[dispersion]") {
 
 TEST_CASE("linear shoaling factor limits", "[dispersion][shoaling]") {
   SECTION("same depth is 1") {
-    CHECK(shoaling_factor(0.5, 12.0, 12.0) == Approx(1.0).epsilon(1e-15));
-    CHECK(shoaling_factor(0.5, kDeepWater, kDeepWater) == Approx(1.0).epsilon(1e-15));
+    CHECK(shoaling_factor(0.5, 12.0, 12.0) == Approx(1.0).epsilon(kExactRelTol));
+    CHECK(shoaling_factor(0.5, kDeepWater, kDeepWater) == Approx(1.0).epsilon(kExactRelTol));
   }
   SECTION("long waves follow Green's law (h1/h2)^(1/4)") {
     const double omega = 2 * pi / 2000.0;
-    CHECK(shoaling_factor(omega, 8.5, 15.5) == Approx(std::pow(8.5 / 15.5, 0.25)).epsilon(1e-5));
+    CHECK(shoaling_factor(omega, 8.5, 15.5) == Approx(std::pow(8.5 / 15.5, 0.25)).epsilon(kGreensLawRelTol));
   }
   SECTION("from deep water the minimum is 0.913 at kh ~ 1.19 (textbook value)") {
     // K_s = 1 / sqrt(tanh(kh) (1 + 2kh / sinh 2kh)) from deep water; scan depth.
@@ -113,7 +140,7 @@ TEST_CASE("linear shoaling factor limits", "[dispersion][shoaling]") {
     CHECK(kh_at_min == Approx(1.19).margin(0.02));
   }
   SECTION("reciprocity: K(h1 -> h2) K(h2 -> h1) = 1") {
-    CHECK(shoaling_factor(0.4, 8.5, 15.5) * shoaling_factor(0.4, 15.5, 8.5) == Approx(1.0).epsilon(1e-14));
+    CHECK(shoaling_factor(0.4, 8.5, 15.5) * shoaling_factor(0.4, 15.5, 8.5) == Approx(1.0).epsilon(kRoundOffRelTol));
   }
 }
 
