@@ -168,10 +168,6 @@ BerthCase prepare_case(const CaseRequest& request) {
                                                     "): natural periods use the design's added-mass estimate"));
     return c;
   }
-  if (!(c.water_depth_m > c.loading.draft_m))
-    throw InputError(request.design_path, "jetty/bottom_level_m",
-                     "water depth " + fixed(c.water_depth_m, 2) + " m at the berth condition is not above the draft " +
-                         fixed(c.loading.draft_m, 2) + " m");
   c.database = choose_database(path, c.loading.draft_m, c.water_depth_m);
   c.hydro_path = path;
   append(c.warnings, c.database->warnings);

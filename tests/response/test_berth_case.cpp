@@ -1,5 +1,5 @@
 // The library case layer's options used by optimisation and the time domain: a parsed (modified)
-// design instead of its file, the optimisation's pretension rule, the depth-above-draft refusal,
+// design instead of its file, the optimisation's pretension rule, the depth-below-draft refusal,
 // and the warnings a command lists first.
 #include <catch2/catch.hpp>
 
@@ -57,21 +57,22 @@ TEST_CASE("the optimisation's pretension rule sets the same lengths when every i
   CHECK(set > 0);
 }
 
-TEST_CASE("a berth depth not above the draft is refused before a database is chosen", "[response][case]") {
+TEST_CASE("a berth depth not above the draft is refused when the case is run", "[response][case]") {
+  // optimise/berth_case refused it before choosing a database; the case layer leaves it to the
+  // statics' model (the same refusal as `static` and `response`), so the message is one.
   response::CaseRequest r = withnell_bay_request();
-  r.loading_pct = 100.0;      // draft 10.95 m
-  r.water_depth_m = 10.5;     // shallower than the draft
-  try {
-    response::prepare_case(r);
-    FAIL("expected InputError");
-  } catch (const InputError& e) {
-    CHECK(e.json_path() == "jetty/bottom_level_m");
-    CHECK_THAT(e.rule(), Catch::Contains("not above the draft"));
-  }
-  // "none": no database is chosen, so the statics-only case is still set up.
+  r.loading_pct = 100.0;   // draft 10.95 m
+  r.water_depth_m = 10.5;  // shallower than the draft
   r.hydro = "none";
   r.require_database = false;
-  CHECK_NOTHROW(response::prepare_case(r));
+  const response::BerthCase c = response::prepare_case(r);
+  try {
+    response::run_static_case(c);
+    FAIL("expected InputError");
+  } catch (const InputError& e) {
+    CHECK(e.json_path() == "/ship");
+    CHECK_THAT(e.rule(), Catch::Contains("is not less than the water depth"));
+  }
 }
 
 TEST_CASE("case_warnings lists the database used first, then the case's warnings", "[response][case]") {

@@ -85,9 +85,9 @@ struct BerthCase {
   std::string condition_summary() const;
 };
 
-/// Sets up a case (see the file comment). InputError for bad files and for a berth depth not above
-/// the draft when a database is to be chosen; ModelError database_mismatch for a database of
-/// another ship (unless forced).
+/// Sets up a case (see the file comment). InputError for bad files, a level not above the sea bed
+/// (the database choice; a draft not less than the depth: the statics' model when run, at /ship);
+/// ModelError database_mismatch for a database of another ship (unless forced).
 BerthCase prepare_case(const CaseRequest& request);
 
 /// "hydro database used: <description>; berth depth D m, ship draft T m" (code hydro_database_used,
