@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "moorspec/optimise/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/optimise/spectral_evaluator.hpp"
 
 namespace moorspec::optimise {
@@ -46,7 +46,11 @@ struct SweepResult {
 /// are those of the evaluator's first sea state. A value whose design cannot be solved (e.g. lines
 /// too stiff to take their pretension) is kept as a failed point with the reason. InputError for an unknown variable or group, a
 /// step count below 2 or a non-finite range.
-SweepResult run_sweep(const BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
+SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
                       double to, int steps);
+
+/// The `sweep --json` object: the case, the sea state, and per point the value, k66, natural periods,
+/// damping ratios and the maxima (or the point's failure), the peaks, notes and the case warnings.
+nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, const waves::DirectionalSeaState& sea);
 
 }  // namespace moorspec::optimise
