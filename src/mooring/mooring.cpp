@@ -1,4 +1,5 @@
 #include "moorspec/mooring/mooring.hpp"
+#include "moorspec/mooring/gaussian_linearisation_piecewise.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -124,6 +125,19 @@ double MooringLine::tension(double distance_m, double* dtension_ddistance) const
   return t;
 }
 
+GaussianLinearisation MooringLine::expected_tension(double mean_distance_m, double distance_std_m) const {
+  // Breakpoints: the distances at which a segment's table has a knot (its tension there), where
+  // the tangent stiffness has a kink in its slope.
+  double knots[62];
+  std::size_t n = 0;
+  for (const auto& s : segments)
+    for (double t : s.type->strain_of_tension.x())
+      if (t > 0 && n < 62) knots[n++] = stretched_length(t);
+  std::sort(knots, knots + n);
+  return gaussian_linearisation_piecewise([this](double d, double* k) { return tension(d, k); }, mean_distance_m, distance_std_m,
+                                unstretched_length_m(), knots, n);
+}
+
 double MooringLine::mbl_N() const {
   double m = std::numeric_limits<double>::infinity();
   for (const auto& s : segments) m = std::min(m, s.type->mbl_N);
@@ -161,6 +175,16 @@ double Fender::reaction(double deflection_m, double* stiffness_N_m) const {
   }
   if (stiffness_N_m) *stiffness_N_m = units * type->reaction_of_deflection.slope(deflection_m);
   return units * type->reaction_of_deflection.value(deflection_m);
+}
+
+}  // namespace moorspec
+
+namespace moorspec {
+
+GaussianLinearisation Fender::expected_reaction(double mean_deflection_m, double deflection_std_m) const {
+  const std::vector<double>& knots = type->reaction_of_deflection.x();  // ascending, from 0
+  return gaussian_linearisation_piecewise([this](double d, double* k) { return reaction(d, k); }, mean_deflection_m,
+                                deflection_std_m, 0.0, knots.data(), knots.size());
 }
 
 }  // namespace moorspec

@@ -141,6 +141,37 @@ void MooringModel::check_line_lengths() const {
   }
 }
 
+void MooringModel::set_element_std(ElementMotionStd e) {
+  auto check = [&](const std::vector<double>& v, std::size_t n, const char* what) {
+    if (!v.empty() && v.size() != n)
+      throw ModelError(std::string("equivalent linearisation: ") + what + " std has " + std::to_string(v.size()) +
+                       " entries for " + std::to_string(n) + " elements");
+    for (double x : v)
+      if (!(std::isfinite(x) && x >= 0))
+        throw ModelError(std::string("equivalent linearisation: ") + what + " std " + fmt(x, 6) + " m must be finite and >= 0");
+  };
+  check(e.line_distance_m, lines_.size(), "line distance");
+  check(e.fender_deflection_m, design_->jetty.fenders.size(), "fender deflection");
+  element_std_ = std::move(e);
+}
+
+double MooringModel::line_tension(std::size_t i, double distance_m, double* stiffness_N_m) const {
+  const double s = i < element_std_.line_distance_m.size() ? element_std_.line_distance_m[i] : 0.0;
+  if (!(s > 0)) return lines_[i].tension(distance_m, stiffness_N_m);
+  const GaussianLinearisation g = lines_[i].expected_tension(distance_m, s);
+  if (stiffness_N_m) *stiffness_N_m = g.equivalent_stiffness;
+  return element_std_.expected_forces ? g.expected_force : lines_[i].tension(distance_m);
+}
+
+double MooringModel::fender_reaction(std::size_t i, double deflection_m, double* stiffness_N_m) const {
+  const Fender& f = design_->jetty.fenders[i];
+  const double s = i < element_std_.fender_deflection_m.size() ? element_std_.fender_deflection_m[i] : 0.0;
+  if (!(s > 0)) return f.reaction(deflection_m, stiffness_N_m);
+  const GaussianLinearisation g = f.expected_reaction(deflection_m, s);
+  if (stiffness_N_m) *stiffness_N_m = g.equivalent_stiffness;
+  return element_std_.expected_forces ? g.expected_force : f.reaction(deflection_m);
+}
+
 Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>* tangent,
                                      bool include_hydrostatics) const {
   const int n = dof_count();
@@ -166,7 +197,7 @@ Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatr
     const double D = dvec.norm();
     const Vec3 e = dvec / D;
     double dT = 0;
-    const double T = line.tension(D, &dT);
+    const double T = line_tension(i, D, &dT);
     const Vec3 f = T * e;
     F.head<3>() += f;
     F.segment<3>(3) += a.cross(f);
@@ -204,13 +235,14 @@ Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatr
   const double sigma = design_->berth.side == "port" ? 1.0 : -1.0;
   const double half_beam = 0.5 * design_->ship.beam_m;
   const Vec3 ey = Vec3::UnitY();
-  for (const Fender& fender : design_->jetty.fenders) {
+  for (std::size_t fi = 0; fi < design_->jetty.fenders.size(); ++fi) {
+    const Fender& fender = design_->jetty.fenders[fi];
     const int dj = 6 + 2 * fender.dolphin_index;
     const Vec3 pf = fender.face_position_m + P * u.segment<2>(dj);
     const Vec3 s = R.transpose() * (pf - G);
     const double delta = half_beam - sigma * s.y();
     double kf = 0;
-    const double reaction = fender.reaction(delta, &kf);
+    const double reaction = fender_reaction(fi, delta, &kf);
     if (reaction <= 0 && kf <= 0) continue;
     const Vec3 nf = -sigma * (R * ey);
     const Vec3 f = reaction * nf;
@@ -268,7 +300,7 @@ std::vector<LineState> MooringModel::line_states(const Eigen::VectorXd& u) const
     const Vec3 dvec = s.hook_m - s.fairlead_m;
     s.distance_m = dvec.norm();
     s.unstretched_length_m = line.unstretched_length_m();
-    s.tension_N = line.tension(s.distance_m, &s.axial_stiffness_N_m);
+    s.tension_N = line_tension(i, s.distance_m, &s.axial_stiffness_N_m);
     s.slack = s.tension_N <= 0;
     const Vec3 e_ship = R.transpose() * (dvec / s.distance_m);
     s.horizontal_angle_deg = units::to_deg(std::atan2(e_ship.y(), e_ship.x()));
@@ -285,13 +317,14 @@ std::vector<FenderState> MooringModel::fender_states(const Eigen::VectorXd& u) c
   const Vec3 G = cog0_ + u.head<3>();
   const Mat3 R = rotation_matrix(u[3], u[4], u[5]);
   const double sigma = design_->berth.side == "port" ? 1.0 : -1.0;
-  for (const Fender& fender : design_->jetty.fenders) {
+  for (std::size_t fi = 0; fi < design_->jetty.fenders.size(); ++fi) {
+    const Fender& fender = design_->jetty.fenders[fi];
     FenderState s;
     s.id = fender.id;
     const Vec3 pf = fender.face_position_m + horizontal_embedding() * u.segment<2>(6 + 2 * fender.dolphin_index);
     const Vec3 local = R.transpose() * (pf - G);
     s.deflection_m = 0.5 * design_->ship.beam_m - sigma * local.y();
-    s.force_N = fender.reaction(s.deflection_m, &s.stiffness_N_m);
+    s.force_N = fender_reaction(fi, s.deflection_m, &s.stiffness_N_m);
     s.in_contact = s.deflection_m > 0;
     s.friction_capacity_N = fender.type->friction_coefficient * s.force_N;
     const double rated = fender.units * fender.type->rated_reaction_N;
@@ -468,6 +501,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
     const Eigen::Matrix<double, 1, 2> dD_dd = e.transpose() * P;
     const int dj = 2 * line.dolphin_index;
     const Eigen::Matrix<double, 1, 6> total = dD_dus + dD_dd * Td.middleRows(dj, 2);
+    s.distance_jacobian = total.transpose();
     s.tension_jacobian = s.axial_stiffness_N_m * total.transpose();
     // Report eq. B.4/B.5: k_i f f^T with directional cosines at the fairlead.
     Vec6 g;
@@ -498,6 +532,7 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
     const Vec3 pf = fender.face_position_m + P * u.segment<2>(6 + 2 * fender.dolphin_index);
     const DeflectionGradient dd = fender_deflection_gradient(R, dR, sigma, pf - G);
     const Eigen::Matrix<double, 1, 6> total = dd.ship + dd.dolphin * Td.middleRows(2 * fender.dolphin_index, 2);
+    s.deflection_jacobian = total.transpose();
     s.force_jacobian = s.stiffness_N_m * total.transpose();
     if (s.in_contact) {
       Vec6 g;

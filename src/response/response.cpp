@@ -387,7 +387,8 @@ std::vector<Quantity> standard_quantities(const Design& design, const Equilibriu
     m.kind = QuantityKind::fender;
     m.name = "fender " + eq.fenders[i].id;
     m.unit = "N";
-    m.row = eq.fenders[i].in_contact ? Eigen::Matrix<double, 1, 6>(eq.fenders[i].force_jacobian.transpose())
+    m.row = eq.fenders[i].in_contact || eq.fenders[i].stiffness_N_m > 0  // equivalent: k_eq > 0 out of contact
+                ? Eigen::Matrix<double, 1, 6>(eq.fenders[i].force_jacobian.transpose())
                                      : Eigen::Matrix<double, 1, 6>::Zero();
     m.mean = eq.fenders[i].force_N;
     m.index = static_cast<int>(i);
@@ -675,7 +676,7 @@ void high_frequency_tail_check(const Design& design, const BerthCondition& condi
   }
   double worst = 0.0;
   std::string worst_name;
-  for (Eigen::Index q = 0; q < nq; ++q) {
+  for (Eigen::Index q = 0; q < std::min<Eigen::Index>(nq, static_cast<Eigen::Index>(quantities.size())); ++q) {
     const double m0 = row_moments(r.omega_rad_s, r.wave_spectra, q).m0;
     if (!(tail_bound[q] > 0)) continue;
     const double ratio = m0 > 0 ? tail_bound[q] / m0 : std::numeric_limits<double>::infinity();
@@ -760,75 +761,147 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   condition.external_force += r.environment.mean_load;
   for (const auto& n : r.environment.notes) r.warnings.push_back(note("environment", "wind and current", "environment: " + n));
 
-  const MooringModel model(design, condition);
+  // Linearisation of the lines and fenders: the tangent at the static mean, or (equivalent) a
+  // fixed point between the element stds of the response and the Gaussian-expected element laws
+  // (LinearisationOptions; Roberts & Spanos 1990, ch. 5).
+  MooringModel model(design, condition);
   r.equilibrium = solve_equilibrium(model);
-  append(r.warnings, r.equilibrium.warnings, "statics: ");
-
-  r.system = make_motion_system(design, r.equilibrium, db, o.system);
-  append(r.warnings, r.system.warnings);
-  r.system.mooring_stiffness += r.environment.stiffness;  // coefficient-slope yaw stiffness
-  r.system.linear_damping += r.environment.damping;       // current damping (when asked)
-  r.modes = natural_modes(db, r.system);
-
-  // Integration grid: the sea's energetic range and peaks, plus the moored resonances.
-  waves::FrequencyGridOptions g = o.grid;
-  g.omega_min_rad_s = lo;
-  g.omega_max_rad_s = hi;
-  g.resonance_frequencies_rad_s.clear();
-  g.resonance_damping_ratios.clear();
-  for (int i = 0; i < 6; ++i) {
-    const double tp = r.modes.period_s[i];
-    if (!std::isfinite(tp) || tp <= 0) continue;
-    const double wn = kTwoPi / tp;
-    if (wn < lo || wn > hi) continue;
-    g.resonance_frequencies_rad_s.push_back(wn);
-    g.resonance_damping_ratios.push_back(std::clamp(r.modes.damping_ratio[i], 0.002, 0.5));
-  }
-  r.omega_rad_s = snap_to_range(waves::integration_frequencies(sea, g), lo, hi);
-
+  const bool equivalent = o.linearisation.method == MooringLinearisation::equivalent;
+  r.linearisation.method = o.linearisation.method;
+  for (const LineState& l : r.equilibrium.lines) r.linearisation.line_tangent_stiffness_N_m.push_back(l.axial_stiffness_N_m);
+  for (const FenderState& f : r.equilibrium.fenders) r.linearisation.fender_tangent_stiffness_N_m.push_back(f.stiffness_N_m);
+  const std::size_t n_lines = r.equilibrium.lines.size(), n_fenders = r.equilibrium.fenders.size();
+  const std::size_t n_elements = n_lines + n_fenders;
+  ElementMotionStd element_std;
+  element_std.expected_forces = o.linearisation.mean_offset_shift;
+  element_std.line_distance_m.assign(n_lines, 0.0);
+  element_std.fender_deflection_m.assign(n_fenders, 0.0);
   std::vector<NamedPoint> points = o.points;
   points.insert(points.begin(), manifold_point(design, r.equilibrium.loading));
-  std::vector<Quantity> quantities = standard_quantities(design, r.equilibrium, points);
-  const Eigen::MatrixXd rows = quantity_rows(quantities);
+  std::vector<Quantity> quantities;
+  const std::size_t warnings_before_pass = r.warnings.size();
+  for (int pass = 0;; ++pass) {
+    r.warnings.resize(warnings_before_pass);  // each pass states its own warnings
+    r.mu_rad_s.resize(0);
+    r.low_frequency_spectra.resize(0, 0);
+    r.wind_spectra.resize(0, 0);
+    append(r.warnings, r.equilibrium.warnings, "statics: ");
+    r.system = make_motion_system(design, r.equilibrium, db, o.system);
+    append(r.warnings, r.system.warnings);
+    r.system.mooring_stiffness += r.environment.stiffness;  // coefficient-slope yaw stiffness
+    r.system.linear_damping += r.environment.damping;       // current damping (when asked)
+    r.modes = natural_modes(db, r.system);
 
-  const TransferTable table = compute_transfer(db, r.system, r.omega_rad_s, rows, o.transfer);
-  SpectrumWorkspace ws;
-  response_spectra(table, sea, ws);
-  r.wave_spectra = ws.spectra;
-  if (tail_as_no_response) high_frequency_tail_check(design, condition_in, db, sea, table, quantities, o, r);
+    // Integration grid: the sea's energetic range and peaks, plus the moored resonances.
+    waves::FrequencyGridOptions g = o.grid;
+    g.omega_min_rad_s = lo;
+    g.omega_max_rad_s = hi;
+    g.resonance_frequencies_rad_s.clear();
+    g.resonance_damping_ratios.clear();
+    for (int i = 0; i < 6; ++i) {
+      const double tp = r.modes.period_s[i];
+      if (!std::isfinite(tp) || tp <= 0) continue;
+      const double wn = kTwoPi / tp;
+      if (wn < lo || wn > hi) continue;
+      g.resonance_frequencies_rad_s.push_back(wn);
+      g.resonance_damping_ratios.push_back(std::clamp(r.modes.damping_ratio[i], 0.002, 0.5));
+    }
+    r.omega_rad_s = snap_to_range(waves::integration_frequencies(sea, g), lo, hi);
 
-  double wp_min = std::numeric_limits<double>::infinity();
-  for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
-  double wn_max = 0;
-  for (int i : {0, 1, 5})
-    if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
-      wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
-  const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
-  std::size_t lf_count = static_cast<std::size_t>(std::ceil(mu_max / o.drift.omega_step_rad_s)) + 2;
-  double lf_step = o.drift.omega_step_rad_s;
-  if (drift) {
-    const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
-    for (const auto& n : force.notes) r.warnings.push_back(note("slow_drift", "slow drift", n));
-    const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
-    for (const auto& n : lf.notes) r.warnings.push_back(note("low_frequency", "low frequency", n));
-    r.mu_rad_s = lf.mu_rad_s;
-    r.low_frequency_spectra = lf.spectra;
-    lf_step = force.mu_step_rad_s;  // the same samples give the same LF grid
-    lf_count = force.s.size();
-  }
-  if (r.environment.gusts) {  // wind gusts (issue 11), independent of the waves: spectra add
-    const DriftForceSpectrum wind = wind_force_spectrum(r.environment, lf_step, lf_count);
-    for (const auto& n : wind.notes) r.warnings.push_back(note("wind_gusts", "wind", n));
-    const LowFrequencyResponse lf = low_frequency_response(db, r.system, wind, rows, r.modes, mu_max, o.drift);
-    if (r.mu_rad_s.size() > 0 && r.mu_rad_s.size() != lf.mu_rad_s.size())
-      throw ModelError("wind low-frequency grid differs from the slow-drift grid");
-    if (r.mu_rad_s.size() == 0) {
+    quantities = standard_quantities(design, r.equilibrium, points);
+    // The element coordinates (line distances, fender deflections) ride along as extra rows: their
+    // std drives the equivalent linearisation; they are dropped from the reported spectra below.
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(quantities.size() + (equivalent ? n_elements : 0)), 6);
+    rows.topRows(static_cast<Eigen::Index>(quantities.size())) = quantity_rows(quantities);
+    if (equivalent) {
+      Eigen::Index row = static_cast<Eigen::Index>(quantities.size());
+      for (const LineState& l : r.equilibrium.lines) rows.row(row++) = l.distance_jacobian.transpose();
+      for (const FenderState& f : r.equilibrium.fenders) rows.row(row++) = f.deflection_jacobian.transpose();
+    }
+
+    const TransferTable table = compute_transfer(db, r.system, r.omega_rad_s, rows, o.transfer);
+    SpectrumWorkspace ws;
+    response_spectra(table, sea, ws);
+    r.wave_spectra = ws.spectra;
+    if (tail_as_no_response) high_frequency_tail_check(design, condition_in, db, sea, table, quantities, o, r);
+
+    double wp_min = std::numeric_limits<double>::infinity();
+    for (const auto& c : sea.components) wp_min = std::min(wp_min, c.spectrum->peak_frequency_rad_s());
+    double wn_max = 0;
+    for (int i : {0, 1, 5})
+      if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
+        wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
+    const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
+    std::size_t lf_count = static_cast<std::size_t>(std::ceil(mu_max / o.drift.omega_step_rad_s)) + 2;
+    double lf_step = o.drift.omega_step_rad_s;
+    if (drift) {
+      const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
+      for (const auto& n : force.notes) r.warnings.push_back(note("slow_drift", "slow drift", n));
+      const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
+      for (const auto& n : lf.notes) r.warnings.push_back(note("low_frequency", "low frequency", n));
       r.mu_rad_s = lf.mu_rad_s;
       r.low_frequency_spectra = lf.spectra;
-    } else {
-      r.low_frequency_spectra += lf.spectra;
+      lf_step = force.mu_step_rad_s;  // the same samples give the same LF grid
+      lf_count = force.s.size();
     }
-    r.wind_spectra = lf.spectra;
+    if (r.environment.gusts) {  // wind gusts (issue 11), independent of the waves: spectra add
+      const DriftForceSpectrum wind = wind_force_spectrum(r.environment, lf_step, lf_count);
+      for (const auto& n : wind.notes) r.warnings.push_back(note("wind_gusts", "wind", n));
+      const LowFrequencyResponse lf = low_frequency_response(db, r.system, wind, rows, r.modes, mu_max, o.drift);
+      if (r.mu_rad_s.size() > 0 && r.mu_rad_s.size() != lf.mu_rad_s.size())
+        throw ModelError("wind low-frequency grid differs from the slow-drift grid");
+      if (r.mu_rad_s.size() == 0) {
+        r.mu_rad_s = lf.mu_rad_s;
+        r.low_frequency_spectra = lf.spectra;
+      } else {
+        r.low_frequency_spectra += lf.spectra;
+      }
+      r.wind_spectra = lf.spectra;
+    }
+
+    if (!equivalent) break;
+    // Element stds of this pass (wave + low frequency) against the ones it was linearised with.
+    const Eigen::Index q0 = static_cast<Eigen::Index>(quantities.size());
+    double change = 0.0;
+    std::vector<double> response_std(n_elements);
+    for (std::size_t e = 0; e < n_elements; ++e) {
+      const Eigen::Index q = q0 + static_cast<Eigen::Index>(e);
+      double m0 = row_moments(r.omega_rad_s, r.wave_spectra, q).m0;
+      if (r.mu_rad_s.size() > 1) m0 += row_moments(r.mu_rad_s, r.low_frequency_spectra, q).m0;
+      response_std[e] = std::sqrt(std::max(0.0, m0));
+      const double used = e < n_lines ? element_std.line_distance_m[e] : element_std.fender_deflection_m[e - n_lines];
+      change = std::max(change, std::abs(response_std[e] - used) /
+                                    (o.linearisation.relative_tolerance * response_std[e] + o.linearisation.absolute_tolerance_m));
+    }
+    r.linearisation.last_change = change;
+    r.linearisation.iterations = pass;
+    r.linearisation.line_distance_std_m = element_std.line_distance_m;
+    r.linearisation.fender_deflection_std_m = element_std.fender_deflection_m;
+    const bool converged = pass > 0 && change <= 1.0;
+    if (converged || pass >= o.linearisation.max_iterations) {
+      r.linearisation.converged = converged;
+      break;
+    }
+    for (std::size_t e = 0; e < n_elements; ++e) {
+      double& used = e < n_lines ? element_std.line_distance_m[e] : element_std.fender_deflection_m[e - n_lines];
+      used += o.linearisation.relaxation * (response_std[e] - used);
+    }
+    model.set_element_std(element_std);
+    r.equilibrium = solve_equilibrium(model, StaticOptions{}, &r.equilibrium.state);
+  }
+  if (equivalent) {
+    // Drop the element rows from the reported spectra.
+    const Eigen::Index nq = static_cast<Eigen::Index>(quantities.size());
+    r.wave_spectra.conservativeResize(nq, Eigen::NoChange);
+    if (r.low_frequency_spectra.rows() > nq) r.low_frequency_spectra.conservativeResize(nq, Eigen::NoChange);
+    if (r.wind_spectra.rows() > nq) r.wind_spectra.conservativeResize(nq, Eigen::NoChange);
+    if (!r.linearisation.converged)
+      r.warnings.push_back(warning("equivalent_linearisation_not_converged", "linearisation",
+                                   "equivalent linearisation of the lines and fenders did not converge in " +
+                                       std::to_string(o.linearisation.max_iterations) +
+                                       " iterations (element std change " + num(r.linearisation.last_change, 3) +
+                                       " x the tolerance); the last iterate is used",
+                                   r.linearisation.last_change, 1.0, "-"));
   }
 
   const statistics::LfWfCombination other = o.combination == statistics::LfWfCombination::root_sum_square
@@ -955,9 +1028,22 @@ bool StatisticsOptions::is_valid(std::string* why) const {
       .in_range("narrow_band_epsilon", narrow_band_epsilon, 0.0, 1.0);
 }
 
+bool LinearisationOptions::is_valid(std::string* why) const {
+  return OptionCheck("LinearisationOptions", why)
+      .rule(method == MooringLinearisation::tangent || method == MooringLinearisation::equivalent, "method",
+            std::to_string(static_cast<int>(method)), "must be tangent or equivalent")
+      .in_range("relaxation", relaxation, 1e-3, 1.0)
+      .rule(relative_tolerance > 0.0 && relative_tolerance < 1.0, "relative_tolerance",
+            format_option_value(relative_tolerance), "must be in (0, 1)")
+      .at_least("absolute_tolerance_m", absolute_tolerance_m, 0.0)
+      .rule(max_iterations >= 1 && max_iterations <= 1000, "max_iterations", std::to_string(max_iterations),
+            "must be in [1, 1000]");
+}
+
 bool ResponseOptions::is_valid(std::string* why) const {
   OptionCheck check("ResponseOptions", why);
-  check.nested(system.is_valid(check.why_for_nested()))
+  check.nested(linearisation.is_valid(check.why_for_nested()))
+      .nested(system.is_valid(check.why_for_nested()))
       .nested(transfer.is_valid(check.why_for_nested()))
       .nested(statistics.is_valid(check.why_for_nested()))
       .nested(drift.is_valid(check.why_for_nested()))

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "moorspec/core/core.hpp"
+#include "moorspec/mooring/gaussian_linearisation.hpp"
 #include "moorspec/mooring/working_load_limit.hpp"
 
 namespace moorspec {
@@ -73,6 +74,9 @@ struct MooringLine {
   double unstretched_length_m() const;
   /// Tension [N] for a fairlead-hook distance [m]; 0 when slack. Optionally dT/dD [N/m].
   double tension(double distance_m, double* dtension_ddistance = nullptr) const;
+  /// Equivalent linearisation for a Gaussian distance D ~ N(mean, std^2) [m]: E[T(D)] [N] and
+  /// E[dT/dD] [N/m] (slack below the unstretched length; gaussian_linearisation.hpp).
+  GaussianLinearisation expected_tension(double mean_distance_m, double distance_std_m) const;
   /// Total length [m] at tension T (the sum of stretched segment lengths).
   double stretched_length(double tension_N) const;
   /// Smallest MBL of its segments [N].
@@ -110,6 +114,9 @@ struct Fender {
 
   /// Reaction [N] at compression [m] (0 when out of contact); optionally dR/d(deflection) [N/m].
   double reaction(double deflection_m, double* stiffness_N_m = nullptr) const;
+  /// Equivalent linearisation for a Gaussian deflection ~ N(mean, std^2) [m]: E[R] [N] and
+  /// E[dR/d(deflection)] [N/m] (out of contact below zero deflection; gaussian_linearisation.hpp).
+  GaussianLinearisation expected_reaction(double mean_deflection_m, double deflection_std_m) const;
 };
 
 /// A mooring or breasting dolphin: a hook position and a horizontal spring to the sea bed.

@@ -52,6 +52,9 @@ struct LineState {
   Vec3 fairlead_m = Vec3::Zero(), hook_m = Vec3::Zero();  // earth frame
   /// dT/du_ship [N/m, N/rad] with the dolphins condensed (their quasi-static deflection included).
   Vec6 tension_jacobian = Vec6::Zero();
+  /// dD/du_ship [-, m/rad]: the fairlead-hook distance per unit ship motion, dolphins condensed
+  /// (tension_jacobian = axial_stiffness_N_m * distance_jacobian).
+  Vec6 distance_jacobian = Vec6::Zero();
 };
 
 struct FenderState {
@@ -63,6 +66,19 @@ struct FenderState {
   double friction_capacity_N = 0.0;   // mu R: available shear (not in the static balance)
   double utilisation_pct_rated = 0.0;
   Vec6 force_jacobian = Vec6::Zero();  // dR/du_ship with the dolphins condensed
+  Vec6 deflection_jacobian = Vec6::Zero();  // d(deflection)/du_ship [-, m/rad], dolphins condensed
+};
+
+/// Standard deviations of the element coordinates (fairlead-hook distance of each line, deflection
+/// of each fender) [m] under which the model's element laws are replaced by their Gaussian
+/// expectations (equivalent linearisation, mooring/gaussian_linearisation.hpp): the tangent of
+/// every element is E[dF/dx] and, with `expected_forces`, its force E[F(x)] (the equilibrium then
+/// includes the mean offset shift of the non-linear laws). Empty lists or zeros: the laws
+/// themselves (tangent linearisation at the mean).
+struct ElementMotionStd {
+  std::vector<double> line_distance_m;     ///< per line of the model [m]
+  std::vector<double> fender_deflection_m; ///< per fender of the design [m]
+  bool expected_forces = true;
 };
 
 struct StaticOptions {
@@ -125,6 +141,15 @@ class MooringModel {
   /// Checks that lines can reach their hooks; throws InputError naming the line.
   void check_line_lengths() const;
 
+  /// Equivalent linearisation of the element laws (see ElementMotionStd); sizes must match the
+  /// lines and fenders (ModelError otherwise), values finite and >= 0.
+  void set_element_std(ElementMotionStd element_std);
+  const ElementMotionStd& element_std() const { return element_std_; }
+  /// Tension [N] of line i at distance D [m] and its stiffness dT/dD [N/m], under the element std.
+  double line_tension(std::size_t line_index, double distance_m, double* stiffness_N_m) const;
+  /// Reaction [N] of fender i at a deflection [m] and its stiffness [N/m], under the element std.
+  double fender_reaction(std::size_t fender_index, double deflection_m, double* stiffness_N_m) const;
+
  private:
   const Design* design_;
   BerthCondition condition_;
@@ -132,6 +157,7 @@ class MooringModel {
   Mat6 hydrostatic_;
   Vec3 cog0_;
   std::vector<MooringLine> lines_;
+  ElementMotionStd element_std_;
 };
 
 /// Newton equilibrium of the full non-linear model (lines tension-only, fenders compression-only).

@@ -370,6 +370,47 @@ EnvironmentSetup prepare_environment(const Design& design, const BerthCondition&
 /// j = 0..count-1, for (surge, sway, yaw) [N^2 s/rad, ...] (gust.hpp), in the slow-drift layout.
 DriftForceSpectrum wind_force_spectrum(const EnvironmentSetup& env, double step_rad_s, std::size_t count);
 
+// --- linearisation of the lines and fenders ---------------------------------------------------------------
+
+/// How the non-linear lines and fenders enter the linear system (docs/linearisation.md §7).
+enum class MooringLinearisation {
+  tangent,     ///< tangent stiffness of every element at the static mean (two-sided springs)
+  equivalent,  ///< equivalent (Gaussian, statistical) linearisation, iterated to consistency
+};
+
+/// Equivalent linearisation (Roberts & Spanos 1990, ch. 5; mooring/gaussian_linearisation.hpp):
+/// each line's fairlead-hook distance and each fender's deflection is taken Gaussian with the
+/// static mean and the response's std (wave + low frequency); its stiffness becomes E[dF/dx]
+/// (k P(contact) for a linear fender with a gap) and, with `mean_offset_shift`, its mean force
+/// E[F(x)], so that the static equilibrium balances the expected forces (the mean offset shift).
+/// Fixed point on the element stds: s_{n+1} = s_n + relaxation (S(s_n) - s_n), S the response's
+/// std with the stiffnesses of s_n; converged when every element has |S(s_n) - s_n| <=
+/// relative_tolerance S(s_n) + absolute_tolerance_m; not converged after max_iterations: the last
+/// iterate is used and a warning `equivalent_linearisation_not_converged` is given.
+struct LinearisationOptions {
+  MooringLinearisation method = MooringLinearisation::tangent;
+  bool mean_offset_shift = true;       ///< equilibrium of E[F(x)] (equivalent only)
+  double relaxation = 0.6;             ///< (0, 1] [-]
+  double relative_tolerance = 0.005;   ///< (0, 1) [-]
+  double absolute_tolerance_m = 1e-4;  ///< >= 0 [m]
+  int max_iterations = 40;             ///< >= 1
+  /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
+  /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
+  bool is_valid(std::string* why) const;
+};
+
+/// What the equivalent linearisation did (method tangent: iterations 0, converged true).
+struct LinearisationReport {
+  MooringLinearisation method = MooringLinearisation::tangent;
+  int iterations = 0;        ///< response passes after the tangent one
+  bool converged = true;
+  double last_change = 0.0;  ///< max over the elements of |S - s| / (rel S + abs) at the end [-]
+  std::vector<double> line_distance_std_m;      ///< element stds of the final pass [m]
+  std::vector<double> fender_deflection_std_m;
+  std::vector<double> line_tangent_stiffness_N_m;  ///< at the static mean without smoothing [N/m]
+  std::vector<double> fender_tangent_stiffness_N_m;
+};
+
 // --- the whole analysis ------------------------------------------------------------------------------
 
 struct ResponseOptions {
@@ -398,6 +439,8 @@ struct ResponseOptions {
   std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
   /// Combination used for the combined maxima (both are reported).
   statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
+  /// Tangent (default) or equivalent linearisation of the lines and fenders.
+  LinearisationOptions linearisation;
   /// True when every field is usable; otherwise false with "Struct::field = value: rule" in
   /// *why (if non-null). The entry points taking these options call it (core/option_check.hpp).
   bool is_valid(std::string* why) const;
@@ -430,6 +473,7 @@ struct ResponseResult {
   /// Largest over the quantities of the omitted tail variance bound / computed WF variance [-]
   /// (transfer functions held at the database's highest frequency; 0 without a tail).
   double high_frequency_tail_bound = 0.0;
+  LinearisationReport linearisation;
   Diagnostics warnings;
 };
 
