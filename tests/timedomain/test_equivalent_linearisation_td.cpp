@@ -1,0 +1,63 @@
+// The equivalent linearisation of the lines and fenders (issue 15) against the non-linear time
+// domain (issue 10) on a short case: the Withnell Bay berth laden, wave-frequency forcing only (no
+// slow drift, so a 20-minute record resolves the stds), fender friction off (the frequency domain
+// has none), in a sea where the fenders lose contact. The equivalent stds of the fender forces
+// and line tensions must be nearer the time domain's than the tangent ones, and within a stated
+// tolerance (measured: docs/linearisation.md §7).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "moorspec/hydro/wamit.hpp"
+#include "moorspec/response/response.hpp"
+#include "moorspec/timedomain/simulation.hpp"
+#include "test_paths.hpp"
+
+using namespace moorspec;
+using namespace moorspec::timedomain;
+
+TEST_CASE("equivalent linearisation: fender and line stds against the non-linear time domain", "[timedomain][linearisation]") {
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
+  BerthCondition condition;
+  condition.loading_pct = 100.0;
+  const auto sea = waves::sea_state_from_parameters(1.0, 10.0, 3.3, 240.0, "none");
+  SimulationOptions o;
+  o.response.low_frequency = false;
+  o.mooring.fender_friction = false;
+  o.integration.duration_s = 1200;
+  o.integration.transient_s = 300;
+  o.waves.seed = 1;
+  const SimulationResult td = simulate_case(design, condition, db, sea, o);
+  response::ResponseOptions eo = o.response;
+  eo.linearisation.method = response::MooringLinearisation::equivalent;
+  const response::ResponseResult eq = response::analyse(design, condition, db, sea, eo);
+  REQUIRE(eq.linearisation.converged);
+  double err_tan = 0, err_eq = 0, worst_eq = 0;
+  int n = 0;
+  for (const auto& c : td.quantities) {
+    if (c.quantity.kind != response::QuantityKind::fender && c.quantity.kind != response::QuantityKind::line) continue;
+    const double s_td = c.time_domain.std;
+    const double s_tan = c.frequency_domain.combined.std;
+    double s_eq = 0;
+    for (const auto& q : eq.quantities)
+      if (q.quantity.name == c.quantity.name) s_eq = q.combined.std;
+    INFO(c.quantity.name << ": TD " << s_td << " N, FD tangent " << s_tan << " N (" << 100 * (s_tan / s_td - 1)
+                         << " %), FD equivalent " << s_eq << " N (" << 100 * (s_eq / s_td - 1) << " %)");
+    CHECK(s_eq > 0);
+    err_tan += std::abs(s_tan / s_td - 1);
+    err_eq += std::abs(s_eq / s_td - 1);
+    worst_eq = std::max(worst_eq, std::abs(s_eq / s_td - 1));
+    ++n;
+  }
+  err_tan /= n;
+  err_eq /= n;
+  INFO("mean |error| of the element stds: tangent " << 100 * err_tan << " %, equivalent " << 100 * err_eq
+                                                     << " %; worst equivalent " << 100 * worst_eq << " %");
+  CHECK(n >= 10);
+  CHECK(err_eq < err_tan);
+  CHECK(err_eq < 0.15);
+  WARN("element std errors vs TD: tangent " << 100 * err_tan << " %, equivalent " << 100 * err_eq << " %, worst eq "
+                                            << 100 * worst_eq << " %");
+}
