@@ -142,11 +142,23 @@ std::shared_ptr<FenderType> read_fender_type(const JsonView& v, const std::strin
   }
   if (reaction.size() != defl.size()) v.fail("deflection_m and reaction lists must have the same length");
   if (defl[0] != 0.0 || reaction[0] != 0.0) v.fail_at("deflection_m", "the characteristic must start at (0 m, 0 kN)");
+  // A fender curve may rise, fall and rise again (buckling cone and cell fenders: the rated
+  // reaction is the buckling peak, the reaction drops past it and rises again near full
+  // compression). What the physics does not allow is refused: a compressed fender always pushes
+  // (reaction > 0 beyond the first point) and the curve cannot end falling (beyond its last point
+  // it continues with its end slope, which would reach zero and pull).
+  const std::string key = v.has("reaction_kN") ? "reaction_kN" : "reaction_t";
   for (std::size_t i = 1; i < defl.size(); ++i) {
     if (!(defl[i] > defl[i - 1])) v.fail_at("deflection_m", "deflections must increase strictly (entry " + std::to_string(i) + ")");
-    if (!(reaction[i] > reaction[i - 1])) v.fail("reactions must increase strictly (entry " + std::to_string(i) + ")");
+    if (!(reaction[i] > 0.0))
+      v.fail_at(key, "reaction must be positive at every deflection beyond the first point (entry " + std::to_string(i) +
+                         " is 0 at " + fmt_number(defl[i]) + " m): a compressed fender pushes");
   }
-  f->reaction_of_deflection = MonotoneCurve(defl, reaction);
+  if (!(reaction[reaction.size() - 1] > reaction[reaction.size() - 2]))
+    v.fail_at(key, "the last segment of the reaction curve must rise (entry " + std::to_string(reaction.size() - 1) +
+                       " is not above entry " + std::to_string(reaction.size() - 2) +
+                       "): beyond its last point the curve continues with its end slope");
+  f->reaction_of_deflection = MonotoneCurve(defl, reaction, CurveShape::piecewise_monotone);
   f->rated_deflection_m = v.number_or("rated_deflection_m", defl.back(), "m", 0.0, 10.0);
   f->rated_reaction_N = units::kN * v.number_or("rated_reaction_kN", reaction.back() / units::kN, "kN", 0.0, 1e6);
   f->rating_source = v.string_or("rating_source", v.has("rated_reaction_kN") || v.has("rated_deflection_m")

@@ -7,14 +7,17 @@
 
 namespace moorspec {
 
-MonotoneCurve::MonotoneCurve(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+MonotoneCurve::MonotoneCurve(std::vector<double> x, std::vector<double> y, CurveShape shape)
+    : x_(std::move(x)), y_(std::move(y)) {
   const std::size_t n = x_.size();
   if (n < 2 || y_.size() != n) throw std::invalid_argument("a curve needs at least two (x, y) points of equal count");
   for (std::size_t i = 1; i < n; ++i) {
     if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("curve abscissae must be strictly increasing");
-    if (y_[i] < y_[i - 1]) throw std::invalid_argument("curve ordinates must be non-decreasing");
+    if (shape == CurveShape::non_decreasing && y_[i] < y_[i - 1])
+      throw std::invalid_argument("curve ordinates must be non-decreasing");
   }
-  // Fritsch-Carlson tangents (SIAM J. Numer. Anal. 17, 1980): monotone and C1.
+  // Fritsch-Carlson tangents (SIAM J. Numer. Anal. 17, 1980): monotone on each interval and C1;
+  // zero at a local extremum of the data (d[i-1] d[i] <= 0), so a falling piece stays in its range.
   std::vector<double> d(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) d[i] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
   m_.assign(n, 0.0);
@@ -73,6 +76,44 @@ double MonotoneCurve::inverse(double y) const {
     x = xn;
   }
   return x;
+}
+
+bool MonotoneCurve::non_decreasing() const {
+  for (std::size_t i = 1; i < y_.size(); ++i)
+    if (y_[i] < y_[i - 1]) return false;
+  return true;
+}
+
+std::vector<double> MonotoneCurve::solutions(double y) const {
+  // Each interval is monotone (Fritsch-Carlson), so bisection finds its one crossing.
+  std::vector<double> out;
+  auto bisect = [&](double a, double b) {
+    double fa = value(a) - y;
+    for (int it = 0; it < 200 && b - a > 1e-14 * (1 + std::abs(b)); ++it) {
+      const double c = 0.5 * (a + b), fc = value(c) - y;
+      if ((fa <= 0) == (fc <= 0)) {
+        a = c;
+        fa = fc;
+      } else {
+        b = c;
+      }
+    }
+    return 0.5 * (a + b);
+  };
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) {
+    const double lo = std::min(y_[i], y_[i + 1]), hi = std::max(y_[i], y_[i + 1]);
+    if (y == y_[i]) {
+      if (out.empty() || out.back() != x_[i]) out.push_back(x_[i]);
+      continue;
+    }
+    if (y > lo && y < hi) out.push_back(bisect(x_[i], x_[i + 1]));
+  }
+  if (y == y_.back()) {
+    if (out.empty() || out.back() != x_.back()) out.push_back(x_.back());
+  } else if (m_.back() != 0 && (y - y_.back()) / m_.back() > 0) {
+    out.push_back(x_.back() + (y - y_.back()) / m_.back());  // the linear continuation
+  }
+  return out;
 }
 
 double LineType::strain(double tension_N) const {

@@ -410,6 +410,14 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
 
   Equilibrium eq;
   int it = 0;
+  // Pseudo-transient continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35, 1998): where the
+  // Newton line search cannot reduce |F| (a buckling fender past its peak: the residual must grow
+  // before the ship reaches the next branch) the step solves (K + 2 D / dt) du = F, D the tangent's
+  // diagonal magnitude, a damped pseudo-dynamic step that follows the load through the
+  // snap-through to a stable state; dt (>= 1, the shift at most twice the diagonal) grows as the
+  // residual falls (switched evolution relaxation) and Newton resumes above 1e4.
+  double ptc_dt = 0.0;  // 0: Newton
+  double ptc_residual = 0.0;
   for (; it < options.max_iterations; ++it) {
     if (!F.allFinite()) throw ModelError(ModelErrorCode::not_converged, "non-finite forces during the equilibrium iteration (iteration " + std::to_string(it) + ")");
     if (scaled_residual(F) < options.force_tolerance_N) break;
@@ -427,7 +435,9 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
           return r;
         }();
         const Eigen::MatrixXd X = chol.solve(rhs);  // K_dd^-1 [K_ds, F_d]
-        const Mat6 Kc = Kd.topLeftCorner<6, 6>() - Kd.topRightCorner(6, nd) * X.leftCols(6);
+        Mat6 Kc = Kd.topLeftCorner<6, 6>() - Kd.topRightCorner(6, nd) * X.leftCols(6);
+        if (ptc_dt > 0)
+          for (int i = 0; i < 6; ++i) Kc(i, i) += (2.0 * std::abs(Kc(i, i)) + 1e-6) / ptc_dt;
         const Vec6 Fc = F.head<6>() - Kd.topRightCorner(6, nd) * X.col(6);
         Eigen::FullPivLU<Mat6> lu(Kc);
         if (!lu.isInvertible()) {
@@ -440,6 +450,19 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
         du = Eigen::MatrixXd(K).fullPivLu().solve(F);
       }
     }
+    if (ptc_dt > 0) {
+      // Pseudo-transient step: taken whole, at most 0.05 m (rotations as 100 m arms).
+      double big = 0;
+      for (int i = 0; i < 6; ++i) big = std::max(big, std::abs(du[i]) * (i >= 3 ? 100.0 : 1.0));
+      if (big > 0.05) du *= 0.05 / big;
+      u += du;
+      F = model.forces(u, &K, options.include_hydrostatics);
+      const double r = F.norm();
+      ptc_dt = std::max(1.0, ptc_dt * std::clamp(ptc_residual / std::max(r, 1e-300), 0.3, 3.0));
+      ptc_residual = r;
+      if (ptc_dt > 1e4) ptc_dt = 0.0;  // back to Newton
+      continue;
+    }
     // Backtracking line search on the residual (contact changes make the model only piecewise smooth).
     const double r0 = F.norm();
     double step = 1.0;
@@ -450,6 +473,11 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
       F_try = model.forces(u_try, &K_try, options.include_hydrostatics);
       if (F_try.allFinite() && F_try.norm() < (1 - 1e-4 * step) * r0) break;
       step *= 0.5;
+    }
+    if (!(F_try.allFinite() && F_try.norm() < r0)) {
+      ptc_dt = 1.0;  // no descent along the Newton direction: pseudo-transient steps from here
+      ptc_residual = r0;
+      continue;
     }
     u = u_try;
     F = F_try;
@@ -484,8 +512,49 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
   Eigen::MatrixXd Td;
   eq.mooring_stiffness = condense_dolphins(Km, &Td);
 
+  // Stability (buckling fenders, issue 15): the equilibrium is stable when the total tangent
+  // stiffness is positive definite. A fender on the falling branch of its curve adds a negative
+  // stiffness; where the lines, dolphins and the other fenders do not outweigh it, the ship would
+  // snap through to another equilibrium.
+  {
+    Vec6 scale;
+    scale << 1, 1, 1, 0.01, 0.01, 0.01;
+    Mat6 total = eq.mooring_stiffness;
+    if (options.include_hydrostatics) total += eq.hydrostatic_stiffness;
+    const Mat6 ks = scale.asDiagonal() * total * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Mat6> es(Mat6(0.5 * (ks + ks.transpose())));
+    eq.min_stiffness_eigenvalue_N_m = es.eigenvalues()[0];
+    eq.stable = es.eigenvalues()[0] > 0.0;
+    if (!eq.stable) {
+      const int dof = dominant_dof(es.eigenvectors().col(0));
+      eq.warnings.push_back(warning("equilibrium_unstable", kModeNames[dof],
+                                    "the static equilibrium is unstable: the total stiffness has a negative eigenvalue " +
+                                        fmt(es.eigenvalues()[0] / 1000.0, 1) + " kN/m (mode mostly " + kModeNames[dof] +
+                                        "; a fender on the falling branch of its reaction curve): the ship would snap "
+                                        "through to another equilibrium",
+                                    es.eigenvalues()[0], 0.0, "N/m"));
+    }
+  }
+
   eq.lines = model.line_states(u);
   eq.fenders = model.fender_states(u);
+  for (std::size_t k = 0; k < eq.fenders.size(); ++k) {
+    const FenderState& s = eq.fenders[k];
+    if (!(s.stiffness_N_m < 0.0)) continue;
+    // Negative tangent on the falling branch: the same reaction is reached at other deflections
+    // of the curve, so other equilibria may exist (the one found depends on the start).
+    const Fender& fender = model.design().jetty.fenders[k];
+    std::string others;
+    for (double d : fender.type->reaction_of_deflection.solutions(s.force_N / fender.units))
+      if (std::abs(d - s.deflection_m) > 1e-6) others += (others.empty() ? "" : ", ") + fmt(d, 3) + " m";
+    eq.warnings.push_back(warning("fender_negative_stiffness", "fender " + s.id,
+                                  "fender " + s.id + " is on the falling branch of its reaction curve at " +
+                                      fmt(s.deflection_m, 3) + " m (stiffness " + fmt(s.stiffness_N_m / 1000.0, 1) +
+                                      " kN/m); its reaction " + fmt(s.force_N / 1000.0, 1) +
+                                      " kN is also reached at " + (others.empty() ? std::string("no other deflection") : others) +
+                                      ": the equilibrium may not be unique",
+                                  s.stiffness_N_m, 0.0, "N/m"));
+  }
   const Mat3 R = rotation_matrix(u[3], u[4], u[5]);
   Mat3 dR[3];
   rotation_matrix_derivatives(u[3], u[4], u[5], dR[0], dR[1], dR[2]);

@@ -889,6 +889,15 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     model.set_element_std(element_std);
     r.equilibrium = solve_equilibrium(model, StaticOptions{}, &r.equilibrium.state);
   }
+  if (!r.equilibrium.stable)
+    r.warnings.push_back(warning("linearised_stiffness_unstable", "linearisation",
+                                 std::string("the ") + (equivalent ? "equivalent" : "tangent") +
+                                     " linear stiffness of the mooring is not positive definite (smallest eigenvalue " +
+                                     num(r.equilibrium.min_stiffness_eigenvalue_N_m / 1000.0, 4) +
+                                     " kN/m: a fender on the falling branch of its reaction curve): the linear system is "
+                                     "unstable and its frequency-domain response is not meaningful; check with moorspec "
+                                     "simulate" + (equivalent ? "" : " or use the equivalent linearisation"),
+                                 r.equilibrium.min_stiffness_eigenvalue_N_m, 0.0, "N/m"));
   if (equivalent) {
     // Drop the element rows from the reported spectra.
     const Eigen::Index nq = static_cast<Eigen::Index>(quantities.size());

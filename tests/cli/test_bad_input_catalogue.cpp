@@ -250,6 +250,17 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
   add_json(with("/ship/colour", "red"), {"/ship/colour", "unknown key"});
   add_json(with("/pretension_reference/loading_pct", 150), {"/pretension_reference/loading_pct"});
   add_json(with("/berth/side", "port-ish"), {"/berth/side"});
+  if (base.contains("fender_types") && base["fender_types"].contains("airblock-double")) {
+    // Buckling (non-monotone) fender curves are accepted; what the physics refuses is not (issue 15).
+    const std::string ft = "/fender_types/airblock-double";
+    add_json(with(ft + "/reaction_t", {0, 5.0, 11.5, 0.0, 46.0, 70.0, 100.0}),
+             {ft + "/reaction_t", "positive", "entry 3", "a compressed fender pushes"});
+    add_json(with(ft + "/reaction_t", {0, 5.0, 11.5, 27.0, 46.0, 70.0, 60.0}),
+             {ft + "/reaction_t", "last segment", "must rise", "entry 6"});
+    add_json(with(ft + "/reaction_t", {0, 5.0, 11.5, 27.0, 46.0, 100.0, 100.0}), {ft + "/reaction_t", "last segment"});
+    add_json(with(ft + "/reaction_t", {0, 5.0, 11.5, -2.0, 46.0, 70.0, 100.0}), {ft + "/reaction_t"});
+    add_json(with(ft + "/deflection_m", {0, 0.05, 0.1, 0.1, 0.3, 0.4, 0.5}), {ft + "/deflection_m", "increase strictly"});
+  }
   if (base.contains("jetty") && base["jetty"].contains("fenders") && !base["jetty"]["fenders"].empty()) {
     add_json(with("/jetty/fenders/0/units", 1.5), {"/jetty/fenders/0/units", "whole number"});
     add_json(with("/jetty/fenders/0/units", 9), {"/jetty/fenders/0/units"});

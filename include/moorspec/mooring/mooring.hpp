@@ -15,20 +15,35 @@
 
 namespace moorspec {
 
-/// A smooth monotone curve y(x) through tabulated points (Fritsch-Carlson monotone cubic Hermite),
-/// so that tangents (stiffnesses) are continuous and Newton iterations and finite-difference checks
-/// behave. Beyond the last point it continues linearly with the end slope; below the first point
-/// (x < x0) it is not defined and callers must handle it (slack line, fender out of contact).
+/// Which ordinates a tabulated curve accepts.
+enum class CurveShape {
+  non_decreasing,      ///< y non-decreasing (line characteristics; monotone fender curves)
+  piecewise_monotone,  ///< any y: the interpolant is monotone between consecutive points, with its
+                       ///< extrema at the points (fender curves with a buckling plateau)
+};
+
+/// A smooth curve y(x) through tabulated points (Fritsch-Carlson shape-preserving cubic Hermite,
+/// SIAM J. Numer. Anal. 17, 1980): monotone between consecutive points (zero tangent at a local
+/// extremum of the data), so a non-decreasing table gives a monotone curve and a curve that rises,
+/// falls and rises again (a buckling fender) never overshoots its points; tangents (stiffnesses)
+/// are continuous so that Newton iterations and finite-difference checks behave. Beyond the last
+/// point it continues linearly with the end slope; below the first point (x < x0) it is not defined
+/// and callers must handle it (slack line, fender out of contact).
 class MonotoneCurve {
  public:
   MonotoneCurve() = default;
-  /// x strictly increasing, y non-decreasing; throws std::invalid_argument otherwise.
-  MonotoneCurve(std::vector<double> x, std::vector<double> y);
+  /// x strictly increasing, y per `shape`; throws std::invalid_argument otherwise.
+  MonotoneCurve(std::vector<double> x, std::vector<double> y, CurveShape shape = CurveShape::non_decreasing);
 
   double value(double x) const;
   double slope(double x) const;
   /// Inverse x(y) for a strictly increasing curve (Newton with bisection safeguard).
   double inverse(double y) const;
+  /// Every x >= x0 with value(x) = y, ascending (one per monotone piece that crosses y, the
+  /// linear continuation included) [x units].
+  std::vector<double> solutions(double y) const;
+  /// True when the ordinates never fall.
+  bool non_decreasing() const;
 
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }

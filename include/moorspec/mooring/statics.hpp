@@ -106,6 +106,12 @@ struct Equilibrium {
   Mat6 added_mass_estimate = Mat6::Zero();
   int iterations = 0;
   double residual_norm = 0.0;
+  /// Smallest eigenvalue of the symmetric part of the scaled total stiffness (mooring +
+  /// hydrostatics, condensed; rotations as forces at 100 m) [N/m]; negative: an unstable
+  /// equilibrium (a fender on the falling branch of a buckling curve), warned as
+  /// `equilibrium_unstable`.
+  double min_stiffness_eigenvalue_N_m = 0.0;
+  bool stable = true;
   Eigen::VectorXd state;                 // full generalised displacement u (ship + dolphins)
   Diagnostics warnings;
 };
