@@ -57,7 +57,8 @@ TEST_CASE("equivalent linearisation: fender and line stds against the non-linear
                                                      << " %; worst equivalent " << 100 * worst_eq << " %");
   CHECK(n >= 10);
   CHECK(err_eq < err_tan);
-  CHECK(err_eq < 0.15);
+  CHECK(err_eq < 0.06);     // measured 3.0 % (tangent 15.5 %); a 20-minute record scatters the stds by ~2-3 %
+  CHECK(worst_eq < 0.15);  // measured 8.2 % (fender G)
   WARN("element std errors vs TD: tangent " << 100 * err_tan << " %, equivalent " << 100 * err_eq << " %, worst eq "
                                             << 100 * worst_eq << " %");
 }
