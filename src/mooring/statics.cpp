@@ -474,8 +474,10 @@ Equilibrium solve_equilibrium(const MooringModel& model, const StaticOptions& op
       if (F_try.allFinite() && F_try.norm() < (1 - 1e-4 * step) * r0) break;
       step *= 0.5;
     }
-    if (!(F_try.allFinite() && F_try.norm() < r0)) {
-      ptc_dt = 1.0;  // no descent along the Newton direction: pseudo-transient steps from here
+    if (!(F_try.allFinite() && F_try.norm() < r0) && scaled_residual(F) >= 100 * options.force_tolerance_N) {
+      // No descent along the Newton direction far from a root (below 100 x the tolerance the
+      // stalled step is accepted as before): pseudo-transient steps from here.
+      ptc_dt = 1.0;
       ptc_residual = r0;
       continue;
     }
