@@ -166,3 +166,29 @@ TEST_CASE("buckling fender in statics: the falling branch is named and an unstab
   }
   WARN("equilibria found on the falling branch: " << falling);
 }
+
+TEST_CASE("buckling fender curve: what the physics refuses is bad input naming the path", "[mooring][fender]") {
+  auto with_reaction = [](const std::vector<double>& r) {
+    nlohmann::json j = buckling_design();
+    j["fender_types"]["cell"]["reaction_kN"] = r;
+    return j;
+  };
+  auto message = [](const nlohmann::json& j) {
+    try {
+      design_from_json(j, "bad.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string zero = message(with_reaction({0, 1000, 0, 800, 3000}));
+  CHECK(zero.find("/fender_types/cell/reaction_kN") != std::string::npos);
+  CHECK(zero.find("a compressed fender pushes") != std::string::npos);
+  CHECK(zero.find("entry 2") != std::string::npos);
+  const std::string falling_end = message(with_reaction({0, 1000, 800, 900, 850}));
+  CHECK(falling_end.find("/fender_types/cell/reaction_kN") != std::string::npos);
+  CHECK(falling_end.find("last segment") != std::string::npos);
+  CHECK(message(with_reaction({0, 1000, 800, 900, 900})).find("last segment") != std::string::npos);
+  CHECK(message(with_reaction({0, 1000, -5, 900, 3000})).find("/fender_types/cell/reaction_kN") != std::string::npos);
+  CHECK(message(with_reaction({0, 1000, 800, 900, 3000})) == "accepted");
+}
