@@ -139,6 +139,37 @@ void MooringModel::check_line_lengths(const Eigen::VectorXd* u) const {
   }
 }
 
+void MooringModel::set_element_std(ElementMotionStd e) {
+  auto check = [&](const std::vector<double>& v, std::size_t n, const char* what) {
+    if (!v.empty() && v.size() != n)
+      throw ModelError(std::string("equivalent linearisation: ") + what + " std has " + std::to_string(v.size()) +
+                       " entries for " + std::to_string(n) + " elements");
+    for (double x : v)
+      if (!(std::isfinite(x) && x >= 0))
+        throw ModelError(std::string("equivalent linearisation: ") + what + " std " + fmt(x, 6) + " m must be finite and >= 0");
+  };
+  check(e.line_distance_m, lines_.size(), "line distance");
+  check(e.fender_deflection_m, design_->jetty.fenders.size(), "fender deflection");
+  element_std_ = std::move(e);
+}
+
+double MooringModel::line_tension(std::size_t i, double distance_m, double* stiffness_N_m) const {
+  const double s = i < element_std_.line_distance_m.size() ? element_std_.line_distance_m[i] : 0.0;
+  if (!(s > 0)) return lines_[i].tension(distance_m, stiffness_N_m);
+  const GaussianLinearisation g = lines_[i].expected_tension(distance_m, s);
+  if (stiffness_N_m) *stiffness_N_m = g.equivalent_stiffness;
+  return element_std_.expected_forces ? g.expected_force : lines_[i].tension(distance_m);
+}
+
+double MooringModel::fender_reaction(std::size_t i, double deflection_m, double* stiffness_N_m) const {
+  const Fender& f = design_->jetty.fenders[i];
+  const double s = i < element_std_.fender_deflection_m.size() ? element_std_.fender_deflection_m[i] : 0.0;
+  if (!(s > 0)) return f.reaction(deflection_m, stiffness_N_m);
+  const GaussianLinearisation g = f.expected_reaction(deflection_m, s);
+  if (stiffness_N_m) *stiffness_N_m = g.equivalent_stiffness;
+  return element_std_.expected_forces ? g.expected_force : f.reaction(deflection_m);
+}
+
 Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatrix<double>* tangent,
                                      bool include_hydrostatics) const {
   const int n = dof_count();
@@ -164,7 +195,7 @@ Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatr
     const double D = dvec.norm();
     const Vec3 e = dvec / D;
     double dT = 0;
-    const double T = line.tension(D, &dT);
+    const double T = line_tension(i, D, &dT);
     const Vec3 f = T * e;
     F.head<3>() += f;
     F.segment<3>(3) += a.cross(f);
@@ -202,13 +233,14 @@ Eigen::VectorXd MooringModel::forces(const Eigen::VectorXd& u, Eigen::SparseMatr
   const double sigma = design_->berth.side == "port" ? 1.0 : -1.0;
   const double half_beam = 0.5 * design_->ship.beam_m;
   const Vec3 ey = Vec3::UnitY();
-  for (const Fender& fender : design_->jetty.fenders) {
+  for (std::size_t fi = 0; fi < design_->jetty.fenders.size(); ++fi) {
+    const Fender& fender = design_->jetty.fenders[fi];
     const int dj = 6 + 2 * fender.dolphin_index;
     const Vec3 pf = fender.face_position_m + P * u.segment<2>(dj);
     const Vec3 s = R.transpose() * (pf - G);
     const double delta = half_beam - sigma * s.y();
     double kf = 0;
-    const double reaction = fender.reaction(delta, &kf);
+    const double reaction = fender_reaction(fi, delta, &kf);
     if (reaction <= 0 && kf <= 0) continue;
     const Vec3 nf = -sigma * (R * ey);
     const Vec3 f = reaction * nf;
@@ -266,7 +298,7 @@ std::vector<LineState> MooringModel::line_states(const Eigen::VectorXd& u) const
     const Vec3 dvec = s.hook_m - s.fairlead_m;
     s.distance_m = dvec.norm();
     s.unstretched_length_m = line.unstretched_length_m();
-    s.tension_N = line.tension(s.distance_m, &s.axial_stiffness_N_m);
+    s.tension_N = line_tension(i, s.distance_m, &s.axial_stiffness_N_m);
     s.slack = s.tension_N <= 0;
     const Vec3 e_ship = R.transpose() * (dvec / s.distance_m);
     s.horizontal_angle_deg = units::to_deg(std::atan2(e_ship.y(), e_ship.x()));
@@ -283,13 +315,14 @@ std::vector<FenderState> MooringModel::fender_states(const Eigen::VectorXd& u) c
   const Vec3 G = cog0_ + u.head<3>();
   const Mat3 R = rotation_matrix(u[3], u[4], u[5]);
   const double sigma = design_->berth.side == "port" ? 1.0 : -1.0;
-  for (const Fender& fender : design_->jetty.fenders) {
+  for (std::size_t fi = 0; fi < design_->jetty.fenders.size(); ++fi) {
+    const Fender& fender = design_->jetty.fenders[fi];
     FenderState s;
     s.id = fender.id;
     const Vec3 pf = fender.face_position_m + horizontal_embedding() * u.segment<2>(6 + 2 * fender.dolphin_index);
     const Vec3 local = R.transpose() * (pf - G);
     s.deflection_m = 0.5 * design_->ship.beam_m - sigma * local.y();
-    s.force_N = fender.reaction(s.deflection_m, &s.stiffness_N_m);
+    s.force_N = fender_reaction(fi, s.deflection_m, &s.stiffness_N_m);
     s.in_contact = s.deflection_m > 0;
     s.friction_capacity_N = fender.type->friction_coefficient * s.force_N;
     const double rated = fender.units * fender.type->rated_reaction_N;
@@ -397,6 +430,14 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
 
   Equilibrium eq;
   int it = 0;
+  // Pseudo-transient continuation (Kelley & Keyes, SIAM J. Numer. Anal. 35, 1998): where the
+  // Newton line search cannot reduce |F| (a buckling fender past its peak: the residual must grow
+  // before the ship reaches the next branch) the step solves (K + 2 D / dt) du = F, D the tangent's
+  // diagonal magnitude, a damped pseudo-dynamic step that follows the load through the
+  // snap-through to a stable state; dt (>= 1, the shift at most twice the diagonal) grows as the
+  // residual falls (switched evolution relaxation) and Newton resumes above 1e4.
+  double ptc_dt = 0.0;  // 0: Newton
+  double ptc_residual = 0.0;
   for (; it < options.max_iterations; ++it) {
     if (!F.allFinite()) throw ModelError(ModelErrorCode::not_converged, "non-finite forces during the equilibrium iteration (iteration " + std::to_string(it) + ")");
     if (scaled_residual(F) < options.force_tolerance_N) break;
@@ -414,7 +455,9 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
           return r;
         }();
         const Eigen::MatrixXd X = chol.solve(rhs);  // K_dd^-1 [K_ds, F_d]
-        const Mat6 Kc = Kd.topLeftCorner<6, 6>() - Kd.topRightCorner(6, nd) * X.leftCols(6);
+        Mat6 Kc = Kd.topLeftCorner<6, 6>() - Kd.topRightCorner(6, nd) * X.leftCols(6);
+        if (ptc_dt > 0)
+          for (int i = 0; i < 6; ++i) Kc(i, i) += (2.0 * std::abs(Kc(i, i)) + 1e-6) / ptc_dt;
         const Vec6 Fc = F.head<6>() - Kd.topRightCorner(6, nd) * X.col(6);
         Eigen::FullPivLU<Mat6> lu(Kc);
         if (!lu.isInvertible()) {
@@ -427,6 +470,19 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
         du = Eigen::MatrixXd(K).fullPivLu().solve(F);
       }
     }
+    if (ptc_dt > 0) {
+      // Pseudo-transient step: taken whole, at most 0.05 m (rotations as 100 m arms).
+      double big = 0;
+      for (int i = 0; i < 6; ++i) big = std::max(big, std::abs(du[i]) * (i >= 3 ? 100.0 : 1.0));
+      if (big > 0.05) du *= 0.05 / big;
+      u += du;
+      F = model.forces(u, &K, options.include_hydrostatics);
+      const double r = F.norm();
+      ptc_dt = std::max(1.0, ptc_dt * std::clamp(ptc_residual / std::max(r, 1e-300), 0.3, 3.0));
+      ptc_residual = r;
+      if (ptc_dt > 1e4) ptc_dt = 0.0;  // back to Newton
+      continue;
+    }
     // Backtracking line search on the residual (contact changes make the model only piecewise smooth).
     const double r0 = F.norm();
     double step = 1.0;
@@ -437,6 +493,13 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
       F_try = model.forces(u_try, &K_try, options.include_hydrostatics);
       if (F_try.allFinite() && F_try.norm() < (1 - 1e-4 * step) * r0) break;
       step *= 0.5;
+    }
+    if (!(F_try.allFinite() && F_try.norm() < r0) && scaled_residual(F) >= 100 * options.force_tolerance_N) {
+      // No descent along the Newton direction far from a root (below 100 x the tolerance the
+      // stalled step is accepted as before): pseudo-transient steps from here.
+      ptc_dt = 1.0;
+      ptc_residual = r0;
+      continue;
     }
     u = u_try;
     F = F_try;
@@ -471,8 +534,49 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
   Eigen::MatrixXd Td;
   eq.mooring_stiffness = condense_dolphins(Km, &Td);
 
+  // Stability (buckling fenders, issue 15): the equilibrium is stable when the total tangent
+  // stiffness is positive definite. A fender on the falling branch of its curve adds a negative
+  // stiffness; where the lines, dolphins and the other fenders do not outweigh it, the ship would
+  // snap through to another equilibrium.
+  {
+    Vec6 scale;
+    scale << 1, 1, 1, 0.01, 0.01, 0.01;
+    Mat6 total = eq.mooring_stiffness;
+    if (options.include_hydrostatics) total += eq.hydrostatic_stiffness;
+    const Mat6 ks = scale.asDiagonal() * total * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Mat6> es(Mat6(0.5 * (ks + ks.transpose())));
+    eq.min_stiffness_eigenvalue_N_m = es.eigenvalues()[0];
+    eq.stable = es.eigenvalues()[0] > 0.0;
+    if (!eq.stable) {
+      const int dof = dominant_dof(es.eigenvectors().col(0));
+      eq.warnings.push_back(warning("equilibrium_unstable", kModeNames[dof],
+                                    "the static equilibrium is unstable: the total stiffness has a negative eigenvalue " +
+                                        fmt(es.eigenvalues()[0] / 1000.0, 1) + " kN/m (mode mostly " + kModeNames[dof] +
+                                        "; a fender on the falling branch of its reaction curve): the ship would snap "
+                                        "through to another equilibrium",
+                                    es.eigenvalues()[0], 0.0, "N/m"));
+    }
+  }
+
   eq.lines = model.line_states(u);
   eq.fenders = model.fender_states(u);
+  for (std::size_t k = 0; k < eq.fenders.size(); ++k) {
+    const FenderState& s = eq.fenders[k];
+    if (!(s.stiffness_N_m < 0.0)) continue;
+    // Negative tangent on the falling branch: the same reaction is reached at other deflections
+    // of the curve, so other equilibria may exist (the one found depends on the start).
+    const Fender& fender = model.design().jetty.fenders[k];
+    std::string others;
+    for (double d : fender.type->reaction_of_deflection.solutions(s.force_N / fender.units))
+      if (std::abs(d - s.deflection_m) > 1e-6) others += (others.empty() ? "" : ", ") + fmt(d, 3) + " m";
+    eq.warnings.push_back(warning("fender_negative_stiffness", "fender " + s.id,
+                                  "fender " + s.id + " is on the falling branch of its reaction curve at " +
+                                      fmt(s.deflection_m, 3) + " m (stiffness " + fmt(s.stiffness_N_m / 1000.0, 1) +
+                                      " kN/m); its reaction " + fmt(s.force_N / 1000.0, 1) +
+                                      " kN is also reached at " + (others.empty() ? std::string("no other deflection") : others) +
+                                      ": the equilibrium may not be unique",
+                                  s.stiffness_N_m, 0.0, "N/m"));
+  }
   const Mat3 R = rotation_matrix(u[3], u[4], u[5]);
   Mat3 dR[3];
   rotation_matrix_derivatives(u[3], u[4], u[5], dR[0], dR[1], dR[2]);
@@ -488,6 +592,7 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
     const Eigen::Matrix<double, 1, 2> dD_dd = e.transpose() * P;
     const int dj = 2 * line.dolphin_index;
     const Eigen::Matrix<double, 1, 6> total = dD_dus + dD_dd * Td.middleRows(dj, 2);
+    s.distance_jacobian = total.transpose();
     s.tension_jacobian = s.axial_stiffness_N_m * total.transpose();
     // Report eq. B.4/B.5: k_i f f^T with directional cosines at the fairlead.
     Vec6 g;
@@ -518,6 +623,7 @@ Equilibrium solve_equilibrium_unchecked(const MooringModel& model, const StaticO
     const Vec3 pf = fender.face_position_m + P * u.segment<2>(6 + 2 * fender.dolphin_index);
     const DeflectionGradient dd = fender_deflection_gradient(R, dR, sigma, pf - G);
     const Eigen::Matrix<double, 1, 6> total = dd.ship + dd.dolphin * Td.middleRows(2 * fender.dolphin_index, 2);
+    s.deflection_jacobian = total.transpose();
     s.force_jacobian = s.stiffness_N_m * total.transpose();
     if (s.in_contact) {
       Vec6 g;

@@ -52,6 +52,9 @@ struct LineState {
   Vec3 fairlead_m = Vec3::Zero(), hook_m = Vec3::Zero();  // earth frame
   /// dT/du_ship [N/m, N/rad] with the dolphins condensed (their quasi-static deflection included).
   Vec6 tension_jacobian = Vec6::Zero();
+  /// dD/du_ship [-, m/rad]: the fairlead-hook distance per unit ship motion, dolphins condensed
+  /// (tension_jacobian = axial_stiffness_N_m * distance_jacobian).
+  Vec6 distance_jacobian = Vec6::Zero();
 };
 
 struct FenderState {
@@ -63,6 +66,19 @@ struct FenderState {
   double friction_capacity_N = 0.0;   // mu R: available shear (not in the static balance)
   double utilisation_pct_rated = 0.0;
   Vec6 force_jacobian = Vec6::Zero();  // dR/du_ship with the dolphins condensed
+  Vec6 deflection_jacobian = Vec6::Zero();  // d(deflection)/du_ship [-, m/rad], dolphins condensed
+};
+
+/// Standard deviations of the element coordinates (fairlead-hook distance of each line, deflection
+/// of each fender) [m] under which the model's element laws are replaced by their Gaussian
+/// expectations (equivalent linearisation, mooring/gaussian_linearisation.hpp): the tangent of
+/// every element is E[dF/dx] and, with `expected_forces`, its force E[F(x)] (the equilibrium then
+/// includes the mean offset shift of the non-linear laws). Empty lists or zeros: the laws
+/// themselves (tangent linearisation at the mean).
+struct ElementMotionStd {
+  std::vector<double> line_distance_m;     ///< per line of the model [m]
+  std::vector<double> fender_deflection_m; ///< per fender of the design [m]
+  bool expected_forces = true;
 };
 
 struct StaticOptions {
@@ -90,6 +106,12 @@ struct Equilibrium {
   Mat6 added_mass_estimate = Mat6::Zero();
   int iterations = 0;
   double residual_norm = 0.0;
+  /// Smallest eigenvalue of the symmetric part of the scaled total stiffness (mooring +
+  /// hydrostatics, condensed; rotations as forces at 100 m) [N/m]; negative: an unstable
+  /// equilibrium (a fender on the falling branch of a buckling curve), warned as
+  /// `equilibrium_unstable`.
+  double min_stiffness_eigenvalue_N_m = 0.0;
+  bool stable = true;
   Eigen::VectorXd state;                 // full generalised displacement u (ship + dolphins)
   Diagnostics warnings;
 };
@@ -127,6 +149,15 @@ class MooringModel {
   /// naming the line, its length and the strain it would need.
   void check_line_lengths(const Eigen::VectorXd* u = nullptr) const;
 
+  /// Equivalent linearisation of the element laws (see ElementMotionStd); sizes must match the
+  /// lines and fenders (ModelError otherwise), values finite and >= 0.
+  void set_element_std(ElementMotionStd element_std);
+  const ElementMotionStd& element_std() const { return element_std_; }
+  /// Tension [N] of line i at distance D [m] and its stiffness dT/dD [N/m], under the element std.
+  double line_tension(std::size_t line_index, double distance_m, double* stiffness_N_m) const;
+  /// Reaction [N] of fender i at a deflection [m] and its stiffness [N/m], under the element std.
+  double fender_reaction(std::size_t fender_index, double deflection_m, double* stiffness_N_m) const;
+
  private:
   const Design* design_;
   BerthCondition condition_;
@@ -134,6 +165,7 @@ class MooringModel {
   Mat6 hydrostatic_;
   Vec3 cog0_;
   std::vector<MooringLine> lines_;
+  ElementMotionStd element_std_;
 };
 
 /// Newton equilibrium of the full non-linear model (lines tension-only, fenders compression-only).
