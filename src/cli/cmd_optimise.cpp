@@ -66,6 +66,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (!a->quiet) std::cerr << "optimise: " << r.evaluations << " evaluations in " << fixed(r.seconds, 2) << " s; wrote " << a->out << "\n";
     if (a->json) {
       nlohmann::json out;
+      out["kind"] = "optimise";  // for `moorspec report`
       out["design"] = a->design;
       out["spec"] = a->spec;
       out["optimised_design"] = a->out;

@@ -45,8 +45,14 @@ CommandRegistration reg([](CLI::App& app) {
       if (!(std::abs(h) <= 720.0))
         throw InputError("<command line>", "--heading", "heading must be in [-720, 720] deg, got " + std::to_string(h).substr(0, 12));
     const MooredRaos raos = run_rao_case(c, a->headings_deg, so);
-    if (a->json) print_json(to_json(c, raos));
-    else std::cout << full_report(c, raos);
+    if (a->json) {
+      nlohmann::json j = to_json(c, raos);
+      j["kind"] = "rao";  // for `moorspec report`
+      print_json(j);
+    }
+    else {
+      std::cout << full_report(c, raos);
+    }
   });
 });
 

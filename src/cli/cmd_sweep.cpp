@@ -67,6 +67,7 @@ CommandRegistration reg([](CLI::App& app) {
     const SweepResult r = run_sweep(berth, ev, a->vary, a->from, a->to, a->steps);
     if (a->json) {
       nlohmann::json out;
+      out["kind"] = "sweep";  // for `moorspec report`
       out["design"] = a->design;
       out["hydro"] = berth.database.description;
       out["vary"] = r.vary;

@@ -75,6 +75,7 @@ CommandRegistration reg([](CLI::App& app) {
     if (other) pr = predict_campaign(*other, r.extension, hydro, o);
     if (a->json) {
       nlohmann::json j = validation_json(r);
+      j["kind"] = "validate";  // for `moorspec report`
       if (pr) j["predictions"] = predictions_json(*pr);
       print_json(j);
       return;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "moorspec/batch/session.hpp"
+#include "moorspec/core/json_input.hpp"
 #include "moorspec/report/svg.hpp"
 #include "report_kinds.hpp"
 
@@ -25,6 +26,10 @@ const KindRenderer kRenderers[] = {
     {"tide", render_tide},
     {"batch", render_batch},
     {"operability", render_operability},
+    {"validate", render_validate},
+    {"sweep", render_sweep},
+    {"optimise", render_optimise},
+    {"rao", render_rao},
 };
 
 const char* kStyle = R"CSS(
@@ -80,12 +85,26 @@ std::string result_kind(const nlohmann::json& j, const std::string& source) {
   if (j.contains("motions") && j.contains("natural_periods_s") && j.contains("lines")) return "response";
   if (j.contains("mooring_stiffness") && j.contains("equilibrium")) return "static";
   if (j.contains("table") && j.contains("line_ids")) return "tide";
-  throw InputError(source, "kind", "not a moorspec result of a known kind (no \"kind\" key and not a response, static or tide "
-                                   "result); known kinds: " + known);
+  if (j.contains("diagnosis") && j.contains("periods") && j.contains("errors_baseline")) return "validate";
+  if (j.contains("vary") && j.contains("points")) return "sweep";
+  if (j.contains("baseline") && j.contains("optimised") && j.contains("variables")) return "optimise";
+  if (j.contains("headings") && j.contains("omega_rad_s") && j.contains("equation")) return "rao";
+  throw InputError(source, "kind", "not a moorspec result of a known kind (no \"kind\" key and not a response, static, tide, "
+                                   "validate, sweep, optimise or rao result); known kinds: " + known);
 }
 
-std::string render_report(const nlohmann::json& j, const std::string& source, const ReportOptions& options) {
-  const std::string kind = result_kind(j, source);
+std::string render_report(const nlohmann::json& result, const std::string& source, const ReportOptions& options) {
+  const std::string kind = result_kind(result, source);
+  nlohmann::json with_raos;  // a response result with a `rao --json` file attached (--raos)
+  if (!options.raos_file.empty()) {
+    if (kind != "response")
+      throw InputError(options.raos_file, "", "--raos goes with a response result; " + source + " is of kind " + kind);
+    with_raos = result;
+    with_raos["raos"] = parse_json_file(options.raos_file);
+    if (result_kind(with_raos["raos"], options.raos_file) != "rao")
+      throw InputError(options.raos_file, "", "not a `moorspec rao --json` result (expected kind rao)");
+  }
+  const nlohmann::json& j = options.raos_file.empty() ? result : with_raos;
   ReportContext ctx;
   ctx.source = source;
   ctx.options = options;

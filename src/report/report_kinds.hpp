@@ -16,6 +16,10 @@ std::string render_static(const nlohmann::json& result, const ReportContext& con
 std::string render_tide(const nlohmann::json& result, const ReportContext& context);
 std::string render_batch(const nlohmann::json& result, const ReportContext& context);
 std::string render_operability(const nlohmann::json& result, const ReportContext& context);
+std::string render_validate(const nlohmann::json& result, const ReportContext& context);
+std::string render_sweep(const nlohmann::json& result, const ReportContext& context);
+std::string render_optimise(const nlohmann::json& result, const ReportContext& context);
+std::string render_rao(const nlohmann::json& result, const ReportContext& context);
 
 /// Helpers shared by the renderers.
 /// The static equilibrium of the design at the result's water level and loading (for the plan).
@@ -26,5 +30,12 @@ std::vector<std::pair<double, std::string>> line_wll(const Design& design);
 std::string criteria_table(const nlohmann::json& criteria_array);
 /// Number from a JSON value (NaN when absent or not a number).
 double number(const nlohmann::json& j, const char* key);
+/// Text of a JSON value: the string, "" when absent or null, else its JSON text.
+std::string text(const nlohmann::json& j, const char* key);
+/// The result's "warnings" (strings or diagnostics with a "message") as a list; "" when none.
+std::string warnings_section(const nlohmann::json& result);
+/// Plots of moored RAO amplitudes (a `rao --json` object): CoG translations, rotations, manifold and
+/// line tensions against the wave frequency, for up to `max_headings` of its headings.
+std::string rao_plots(const nlohmann::json& rao, std::size_t max_headings = 4);
 
 }  // namespace moorspec::report

@@ -11,6 +11,19 @@ double number(const nlohmann::json& j, const char* key) {
   return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
+std::string text(const nlohmann::json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || j[key].is_null()) return "";
+  return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+}
+
+std::string warnings_section(const nlohmann::json& r) {
+  if (!r.is_object() || !r.contains("warnings") || !r["warnings"].is_array() || r["warnings"].empty()) return "";
+  std::string h = "<h2>Warnings</h2>\n<ul>";
+  for (const auto& w : r["warnings"])
+    h += "<li>" + xml_escape(w.is_string() ? w.get<std::string>() : w.is_object() ? text(w, "message") : w.dump()) + "</li>";
+  return h + "</ul>\n";
+}
+
 Equilibrium equilibrium_at(const Design& design, const nlohmann::json& r) {
   BerthCondition c;
   if (r.contains("water_level_m") && r["water_level_m"].is_number()) c.water_level_m = r["water_level_m"];
@@ -41,7 +54,7 @@ std::string render_response(const nlohmann::json& r, const ReportContext& ctx) {
   std::string h;
   h += "<h2>Case</h2>\n<p>water level " + fmt(number(r, "water_level_m"), 2) + " m (chart datum), loading " +
        fmt(number(r, "loading_pct"), 0) + " %, draft " + fmt(number(r, "draft_m"), 2) + " m; hydro database: " +
-       xml_escape(r.value("hydro", "")) + "</p>\n";
+       xml_escape(text(r, "hydro")) + "</p>\n";
   if (r.contains("sea") && r["sea"].contains("systems"))
     for (const auto& s : r["sea"]["systems"]) h += "<p>sea: " + xml_escape(s.dump()) + "</p>\n";
   const nlohmann::json& lines = r["lines"];
@@ -123,16 +136,34 @@ std::string render_response(const nlohmann::json& r, const ReportContext& ctx) {
         tensions.push_back({"line " + std::to_string(id), w, v, "", false});
       }
     h += line_plot(tensions, {"Line tension spectra", "wave frequency ω [rad/s]", "S_T(ω) [kN² s/rad]", false, 660, 340});
+    if (s.contains("mu_rad_s") && !s["mu_rad_s"].empty() && s.contains("low_frequency") && !s["low_frequency"].empty()) {
+      const auto mu = s["mu_rad_s"].get<std::vector<double>>();
+      const auto& lf = s["low_frequency"];
+      std::vector<Series> lf_motions, lf_tensions;
+      for (const char* q : {"surge", "sway", "manifold.x", "manifold.y"})
+        if (lf.contains(q)) lf_motions.push_back({q, mu, lf[q].get<std::vector<double>>(), "", false});
+      for (int id : {1, 4, 8, 12, 15})
+        if (lf.contains("line " + std::to_string(id))) {
+          auto v = lf["line " + std::to_string(id)].get<std::vector<double>>();
+          for (double& x : v) x /= 1e6;  // N^2 -> kN^2
+          lf_tensions.push_back({"line " + std::to_string(id), mu, v, "", false});
+        }
+      h += line_plot(lf_motions, {"Low-frequency (slow-drift) motion spectra", "difference frequency μ [rad/s]", "S(μ) [m² s/rad]",
+                                  false, 660, 340});
+      h += line_plot(lf_tensions, {"Low-frequency line tension spectra", "difference frequency μ [rad/s]", "S_T(μ) [kN² s/rad]",
+                                   false, 660, 340});
+    }
   } else {
-    h += "<p class=\"note\">The result has no spectra: run <code>moorspec response ... --json --spectra</code>.</p>\n";
+    h += "<p class=\"note\">The result has no spectra: run <code>moorspec response ... --json --spectra</code>, or "
+         "<code>moorspec report --design DESIGN ...</code>.</p>\n";
   }
-  h += "<h2>RAOs</h2>\n<p class=\"note\">Not in a response result file: the RAO section needs <code>moorspec rao</code> "
-       "output, which the report does not read yet.</p>\n";
-  if (r.contains("warnings") && !r["warnings"].empty()) {
-    h += "<h2>Warnings</h2>\n<ul>";
-    for (const auto& w : r["warnings"]) h += "<li>" + xml_escape(w.get<std::string>()) + "</li>";
-    h += "</ul>\n";
-  }
+  h += "<h2>RAOs</h2>\n";
+  if (r.contains("raos") && r["raos"].contains("headings"))
+    h += rao_plots(r["raos"]);
+  else
+    h += "<p class=\"note\">The result has no RAOs: <code>moorspec report --design DESIGN [response options]</code> computes "
+         "them at the sea's directions, or give a <code>moorspec rao --json</code> file with <code>--raos</code>.</p>\n";
+  h += warnings_section(r);
   return h;
 }
 

@@ -114,6 +114,8 @@ TEST_CASE("catalogue: non-finite and out-of-range command-line values", "[bad-in
       {"static " + d, {"--water-level", "--loading"}},
       {"response " + d + " --hs 1 --tp 10", {"--hs", "--tp", "--gamma", "--direction", "--water-level", "--loading", "--lf-damping-pct"}},
       {"rao " + d, {"--water-level", "--loading", "--heading"}},
+      {"report --out " + work_dir() + "/never_report --design " + d + " --hs 1 --tp 10",
+       {"--hs", "--tp", "--gamma", "--direction", "--water-level", "--loading"}},
       {"yaw-estimate --depth 16 --direction 160 --tp 14 --hs 1", {"--depth", "--direction", "--tp", "--hs", "--tz", "--c-yaw"}},
       {"hull mesh --hull " + hull_path() + " --draft 9 --out " + work_dir() + "/never.gdf", {"--draft", "--kg", "--depth", "--min-period"}},
       {"hydro rao " + hydro_stem(), {"--min-period", "--heading"}},
@@ -164,6 +166,19 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"static " + d + " --loading -1", {"loading"}},
       {"static " + d + " --external-force 1,2,3", {"--external-force"}},
       {"rao " + d + " --heading 1e300", {"--heading", "720"}},
+      // report: a result file or --design with the response options, not both, not neither.
+      {"report --out " + out + "/never_report", {"result", "--design"}},
+      {"report " + d + " --design " + d + " --hs 1 --tp 12 --out " + out + "/never_report", {"--design", "not both"}},
+      {"report --design " + d + " --out " + out + "/never_report", {"--sea"}},
+      {"report --design " + d + " --hs 1 --out " + out + "/never_report", {"--tp"}},
+      {"report --design " + d + " --hs 1 --tp 12 --slow-drift maybe --out " + out + "/never_report", {"--slow-drift"}},
+      {"report " + write_file("report_static.json", R"({"kind": "static", "lines": [], "fenders": []})") + " --hs 1 --out " + out +
+           "/never_report", {"--hs", "--design"}},
+      {"report " + write_file("report_static2.json", R"({"kind": "static", "lines": [], "fenders": []})") + " --raos " +
+           write_file("report_rao.json", R"({"kind": "rao"})") + " --out " + out + "/never_report", {"--raos", "response"}},
+      {"report " + write_file("report_resp.json", R"({"kind": "response"})") + " --raos " +
+           write_file("report_notrao.json", R"({"kind": "sweep", "vary": "k66", "points": []})") + " --out " + out + "/never_report",
+       {"report_notrao.json", "rao"}},
       {"yaw-estimate --depth 16 --direction 160 --tp 14 --hs 1 --c-yaw -1", {"--c-yaw"}},
       {"yaw-estimate --depth 16 --direction 160 --tp 14 --hs 1 --c-yaw 0", {"--c-yaw"}},
       {"yaw-estimate --depth 16 --direction 160 --tp 14 --hs 1 --c-yaw 1", {"--c-yaw"}},

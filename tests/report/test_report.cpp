@@ -5,6 +5,8 @@
 #include "moorspec/report/svg.hpp"
 #include <filesystem>
 
+#include "moorspec/response/berth_case.hpp"
+#include "run_cli.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -15,10 +17,15 @@ TEST_CASE("result kinds: the kind key, legacy keys, unknown kinds") {
   CHECK(result_kind({{"motions", 1}, {"natural_periods_s", 1}, {"lines", 1}}, "x.json") == "response");
   CHECK(result_kind({{"mooring_stiffness", 1}, {"equilibrium", 1}}, "x.json") == "static");
   CHECK(result_kind({{"table", 1}, {"line_ids", 1}}, "x.json") == "tide");
-  CHECK_THROWS_AS(result_kind({{"kind", "optimise"}}, "x.json"), InputError);
+  CHECK(result_kind({{"kind", "optimise"}}, "x.json") == "optimise");
+  CHECK(result_kind({{"vary", "k66"}, {"points", 1}}, "x.json") == "sweep");
+  CHECK(result_kind({{"baseline", 1}, {"optimised", 1}, {"variables", 1}}, "x.json") == "optimise");
+  CHECK(result_kind({{"diagnosis", 1}, {"periods", 1}, {"errors_baseline", 1}}, "x.json") == "validate");
+  CHECK(result_kind({{"headings", 1}, {"omega_rad_s", 1}, {"equation", 1}}, "x.json") == "rao");
+  CHECK_THROWS_AS(result_kind({{"kind", "simulate"}}, "x.json"), InputError);
   CHECK_THROWS_AS(result_kind(nlohmann::json::array(), "x.json"), InputError);
   try {
-    result_kind({{"kind", "optimise"}}, "x.json");
+    result_kind({{"kind", "simulate"}}, "x.json");
   } catch (const InputError& e) {
     const std::string m = e.what();
     CHECK(m.find("x.json") != std::string::npos);
@@ -60,4 +67,35 @@ TEST_CASE("utilisation colours: green at 0, red at 100 %, dark red above") {
   CHECK(utilisation_colour(1.0) == "#e60000");
   CHECK(utilisation_colour(1.2) == "#7f0000");
   CHECK(utilisation_colour(std::nan("")) == "#888888");
+}
+
+TEST_CASE("report --design runs the same case as `moorspec response --json --spectra` and adds RAOs at the sea's direction") {
+  const std::string design = test::source_path("designs/withnell-bay/design.json");
+  std::string out, err;
+  REQUIRE(test::run_cli("response " + design + " --hs 0.6 --tp 13 --direction 200 --json --spectra", &out, &err) == 0);
+  const nlohmann::json cli = nlohmann::json::parse(out);
+  response::CaseRequest q;
+  q.design_path = design;
+  q.require_database = true;
+  const response::BerthCase c = response::prepare_case(q);
+  const auto sea = waves::sea_state_from_parameters(0.6, 13, 3.3, 200, "none");
+  const nlohmann::json doc = response_document(c, sea);
+  CHECK(doc["kind"] == "response");
+  REQUIRE(doc["lines"].size() == cli["lines"].size());
+  for (std::size_t i = 0; i < cli["lines"].size(); ++i) {
+    INFO("line " << i + 1);
+    // The same library call: equal to the printed digits (the CLI's JSON has 17 significant).
+    CHECK(doc["lines"][i]["max_3h_t"].get<double>() == Approx(cli["lines"][i]["max_3h_t"].get<double>()).epsilon(1e-12));
+  }
+  CHECK(doc["spectra"]["wave_frequency"].contains("line 1"));
+  REQUIRE(doc["raos"]["headings"].size() == 1);
+  CHECK(doc["raos"]["headings"][0]["direction_deg"].get<double>() == Approx(200.0));
+  CHECK(result_kind(doc["raos"], "raos") == "rao");
+  // The RAO's sway amplitude at the lowest frequency tends to the quasi-static offset per metre of
+  // wave, finite and positive; the page has the RAO plots.
+  const auto sway = doc["raos"]["headings"][0]["sway"]["amplitude"].get<std::vector<double>>();
+  CHECK(std::isfinite(sway.front()));
+  const std::string html = render_report(doc, "doc.json");
+  CHECK(html.find("RAOs, direction 200.0 deg") != std::string::npos);
+  CHECK(html.find("Low-frequency (slow-drift) motion spectra") != std::string::npos);
 }

@@ -11,7 +11,9 @@
 #include <png.h>
 #endif
 
+#include "moorspec/validation/diagnosis.hpp"
 #include "run_cli.hpp"
+#include "test_paths.hpp"
 
 using namespace moorspec;
 
@@ -132,13 +134,135 @@ TEST_CASE("operability report in headless Chromium shows the downtime rose and t
   CHECK(dom.find("OCIMF") != std::string::npos);
 }
 
+namespace {
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+// Renders RESULT into DIR with `moorspec report` (extra options appended) and returns Chromium's DOM.
+std::string report_dom(const std::string& report_args, const std::string& dir, const std::string& tag) {
+  std::string out, err;
+  INFO("report " << report_args << ": " << err);
+  REQUIRE(test::run_cli("report " + report_args + " --out " + dir, &out, &err) == 0);
+  const std::string html = dir + "/report.html";
+  const std::string page = test::slurp(html);
+  CHECK(page.find("<script") == std::string::npos);
+  CHECK(page.find("http://") == page.find("http://www.w3.org/2000/svg"));
+  const std::string dom_file = "/tmp/moorspec_report_dom_" + tag + ".html";
+  REQUIRE(chromium("--dump-dom", html, dom_file, tag) == 0);
+  const std::string dom = test::slurp(dom_file);
+  REQUIRE(dom.size() > 1000);
+  CHECK(dom.find("class=\"legend\"") != std::string::npos);
+  CHECK(dom.find("class=\"axis-title\"") != std::string::npos);
+  return dom;
+}
+
+}  // namespace
+
+TEST_CASE("sweep, optimise, validate and rao results and report --design render in headless Chromium") {
+  if (!have_chromium()) {
+    WARN("chromium is not installed: browser test not run");
+    return;
+  }
+  const std::string design = test::source_path("designs/withnell-bay/design.json");
+  const std::string dir = test::source_path("designs/withnell-bay");
+  std::string out, err;
+  SECTION("sweep: the fig. 8.5 curves and the table of points") {
+    REQUIRE(test::run_cli("sweep " + design + " --vary k66 --from 2 --to 40 --steps 6 --hs 0.5 --tp 14 --direction 190 --json", &out,
+                          &err) == 0);
+    REQUIRE(nlohmann::json::parse(out).value("kind", "") == "sweep");
+    std::ofstream("/tmp/moorspec_report_sweep.json") << out;
+    const std::string dom = report_dom("/tmp/moorspec_report_sweep.json", "/tmp/moorspec_report_sweep_dir", "sweep");
+    CHECK(dom.find("Yaw against k66") != std::string::npos);
+    CHECK(dom.find("Natural periods against k66") != std::string::npos);
+    CHECK(dom.find("k66 [GN m/rad]") != std::string::npos);
+    CHECK(dom.find("breast fwd") != std::string::npos);
+    CHECK(count_of(dom, "class=\"plot\"") + count_of(dom, "class=\"plot ") >= 4);
+  }
+  SECTION("optimise: before and after, convergence, both berth plans") {
+    nlohmann::json spec = nlohmann::json::parse(test::slurp(dir + "/optimisation-swell.json"));
+    spec["algorithm"]["max_evaluations"] = 30;
+    std::ofstream("/tmp/moorspec_report_opt_spec.json") << spec.dump();
+    REQUIRE(test::run_cli("optimise " + design + " --spec /tmp/moorspec_report_opt_spec.json --seas " + dir +
+                              "/swell-seas.json --out /tmp/moorspec_report_opt_design.json --json --quiet",
+                          &out, &err) == 0);
+    REQUIRE(nlohmann::json::parse(out).value("kind", "") == "optimise");
+    std::ofstream("/tmp/moorspec_report_opt.json") << out;
+    const std::string dom = report_dom("/tmp/moorspec_report_opt.json", "/tmp/moorspec_report_opt_dir", "opt");
+    CHECK(dom.find("Variables: before and after") != std::string::npos);
+    CHECK(dom.find("group:breast fwd.stiffness_scale") != std::string::npos);
+    CHECK(dom.find("Objective against evaluations") != std::string::npos);
+    CHECK(dom.find("Baseline: worst") != std::string::npos);
+    CHECK(dom.find("Optimised: worst") != std::string::npos);
+    CHECK(count_of(dom, "class=\"line-label\"") == 32);  // 16 lines in each of the two plans
+    CHECK(dom.find("MEG4") != std::string::npos);
+  }
+  SECTION("validate: error tables and measured-against-predicted scatter per line group") {
+    // The validation's own JSON writer on the baseline predictions of the Withnell Bay campaign (the
+    // diagnosis search takes ~100 s and is left out here; its table is the same html_table, and
+    // was looked at on a full `moorspec validate --json` run).
+    // Two of its swell periods keep this to seconds.
+    nlohmann::json campaign = nlohmann::json::parse(test::slurp(dir + "/campaign-1996.json"));
+    campaign["design"] = design;
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& p : campaign["periods"])
+      if (p["id"] == "jul21" || p["id"] == "jul28") kept.push_back(p);
+    REQUIRE(kept.size() == 2);
+    campaign["periods"] = kept;
+    std::ofstream("/tmp/moorspec_report_campaign.json") << campaign.dump();
+    const validation::Campaign c = validation::read_campaign("/tmp/moorspec_report_campaign.json");
+    validation::ValidationOptions o;
+    o.prediction.sampled_intervals = 16;  // the record-sampling correction, short (not what is tested here)
+    nlohmann::json j = validation::validation_json(validation::predict_campaign(c, {}, test::source_path("hydro"), o));
+    j["kind"] = "validate";
+    std::ofstream("/tmp/moorspec_report_validate.json") << j.dump();
+    const std::string dom = report_dom("/tmp/moorspec_report_validate.json", "/tmp/moorspec_report_validate_dir", "validate");
+    CHECK(dom.find("Measured against predicted, per line group") != std::string::npos);
+    CHECK(dom.find("predicted = measured") != std::string::npos);
+    CHECK(dom.find("measured [t]") != std::string::npos);
+    for (const char* g : {"head", "breast fwd", "spring fwd", "spring aft", "breast aft", "stern"}) {
+      INFO("group " << g);
+      CHECK(count_of(dom, std::string(">") + g + "</text>") >= 2);  // in the legends of the scatters
+    }
+    CHECK(dom.find("Errors of the 10-minute mean maxima") != std::string::npos);
+    CHECK(dom.find("TERMSIM") != std::string::npos);
+  }
+  SECTION("rao: moored RAOs at the requested heading") {
+    REQUIRE(test::run_cli("rao " + design + " --heading 190 --json", &out, &err) == 0);
+    std::ofstream("/tmp/moorspec_report_rao.json") << out;
+    const std::string dom = report_dom("/tmp/moorspec_report_rao.json", "/tmp/moorspec_report_rao_dir", "rao");
+    CHECK(dom.find("RAOs, direction 190.0 deg") != std::string::npos);
+    CHECK(dom.find("amplitude [deg/m]") != std::string::npos);
+    CHECK(dom.find("amplitude [kN/m]") != std::string::npos);
+  }
+  SECTION("report --design: the response run here, with spectra and RAOs") {
+    const std::string crit = dir + "/criteria.json";
+    const std::string dom = report_dom("--design " + design + " --hs 0.5 --tp 14 --direction 190 --criteria " + crit,
+                                       "/tmp/moorspec_report_design_dir", "design");
+    for (int id = 1; id <= 16; ++id) {
+      INFO("line label " << id);
+      CHECK(dom.find("font-weight=\"bold\">" + std::to_string(id) + "</text>") != std::string::npos);
+    }
+    CHECK(dom.find("Wave-frequency motion spectra") != std::string::npos);
+    CHECK(dom.find("Low-frequency (slow-drift) motion spectra") != std::string::npos);
+    CHECK(dom.find("difference frequency μ [rad/s]") != std::string::npos);
+    CHECK(dom.find("RAOs, direction 190.0 deg") != std::string::npos);
+    CHECK(dom.find("The result has no RAOs") == std::string::npos);
+    CHECK(dom.find("PIANC") != std::string::npos);
+  }
+}
+
 TEST_CASE("report of an unknown kind or a non-result file: exit 2 naming the file and the known kinds") {
-  std::ofstream("/tmp/moorspec_report_unknown.json") << R"({"kind": "sweep", "x": 1})";
+  std::ofstream("/tmp/moorspec_report_unknown.json") << R"({"kind": "simulate", "x": 1})";
   std::string out, err;
   CHECK(test::run_cli("report /tmp/moorspec_report_unknown.json --out /tmp/moorspec_report_unknown_dir", &out, &err) == 2);
   CHECK(err.find("moorspec_report_unknown.json") != std::string::npos);
-  CHECK(err.find("sweep") != std::string::npos);
+  CHECK(err.find("simulate") != std::string::npos);
   CHECK(err.find("response") != std::string::npos);
+  CHECK(err.find("sweep") != std::string::npos);
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
   std::ofstream("/tmp/moorspec_report_nokind.json") << R"({"x": 1})";
   CHECK(test::run_cli("report /tmp/moorspec_report_nokind.json --out /tmp/moorspec_report_unknown_dir", &out, &err) == 2);

@@ -1,11 +1,13 @@
 // HTML reports of moorspec results (issue 12): one self-contained file (inline SVG and CSS, no
 // scripts, no network) per result document, chosen by the document's "kind".
 //
-// Kinds: "response", "static", "tide", "batch", "operability". Files written before the kind key
-// existed are recognised by their keys (response: motions + natural_periods_s; static:
-// mooring_stiffness + equilibrium; tide: table + line_ids). Adding a kind (validate, sweep,
-// optimise, ...) is one renderer function in its own src/report/report_<kind>.cpp and one line in
-// the table of src/report/report.cpp (docs/report.md).
+// Kinds: "response", "static", "tide", "batch", "operability", "validate", "sweep", "optimise",
+// "rao". Files written before the kind key existed are recognised by their keys (response:
+// motions + natural_periods_s; static: mooring_stiffness + equilibrium; tide: table + line_ids;
+// validate: diagnosis + periods + errors_baseline; sweep: vary + points; optimise: baseline +
+// optimised + variables; rao: headings + omega_rad_s + equation). Adding a kind is one renderer
+// function in its own src/report/report_<kind>.cpp and one line in the table of
+// src/report/report.cpp (docs/report.md).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@
 
 #include "moorspec/batch/batch.hpp"
 #include "moorspec/criteria/criteria.hpp"
+#include "moorspec/response/berth_case.hpp"
 
 namespace moorspec::report {
 
@@ -25,6 +28,8 @@ struct ReportOptions {
   /// working directory: the result file's directory first, then these (e.g. the repository).
   std::vector<std::string> design_search_dirs;
   std::string design_file;    ///< optional: use this design instead of the one the result names
+  /// optional: a `moorspec rao --json` file shown as the RAO section of a response report
+  std::string raos_file;
 };
 
 /// What a renderer gets: the result, where it came from, and the design it names (loaded with its
@@ -49,6 +54,13 @@ std::string render_report(const nlohmann::json& result, const std::string& sourc
 /// Writes DIR/report.html (creating DIR); returns the file's path. InputError when it cannot.
 std::string write_report(const nlohmann::json& result, const std::string& source, const std::string& out_dir,
                          const ReportOptions& options = {});
+
+/// The document `moorspec report --design` renders (kind "response"): the case's response through
+/// the case layer (response::run_response_case, response::to_json with the spectra) and the moored
+/// RAOs at the mean direction of each of the sea's wave systems under "raos" (response::run_rao_case
+/// with the same system options).
+nlohmann::json response_document(const response::BerthCase& c, const waves::DirectionalSeaState& sea,
+                                 const response::ResponseOptions& options = {});
 
 // --- building blocks (used by the renderers; public for the tests) ------------------------------
 
