@@ -5,6 +5,7 @@
 
 #include "case_request.hpp"
 #include "common.hpp"
+#include "moorspec/response/csv_export.hpp"
 #include "moorspec/response/response.hpp"
 #include "registry.hpp"
 
@@ -17,6 +18,7 @@ struct RaoArgs {
   std::string design, hydro, hydrostatics = "design";
   double water_level_m = 0.0, loading_pct = 50.0;
   std::vector<double> headings_deg;
+  std::string csv;
   bool json = false;
   bool force_hydro = false;
 };
@@ -31,6 +33,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--heading", a->headings_deg, "wave direction(s) relative to the ship [deg] (default: the database's)");
   sub->add_option("--hydrostatics", a->hydrostatics, "design | database");
   sub->add_flag("--json", a->json, "print one JSON object");
+  sub->add_option("--csv", a->csv, "also write the RAOs as CSV here (amplitude and phase per quantity, units in the header)");
   sub->add_flag("--force-hydro", a->force_hydro, kForceHydroHelp);
   sub->callback([a, sub] {
     if (a->hydrostatics != "design" && a->hydrostatics != "database")
@@ -45,6 +48,7 @@ CommandRegistration reg([](CLI::App& app) {
       if (!(std::abs(h) <= 720.0))
         throw InputError("<command line>", "--heading", "heading must be in [-720, 720] deg, got " + std::to_string(h).substr(0, 12));
     const MooredRaos raos = run_rao_case(c, a->headings_deg, so);
+    if (!a->csv.empty()) write_text_file(a->csv, "--csv", rao_csv(c, raos));
     if (a->json) {
       nlohmann::json j = to_json(c, raos);
       j["kind"] = "rao";  // for `moorspec report`

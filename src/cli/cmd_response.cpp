@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "moorspec/response/csv_export.hpp"
 #include "moorspec/response/response.hpp"
 #include "registry.hpp"
 #include "response_args.hpp"
@@ -16,6 +17,7 @@ struct ResponseCommandArgs {
   std::string design;
   ResponseArgs response;
   bool spectra = false, json = false;
+  std::string csv_spectra;
 };
 
 CommandRegistration reg([](CLI::App& app) {
@@ -25,12 +27,15 @@ CommandRegistration reg([](CLI::App& app) {
   a->response.add_options(sub);
   sub->add_flag("--spectra", a->spectra, "include the response spectra in the JSON");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
+  sub->add_option("--csv-spectra", a->csv_spectra,
+                  "also write the response spectra as CSV here (wave- and low-frequency bands, SI units in the header)");
   map_option_to_field(sub, "--lf-damping-pct", "DriftOptions::extra_damping_ratio");
   sub->callback([a, sub] {
     const waves::DirectionalSeaState sea = a->response.sea_state(*sub);
     const ResponseOptions o = a->response.options(*sub, sea);
     const BerthCase c = prepare_case(a->response.request(*sub, a->design));
     const ResponseResult r = run_response_case(c, sea, o);
+    if (!a->csv_spectra.empty()) write_text_file(a->csv_spectra, "--csv-spectra", spectra_csv(c, r));
     if (a->json) print_json(to_json(c, sea, r, a->spectra));
     else std::cout << full_report(c, r);
   });

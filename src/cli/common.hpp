@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -54,6 +55,13 @@ inline std::string fixed(double v, int precision) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(precision) << v;
   return o.str();
+}
+
+/// Writes `text` to `path` (an output file given by `option`); InputError naming both when it cannot.
+inline void write_text_file(const std::string& path, const std::string& option, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  if (f) f << text;
+  if (!f) throw InputError(path, option, "cannot write the output file (does its directory exist?)");
 }
 
 }  // namespace moorspec::cli

@@ -166,6 +166,10 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"static " + d + " --loading -1", {"loading"}},
       {"static " + d + " --external-force 1,2,3", {"--external-force"}},
       {"rao " + d + " --heading 1e300", {"--heading", "720"}},
+      // CSV outputs (rao --csv, response --csv-spectra): an unwritable path names the option and file.
+      {"rao " + d + " --heading 190 --csv " + out + "/no-such-dir/raos.csv", {"--csv", "no-such-dir/raos.csv", "cannot write"}},
+      {"response " + d + " --hs 1 --tp 12 --no-drift --csv-spectra " + out + "/no-such-dir/s.csv",
+       {"--csv-spectra", "no-such-dir/s.csv"}},
       // report: a result file or --design with the response options, not both, not neither.
       {"report --out " + out + "/never_report", {"result", "--design"}},
       {"report " + d + " --design " + d + " --hs 1 --tp 12 --out " + out + "/never_report", {"--design", "not both"}},
