@@ -68,6 +68,19 @@ int main(int argc, char** argv) {
   const double t1 = seconds_since(t0), c1 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0;
   std::printf("  1 thread:  %d cases, wall %.3f s = %.4f ms per sea state, thread CPU %.4f ms per sea state (%zu ok)\n", n1,
               t1, 1e3 * t1 / n1, 1e3 * c1 / n1, ok);
+  {
+    // The same subset without the slow drift (the fast path before fast_drift.hpp), same run.
+    batch::BatchJob wave_job = job;
+    wave_job.options.slow_drift = false;
+    batch::BatchSession wave(wave_job, sub);
+    std::size_t ok_wave = 0;
+    const auto tw = Clock::now();
+    const double cw0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    for (const auto& c : sub) ok_wave += wave.runner().run_case(c, ws).ok;
+    const double tw1 = seconds_since(tw), cw1 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - cw0;
+    std::printf("  1 thread, no slow drift (--no-drift): wall %.4f ms, thread CPU %.4f ms per sea state (%zu ok)\n",
+                1e3 * tw1 / n1, 1e3 * cw1 / n1, ok_wave);
+  }
   job.options.threads = threads;
   batch::BatchSession parallel(job, cases);
   t0 = Clock::now();

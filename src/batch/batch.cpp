@@ -72,6 +72,10 @@ BatchRunner::BatchRunner(const Design& design, BatchOptions options, const crite
 std::string BatchRunner::model_description() const {
   if (options_.full_response)
     return "full response per case (response::analyse: wave frequency + mean and slow drift; equals `moorspec response`)";
+  if (options_.slow_drift)
+    return "fast path (fixed grid step " + num(options_.omega_step_rad_s, 3) +
+           " rad/s + resonance refinement; Newman slow drift, mean drift linearised: equals `moorspec response "
+           "--slow-drift newman` within the tolerance of docs/batch.md)";
   return "wave-frequency fast path (fixed grid step " + num(options_.omega_step_rad_s, 3) +
          " rad/s + resonance refinement; no mean or slow drift: equals `moorspec response --no-drift` to the grid difference)";
 }
@@ -124,6 +128,17 @@ void BatchRunner::build_condition(ConditionModel& m) const {
     t.output.resize(0, 0);
     t.motion.clear();
     m.headings = std::move(t);
+    if (options_.slow_drift) {
+      FastDriftOptions fo;
+      fo.omega_step_rad_s = options_.drift_step_rad_s;
+      fo.drift = options_.response.drift;
+      m.drift = build_fast_drift(*m.database, m.system, m.modes, m.headings, response::quantity_rows(m.quantities), fo);
+      // Named points keep a zero mean, as in response::analyse (their offsets are the motions').
+      for (std::size_t q = 0; q < m.quantities.size(); ++q)
+        if (m.quantities[q].kind == response::QuantityKind::point)
+          for (int p = 0; p < 3; ++p) m.drift.mean_per_force[q * 3 + static_cast<std::size_t>(p)] = 0.0;
+      m.warnings.push_back(m.drift.note);
+    }
   } catch (const std::exception& e) {
     m.error = "condition water level " + num(m.water_level_m, 4) + " m, loading " + num(m.loading_pct, 4) + " %: " + e.what();
   }
@@ -174,6 +189,7 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
   ws.m1.assign(nq, 0.0);
   ws.m2.assign(nq, 0.0);
   ws.m4.assign(nq, 0.0);
+  ws.mean_shift.assign(nq, 0.0);
 
   // The spectrum on the grid (no quadrature: alpha from the table) and its energy in range.
   const double alpha = scale_.alpha(c.gamma);
@@ -232,6 +248,11 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
       ws.m4[q] += k4 * y[q];
     }
   }
+  // Slow drift (Newman) and the linearised mean drift (fast_drift.hpp).
+  if (m.drift.enabled)
+    add_slow_drift(m.drift, m.headings, c.hs_m, c.tp_s, c.gamma, alpha, mean, spreading_.offsets(c.spreading),
+                   c.spreading.rfind("two-direction", 0) == 0, ws.drift, ws.m0.data(), ws.m1.data(), ws.m2.data(),
+                   ws.m4.data(), ws.mean_shift.data());
   ws.statistics.resize(nq);
   for (std::size_t q = 0; q < nq; ++q) {
     statistics::SpectralMoments mo;
@@ -239,7 +260,7 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
     mo.m1 = ws.m1[q];
     mo.m2 = ws.m2[q];
     mo.m4 = ws.m4[q];
-    ws.statistics[q] = response::quantity_statistics(mo, m.quantities[q].mean, options_.statistics);
+    ws.statistics[q] = response::quantity_statistics(mo, m.quantities[q].mean + ws.mean_shift[q], options_.statistics);
   }
 }
 

@@ -14,7 +14,7 @@ namespace moorspec::cli::batchcli {
 struct RunArgs {
   std::string design, hydro, criteria, shard = "1/1";
   int threads = 1;
-  bool full = false, quiet = false, progress = false;
+  bool full = false, quiet = false, progress = false, no_drift = false;
   double omega_step_rad_s = 0.01;
 };
 
@@ -24,6 +24,7 @@ inline void add_run_options(CLI::App* sub, const std::shared_ptr<RunArgs>& a) {
   sub->add_option("--threads", a->threads, "worker threads (default 1)");
   sub->add_option("--omega-step", a->omega_step_rad_s, "fast path: uniform frequency step [rad/s] (default 0.01)");
   sub->add_flag("--full", a->full, "run the full response per case (slow drift included; about 1000x slower)");
+  sub->add_flag("--no-drift", a->no_drift, "fast path: wave-frequency response only (no mean or slow drift)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
 }
@@ -37,6 +38,7 @@ inline batch::BatchJob make_job(const RunArgs& a, const std::string& cases_file)
   job.options.hydro = a.hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a.hydro;
   job.options.threads = a.threads;
   job.options.full_response = a.full;
+  job.options.slow_drift = !a.no_drift;
   job.options.omega_step_rad_s = a.omega_step_rad_s;
   return job;
 }

@@ -32,6 +32,7 @@ batch::BatchJob job(int threads = 1) {
   j.cases_file = "cases.csv";
   j.options.hydro = test::source_path("hydro");
   j.options.threads = threads;
+  j.options.slow_drift = false;  // these tests are of the wave-frequency path; drift: below
   return j;
 }
 
@@ -175,4 +176,65 @@ TEST_CASE("shard specs: k/N with 1 <= k <= N") {
   CHECK(!s.contains(0));
   CHECK(s.contains(1));
   CHECK(s.contains(4));
+}
+
+TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the same case") {
+  // The fast path's drift (fast_drift.hpp) against the full path with Newman's approximation:
+  // the mean drift enters the means linearly and the WF transfer functions stay those without
+  // drift; the grids are the batch's. The LF part alone is the fast path's variance with drift
+  // minus without. Bounds: the measured worst rounded up (docs/batch.md). "edge" is a condition
+  // where the mooring stiffness changes within the drift offset (water level -1.1 m, laden):
+  // there the linearised mean drift misses the full path's new equilibrium; measured, reported.
+  batch::BatchJob j = job();
+  j.options.slow_drift = true;
+  const std::string csv =
+      "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+      "swell,1.0,14,3.3,190,none,0,50\n"
+      "spread,1.2,13,2,170,cos2s:15:9,0,50\n"
+      "two,0.8,16,5,205,two-direction:10,0,50\n"
+      "small,0.3,16,5,205,none,-1.1,100\n"
+      "edge,0.8,16,5,205,none,-1.1,100\n";
+  const batch::BatchSession s(j, batch::read_cases_csv(csv, "drift.csv"));
+  j.options.slow_drift = false;
+  const batch::BatchSession wave_only(j, batch::read_cases_csv(csv, "drift.csv"));
+  batch::CaseWorkspace ws, ws_wave;
+  struct Worst {
+    double mean = 0, std = 0, max = 0, lf = 0;
+  } regular, edge;
+  for (const auto& c : s.cases()) {
+    Worst& w = c.id == "edge" ? edge : regular;
+    const auto fast = s.runner().statistics(c, ws);
+    const auto fast_wave = wave_only.runner().statistics(c, ws_wave);
+    const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+    REQUIRE(m.drift.enabled);
+    response::ResponseOptions o;
+    o.drift.slow_drift_method = response::SlowDriftMethod::newman;
+    BerthCondition bc;
+    bc.water_level_m = c.water_level_m;
+    bc.loading_pct = c.loading_pct;
+    const auto r = response::analyse(s.design(), bc, *m.database,
+                                     waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), o);
+    REQUIRE(r.quantities.size() == fast.size());
+    for (std::size_t q = 0; q < fast.size(); ++q) {
+      const auto& ref = r.quantities[q];
+      if (ref.combined.std == 0) continue;
+      const bool force = ref.quantity.kind == response::QuantityKind::line || ref.quantity.kind == response::QuantityKind::fender;
+      // Means: relative for forces (tensions are far from 0); motions against their combined std.
+      w.mean = std::max(w.mean, force ? rel(fast[q].mean, ref.quantity.mean) : std::abs(fast[q].mean - ref.quantity.mean) / ref.combined.std);
+      w.std = std::max(w.std, rel(fast[q].std, ref.combined.std));
+      w.max = std::max(w.max, rel(fast[q].max_duration, ref.combined.max_duration));
+      if (ref.low_frequency.std > 0.05 * ref.combined.std) {
+        const double lf_fast = std::sqrt(std::max(0.0, fast[q].std * fast[q].std - fast_wave[q].std * fast_wave[q].std));
+        w.lf = std::max(w.lf, rel(lf_fast, ref.low_frequency.std));
+      }
+    }
+  }
+  WARN("batch vs response (Newman drift), worst over quantities: mean " << regular.mean << " (forces relative, motions / sigma), std "
+       << regular.std << ", 3-h max " << regular.max << ", LF sigma " << regular.lf << "; edge condition: mean " << edge.mean << ", std "
+       << edge.std << ", 3-h max " << edge.max << ", LF sigma " << edge.lf);
+  CHECK(regular.lf > 0);  // the LF part was compared at all
+  CHECK(regular.mean < 3e-3);  // measured 2.1e-3
+  CHECK(regular.std < 1e-2);  // measured 7.2e-3
+  CHECK(regular.max < 1e-2);  // measured 7.2e-3
+  CHECK(regular.lf < 1e-2);  // measured 6.5e-3
 }

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "moorspec/batch/cases.hpp"
+#include "moorspec/batch/fast_drift.hpp"
 #include "moorspec/batch/fast_sea_state.hpp"
 #include "moorspec/criteria/criteria.hpp"
 #include "moorspec/response/response.hpp"
@@ -51,6 +52,11 @@ struct BatchOptions {
   double min_energy_fraction = 0.95;
   /// Per case response::analyse instead of the fast path (includes mean and slow drift).
   bool full_response = false;
+  /// Fast path: Newman slow drift and the mean drift (linearised) as fast_drift.hpp; false: the
+  /// wave-frequency response only (= `moorspec response --no-drift`).
+  bool slow_drift = true;
+  /// Step of the fast path's drift grid [rad/s] (docs/batch.md: convergence).
+  double drift_step_rad_s = 0.005;
   response::ResponseOptions response;  ///< options of the full path
   int threads = 1;                     ///< worker threads (>= 1)
 };
@@ -73,6 +79,8 @@ struct ConditionModel {
   /// wraps if periodic). Single precision (relative 6e-8, far below the grid error): the per-case
   /// sum is memory-bound, and float halves the bytes read per case.
   std::vector<float> products;
+  /// Slow and mean drift tables (fast_drift.hpp); disabled without drift data or slow_drift.
+  FastDrift drift;
 };
 
 /// Per-thread buffers of the fast path (sized on first use; nothing allocates per case after).
@@ -81,6 +89,8 @@ struct CaseWorkspace {
   std::vector<int> active_headings;
   std::vector<criteria::QuantityExtreme> extremes;
   std::vector<response::QuantityStatistics> statistics;
+  std::vector<double> mean_shift;  ///< linearised mean drift offset per quantity
+  FastDriftWorkspace drift;
 };
 
 /// The outcome of one case: measures and criteria (the per-quantity statistics are not kept: a
