@@ -59,10 +59,10 @@ struct CaseArgs {
 /// Which command: the time domain's help says where an option acts on the frequency domain only.
 enum class CaseCommand { response, time_domain };
 
-/// Adds the case options of `moorspec response` to `sub`.
-inline void add_case_options(CLI::App* sub, CaseArgs& a, CaseCommand command) {
+/// Adds the case options of `moorspec response` but the design and --json to `sub` (for commands
+/// that name the design differently: `report --design`).
+inline void add_case_condition_options(CLI::App* sub, CaseArgs& a, CaseCommand command) {
   const bool td = command == CaseCommand::time_domain;
-  sub->add_option("design", a.design, "berth design file (JSON)")->required();
   sub->add_option("--hydro", a.hydro, kHydroHelp);
   sub->add_flag("--force-hydro", a.force_hydro, kForceHydroHelp);
   add_sea_options(sub, a.sea);
@@ -78,6 +78,12 @@ inline void add_case_options(CLI::App* sub, CaseArgs& a, CaseCommand command) {
                   td ? "auto | newman | qtf: slow-drift force spectrum of the frequency domain (the time domain uses Newman)"
                      : "auto | newman | qtf: slow-drift force spectrum (auto: full difference QTF when the database "
                        "has one for the wave headings, else Newman)");
+}
+
+/// Adds the case options of `moorspec response` to `sub`.
+inline void add_case_options(CLI::App* sub, CaseArgs& a, CaseCommand command) {
+  sub->add_option("design", a.design, "berth design file (JSON)")->required();
+  add_case_condition_options(sub, a, command);
   sub->add_flag("--json", a.json, "print one JSON object (units in the keys)");
 }
 

@@ -408,6 +408,7 @@ nlohmann::json assessment_json(const DesignAssessment& a, const OptimisationSpec
 nlohmann::json to_json(const OptimisationResult& r, const OptimisationSpec& spec, const response::BerthCase& c,
                        const SpectralEvaluator& evaluator, const OptimisationFiles& files, double seconds) {
   nlohmann::json out;
+  out["kind"] = "optimise";  // for `moorspec report`
   out["design"] = files.design;
   out["spec"] = files.spec;
   out["optimised_design"] = files.optimised_design;

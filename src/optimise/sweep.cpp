@@ -119,6 +119,7 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
 
 nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, const waves::DirectionalSeaState& sea) {
   nlohmann::json out;
+  out["kind"] = "sweep";  // for `moorspec report`
   out["design"] = berth.design.file;
   out["hydro"] = berth.database->description;
   out["vary"] = r.vary;
