@@ -17,6 +17,7 @@ struct SynthArgs {
   std::string base, out, record, hydro;
   std::vector<std::string> plants;
   std::uint64_t seed = 1;
+  int repeats = 1;
   bool include_wind = false;
 };
 
@@ -50,14 +51,18 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("base", a->base, "campaign whose periods (conditions, intervals) are copied")->required();
   sub->add_option("--plant", a->plants, "CAUSE:VALUE, the truth's parameter (repeatable; none = null campaign)");
   sub->add_option("--seed", a->seed, "random seed of the sampling noise");
+  sub->add_option("--repeats", a->repeats, "measure every period this many times, each with its own noise (default 1)");
   sub->add_option("--out", a->out, "write the synthetic campaign here (default: stdout)");
   sub->add_option("--record", a->record, "write what was planted here (validate never reads it)");
   sub->add_option("--hydro", a->hydro, "hydro database directory when the campaign names none");
   sub->add_flag("--include-wind-periods", a->include_wind, "also synthesise periods marked dominant_load wind");
   sub->callback([a] {
+    if (a->repeats < 1 || a->repeats > 100)
+      throw InputError("<command line>", "--repeats", "expected 1..100 measurements per period");
     SynthesisOptions o;
     for (const auto& p : a->plants) o.plants.push_back(parse_plant(p));
     o.seed = a->seed;
+    o.repeats = a->repeats;
     o.include_wind_periods = a->include_wind;
     const Campaign base = read_campaign(a->base);
     const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;

@@ -526,6 +526,13 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
     struct Task {
       int cand, node, period;
     };
+    // Periods at the same conditions (condition_key) predict alike: each is run once and copied.
+    std::vector<int> same_as(P);
+    {
+      std::map<std::string, int> first;
+      for (int pi = 0; pi < P; ++pi)
+        same_as[pi] = first.emplace(condition_key(c.periods[prep.used[pi]]), pi).first->second;
+    }
     std::vector<Task> tasks;
     for (int ci = 0; ci < C; ++ci) {
       built.predictions[ci].resize(specs[ci].grid.size(), std::vector<PeriodPrediction>(P));
@@ -534,7 +541,8 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
           for (int pi = 0; pi < P; ++pi) built.predictions[ci][k][pi] = prep.baseline[prep.used[pi]];
           continue;
         }
-        for (int pi = 0; pi < P; ++pi) tasks.push_back({ci, k, pi});
+        for (int pi = 0; pi < P; ++pi)
+          if (same_as[pi] == pi) tasks.push_back({ci, k, pi});
       }
     }
     say(o, "validate: " + std::to_string(tasks.size()) + " candidate predictions (" + std::to_string(C) +
@@ -549,6 +557,10 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
               model.predict(c.periods[prep.used[tasks[t].period]], a);
         },
         errors);
+    for (int ci = 0; ci < C; ++ci)
+      for (auto& node : built.predictions[ci])
+        for (int pi = 0; pi < P; ++pi)
+          if (same_as[pi] != pi) node[pi] = node[same_as[pi]];
     built.analyses = static_cast<int>(tasks.size());
     for (int ci = 0; ci < C; ++ci) {
       const int K = static_cast<int>(specs[ci].grid.size());
@@ -911,6 +923,41 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
   if (keep && reuse) *keep = *reuse;
   res.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
+}
+
+double signal_to_noise(const Campaign& c, const EmulatorNodes& nodes, std::size_t ci, std::size_t k,
+                       double* max_change_log) {
+  if (ci >= nodes.predictions.size() || nodes.predictions[ci].empty() || k >= nodes.grid[ci].size())
+    throw ModelError("signal_to_noise: no emulator node " + std::to_string(k) + " of candidate " + std::to_string(ci));
+  const CandidateSpec& spec = candidate_specs()[ci];
+  std::size_t b = 0;
+  while (b < nodes.grid[ci].size() && nodes.grid[ci][b] != spec.baseline) ++b;
+  if (b == nodes.grid[ci].size()) throw ModelError("signal_to_noise: candidate " + spec.name + " has no baseline node");
+  double snr2 = 0, dmax = 0;
+  for (std::size_t pi = 0; pi < nodes.period_ids.size(); ++pi) {
+    const auto p = std::find_if(c.periods.begin(), c.periods.end(),
+                                [&](const Period& q) { return q.id == nodes.period_ids[pi]; });
+    if (p == c.periods.end() || p->intervals < 1) continue;
+    for (const auto& g : c.groups) {
+      std::vector<int> lines;
+      double cv = 0;
+      for (int id : g.lines)
+        if (const LineStatistics* l = p->find_line(id); l && present(l->max_std_N) && l->max_mean_N > 0) {
+          lines.push_back(id);
+          cv += l->max_std_N / l->max_mean_N;
+        }
+      if (lines.empty()) continue;
+      const double se = std::max(cv / static_cast<double>(lines.size()), 1e-3) / std::sqrt(static_cast<double>(p->intervals));
+      const double at = group_mean(nodes.predictions[ci][k][pi], lines, false);
+      const double at_base = group_mean(nodes.predictions[ci][b][pi], lines, false);
+      if (!(at > 0) || !(at_base > 0)) continue;
+      const double d = std::log(at / at_base);
+      snr2 += d * d / (se * se);
+      dmax = std::max(dmax, std::abs(d));
+    }
+  }
+  if (max_change_log) *max_change_log = dmax;
+  return std::sqrt(snr2);
 }
 
 ValidationResult predict_campaign(const Campaign& other, const Extension& extension, const std::string& default_hydro,

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <unsupported/Eigen/FFT>
@@ -158,12 +159,20 @@ CampaignModel::CampaignModel(const Campaign& campaign, const std::string& defaul
     if (g.name.find("spring") != std::string::npos) spring_lines_.insert(spring_lines_.end(), g.lines.begin(), g.lines.end());
 }
 
-std::vector<std::pair<double, double>> CampaignModel::sampling_correction(const Period& period) const {
-  std::string key = period.id + "|" + std::to_string(period.loading_pct) + "|" + std::to_string(period.water_level_m) +
-                    "|" + std::to_string(period.intervals) + "|" + period.maxima_reference;
+std::string condition_key(const Period& period) {
+  std::string key = std::to_string(period.loading_pct) + "|" + std::to_string(period.water_level_m) + "|" +
+                    period.maxima_reference;
   for (const auto& w : period.waves)
-    key += "|" + std::to_string(w.hs_m) + "," + std::to_string(w.period_s) + "," + std::to_string(w.direction_deg) +
-           "," + std::to_string(w.spreading_deg.value_or(-1));
+    key += "|" + std::to_string(w.hs_m) + "," + std::to_string(w.period_s) + "," + std::to_string(w.period_is_tm01) +
+           "," + std::to_string(w.gamma) + "," + std::to_string(w.direction_deg) + "," +
+           std::to_string(w.spreading_deg.value_or(-1));
+  return key;
+}
+
+std::vector<std::pair<double, double>> CampaignModel::sampling_correction(const Period& period) const {
+  // Keyed and seeded by the conditions, not the period's name: two periods at the same conditions
+  // (a synthetic campaign's repeats) get the same correction, computed once.
+  const std::string key = condition_key(period);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = corrections_.find(key);
@@ -184,7 +193,7 @@ std::vector<std::pair<double, double>> CampaignModel::sampling_correction(const 
   const int chunk = std::min(64, options_.sampled_intervals);
   const int repeats = (options_.sampled_intervals + chunk - 1) / chunk;
   std::uint64_t seed = options_.sampling_seed;
-  for (char ch : period.id) seed = seed * 131 + static_cast<unsigned char>(ch);
+  for (char ch : key) seed = seed * 131 + static_cast<unsigned char>(ch);
   const Eigen::MatrixXd rec = simulate_line_records(base, chunk, dt, interval, seed, repeats);
   const int done = chunk * repeats;
   const auto stats = reduce_record(rec, ids, done, per, spring_lines_, period.maxima_reference == "overall_mean");
@@ -289,7 +298,7 @@ std::string CampaignModel::unpredictable_reason(const Period& period) const {
 Vec6 CampaignModel::sway_yaw_critical_damping(const Period& period) const {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = critical_damping_.find(period.id);
+    auto it = critical_damping_.find(condition_key(period));
     if (it != critical_damping_.end()) return it->second;
   }
   // 2 (M + A(w_n))_ii w_n of the baseline's moored sway and yaw modes: the extension's damping is
@@ -305,7 +314,7 @@ Vec6 CampaignModel::sway_yaw_critical_damping(const Period& period) const {
     crit[i] = 2.0 * (base.result.system.mass(i, i) + am(i, i)) * wn;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  critical_damping_.emplace(period.id, crit);
+  critical_damping_.emplace(condition_key(period), crit);
   return crit;
 }
 
@@ -341,7 +350,33 @@ PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustmen
   return out;
 }
 
+namespace {
+std::string adjustment_key(const ModelAdjustment& a) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
+                a.direction_offset_deg, a.spreading_factor, a.shoaling_factor, a.period_factor, a.tail_strain_factor,
+                a.pretension_factor, a.water_level_offset_m, a.loading_offset_pct, a.roll_damping_factor,
+                a.sway_yaw_damping_ratio, a.slow_drift_factor);
+  return buf;
+}
+}  // namespace
+
 PeriodPrediction CampaignModel::predict(const Period& period, const ModelAdjustment& a) const {
+  // A prediction depends on the period's conditions and the adjustment only: kept, so that
+  // campaigns with the same conditions (synthetic ones, repeated periods) reuse it.
+  const std::string key = condition_key(period) + "#" + adjustment_key(a);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = predictions_.find(key);
+    if (it != predictions_.end()) return it->second;
+  }
+  PeriodPrediction p = predict_uncached(period, a);
+  std::lock_guard<std::mutex> lock(mutex_);
+  predictions_.emplace(key, p);
+  return p;
+}
+
+PeriodPrediction CampaignModel::predict_uncached(const Period& period, const ModelAdjustment& a) const {
   const PeriodResponse r = respond(period, a);
   std::vector<std::pair<double, double>> k;
   if (options_.sampled_intervals > 0) k = sampling_correction(period);

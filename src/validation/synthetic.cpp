@@ -17,18 +17,25 @@ Campaign synthesise_campaign(const Campaign& base, const CampaignModel& model, c
   Campaign out = base;
   out.name = base.name + " (synthetic)";
   out.periods.clear();
+  if (o.repeats < 1 || o.repeats > 100)
+    throw InputError("<synthesis options>", "repeats", "expected 1..100 measurements per period, got " +
+                                                           std::to_string(o.repeats));
   std::vector<const Period*> chosen;
-  for (const auto& p : base.periods) {
-    if (!model.unpredictable_reason(p).empty()) continue;
-    if (p.dominant_load == "wind" && !o.include_wind_periods) continue;
-    chosen.push_back(&p);
-  }
+  for (int rep = 0; rep < o.repeats; ++rep)
+    for (const auto& p : base.periods) {
+      if (!model.unpredictable_reason(p).empty()) continue;
+      if (p.dominant_load == "wind" && !o.include_wind_periods) continue;
+      chosen.push_back(&p);
+    }
+  const std::size_t per_repeat = chosen.size() / static_cast<std::size_t>(o.repeats);
   std::vector<Period> periods(chosen.size());
   std::vector<std::string> errors(chosen.size());
 #pragma omp parallel for schedule(dynamic)
   for (int i = 0; i < static_cast<int>(chosen.size()); ++i) {
     try {
       Period p = *chosen[i];
+      const std::size_t rep = static_cast<std::size_t>(i) / std::max<std::size_t>(per_repeat, 1);
+      if (rep > 0) p.id += "-" + std::to_string(rep + 1);
       const PeriodResponse r = model.respond(p, truth);
       const int n = p.intervals;
       const long per = std::lround(o.interval_s / o.time_step_s);

@@ -89,17 +89,19 @@ void check_planted_cause(std::size_t ci, std::mt19937_64& rng) {
   CHECK(r.gain.cross_validated_pct > 0);
 }
 
-// Known misses (issue 8 stays open on them, docs/validation.md): a loading offset cannot move the
-// laden periods and its residual pattern is nearly uniform in sign, so with 7 periods the sign-flip
-// test bottoms out at p = 0.0625; a slow-drift factor is invisible at these swell heights.
-bool known_miss(Cause c) { return c == Cause::loading || c == Cause::slow_drift; }
+// Not testable on the 7 periods as measured (docs/validation.md, measured there): a loading offset
+// moves only the periods it does not clamp at 0 or 100 % (4 of 7 for a positive offset), and the
+// sign-flip test cannot go below about 2^-k for an effect on k periods (p = 0.0625 measured), so
+// loading is tested below on a campaign with every period measured twice; the slow-drift factor's
+// whole range moves the group maxima by less than the sampling noise (tested below as a limit).
+bool tested_separately(Cause c) { return c == Cause::loading || c == Cause::slow_drift; }
 
 }  // namespace
 
 TEST_CASE("each planted cause is named first, recovered within its tolerance, with a cross-validated gain") {
   std::mt19937_64 rng(2026);
   for (std::size_t ci = 0; ci < candidate_specs().size(); ++ci) {
-    if (known_miss(candidate_specs()[ci].cause)) {
+    if (tested_separately(candidate_specs()[ci].cause)) {
       rng.discard(2);  // keep the other causes' draws as they were
       continue;
     }
@@ -107,15 +109,66 @@ TEST_CASE("each planted cause is named first, recovered within its tolerance, wi
   }
 }
 
-// Runs and reports the known misses without failing the suite ([!mayfail]); when one of them
-// starts passing, move it into the test above.
-TEST_CASE("planted loading offset and slow-drift factor (known misses)", "[!mayfail]") {
-  std::mt19937_64 rng(2026);
-  for (std::size_t ci = 0; ci < candidate_specs().size(); ++ci) {
-    if (!known_miss(candidate_specs()[ci].cause)) {
-      rng.discard(2);
-      continue;
-    }
-    check_planted_cause(ci, rng);
+// Loading, with each of the 7 periods measured twice (14 periods, independent noise): the effect
+// now moves 8 or more periods. Five seeds, strength and sign drawn as above; the requirement, fixed
+// before the run, is all three checks in at least 4 of the 5.
+TEST_CASE("a planted loading offset is found when every period is measured twice") {
+  Fixture& f = fixture();
+  const std::size_t ci = static_cast<std::size_t>(Cause::loading);
+  const CandidateSpec& spec = candidate_specs()[ci];
+  REQUIRE(spec.cause == Cause::loading);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int found = 0;
+  const int seeds = 5;
+  for (int s = 0; s < seeds; ++s) {
+    const double end = u(rng) < 0.5 ? f.nodes.grid[ci].back() : f.nodes.grid[ci].front();
+    const double value = spec.baseline + (0.6 + 0.4 * u(rng)) * (end - spec.baseline);
+    SynthesisOptions o;
+    o.plants = {{spec.cause, value}};
+    o.seed = 900 + static_cast<std::uint64_t>(s);
+    o.repeats = 2;
+    SynthesisRecord record;
+    const Campaign c = synthesise_campaign(f.base, f.model, o, &record);
+    REQUIRE(record.periods.size() == 14);
+    const ValidationResult r = validate(c, f.model);  // predictions are kept by the model: cheap
+    REQUIRE(r.periods_used == 14);
+    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == Cause::loading;
+    const bool recovered = named && std::abs(r.extension.parameters.front() - value) <= spec.tolerance;
+    const bool ok = named && recovered && r.gain.cross_validated_pct > 0;
+    WARN("loading x2 planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
+                               << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
+                               << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
+                               << (ok ? " OK" : " MISS"));
+    found += ok ? 1 : 0;
   }
+  CHECK(found >= 4);
+}
+
+// Slow drift, measured as a limit: at the campaign's swell heights (0.24-0.31 m) the low-frequency
+// line-force variance is a tiny fraction of the wave-frequency one, so even the factor's range ends
+// (0 and 4) move the group maxima by less than one pooled sampling standard error. A planted
+// slow-drift factor therefore cannot be found on these periods at any strength; when this starts to
+// fail (e.g. a model change makes low-frequency motion matter), slow drift belongs in the detection
+// test above.
+TEST_CASE("slow drift is below the sampling noise of these periods over its whole range") {
+  Fixture& f = fixture();
+  const std::size_t ci = static_cast<std::size_t>(Cause::slow_drift);
+  REQUIRE(candidate_specs()[ci].cause == Cause::slow_drift);
+  SynthesisOptions o;
+  o.seed = 77;
+  const Campaign null_campaign = synthesise_campaign(f.base, f.model, o);
+  REQUIRE_FALSE(f.nodes.grid[ci].empty());
+  for (std::size_t k = 0; k < f.nodes.grid[ci].size(); ++k) {
+    double change = 0;
+    const double snr = signal_to_noise(null_campaign, f.nodes, ci, k, &change);
+    INFO("slow_drift_factor " << f.nodes.grid[ci][k] << ": signal-to-noise " << snr << ", max change "
+                              << 100 * change << " %");
+    CHECK(snr < 1.0);
+  }
+  // The measure itself sees the causes that are found: every detected cause's range end is far
+  // above the noise (shoaling 0.6 .. 1.4).
+  const std::size_t si = static_cast<std::size_t>(Cause::shoaling);
+  CHECK(signal_to_noise(null_campaign, f.nodes, si, 0) > 10.0);
+  CHECK(signal_to_noise(null_campaign, f.nodes, si, f.nodes.grid[si].size() - 1) > 10.0);
 }

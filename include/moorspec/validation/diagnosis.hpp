@@ -164,6 +164,16 @@ struct EmulatorNodes {
   int analyses = 0;
 };
 
+/// How far a candidate's emulator node moves the predictions, in units of the campaign's sampling
+/// noise: sqrt(sum over period x group units of (ln pred(node) - ln pred(baseline))^2 / se^2), se
+/// the relative standard error of the unit's measured group-mean maximum (std / mean of the maxima
+/// / sqrt(n), lines of a group fully correlated, as validate weighs them) [-]. Below about 1 no
+/// test on this campaign can see the cause at that strength. `max_change_log`: the largest
+/// |ln pred(node) - ln pred(baseline)| of a unit [-]. Periods of `nodes` missing from `measured`
+/// (or without max_std) are left out.
+double signal_to_noise(const Campaign& measured, const EmulatorNodes& nodes, std::size_t candidate, std::size_t node,
+                       double* max_change_log = nullptr);
+
 /// The whole workflow. InputError when the campaign has fewer than 3 usable periods (a 1-parameter
 /// fit with leave-one-out needs 3), or its design/database is missing.
 /// `reuse`: emulator nodes of a campaign with the same periods (ModelError if the fingerprint

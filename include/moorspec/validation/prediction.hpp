@@ -89,6 +89,10 @@ std::vector<LineStatistics> reduce_record(const Eigen::MatrixXd& record, const s
                                           int intervals, long samples_per_interval,
                                           const std::vector<int>& spring_lines, bool overall_mean_reference);
 
+/// What a prediction depends on of a period (loading, water level, maxima reference, every wave
+/// system's inputs), not its name or measurements: periods with equal keys predict alike.
+std::string condition_key(const Period& period);
+
 /// Tm01 / Tp of a JONSWAP spectrum with peak enhancement gamma [-] (numerical moments).
 double jonswap_tm01_over_tp(double gamma);
 
@@ -103,6 +107,8 @@ class CampaignModel {
   /// hydro location (the campaign's, else `default_hydro`).
   CampaignModel(const Campaign& campaign, const std::string& default_hydro, PredictionOptions options = {});
 
+  /// The period's line statistics with the adjustment. Kept per (condition_key, adjustment): a
+  /// second call with the same conditions returns the kept prediction.
   PeriodPrediction predict(const Period& period, const ModelAdjustment& adjustment) const;
   PeriodResponse respond(const Period& period, const ModelAdjustment& adjustment) const;
   /// The sea state at the berth for the given records and adjustment.
@@ -116,6 +122,7 @@ class CampaignModel {
   std::shared_ptr<const response::DatabaseChoice> database_for(double draft_m, double depth_m) const;
   /// Per line (id - 1): (sampled / spectral) of the 10-min mean maximum and of the 3-h maximum.
   std::vector<std::pair<double, double>> sampling_correction(const Period& period) const;
+  PeriodPrediction predict_uncached(const Period& period, const ModelAdjustment& adjustment) const;
   Vec6 sway_yaw_critical_damping(const Period& period) const;
 
   nlohmann::json design_json_;
@@ -126,6 +133,7 @@ class CampaignModel {
   mutable std::map<std::pair<double, double>, std::shared_ptr<const response::DatabaseChoice>> databases_;
   mutable std::map<std::string, Vec6> critical_damping_;
   mutable std::map<std::string, std::vector<std::pair<double, double>>> corrections_;
+  mutable std::map<std::string, PeriodPrediction> predictions_;
   std::vector<int> spring_lines_;
 };
 

@@ -25,6 +25,10 @@ struct SynthesisOptions {
   double time_step_s = 0.5;        ///< record sampling (TERMSIM's 0.5 s)
   double interval_s = 600.0;       ///< 10-minute intervals
   bool include_wind_periods = false;  ///< also periods marked dominant_load wind
+  /// Each chosen period is measured this many times (ids "jul21", "jul21-2", ...), each with its
+  /// own sampling noise: a longer campaign at the same conditions. The sign-flip test's smallest
+  /// p is about 2^-k for an effect that moves k periods, so more periods is what buys power.
+  int repeats = 1;
 };
 
 /// What was planted (for the tests and the study only).
