@@ -109,7 +109,7 @@ CommandRegistration reg([](CLI::App& app) {
       print_periods(*pr);
       print_errors("errors on " + pr->campaign, pr->errors_extended.max_10min);
     }
-    for (const auto& w : r.warnings) std::cout << "warning: " << w << "\n";
+    for (const auto& w : messages(r.warnings)) std::cout << "warning: " << w << "\n";
     std::cout << "wall time " << fixed(r.wall_time_s, 1) << " s, " << r.predictions << " response analyses\n";
   });
 });

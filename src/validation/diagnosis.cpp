@@ -269,6 +269,8 @@ ErrorTable error_table(const std::vector<PeriodReport>& periods, const std::vect
   return t;
 }
 
+const std::string& p_id(const Campaign& c, int i) { return c.periods[static_cast<std::size_t>(i)].id; }
+
 template <typename Task>
 void parallel_tasks(int n, Task task, std::vector<std::string>& errors) {
   errors.assign(static_cast<std::size_t>(n), "");
@@ -346,7 +348,9 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
         r.status = "skipped";
         r.reason = "prediction failed: " + errors[t];
       } else {
-        r.warnings.push_back("moorspec on the reference run's inputs failed: " + errors[t]);
+        r.warnings.push_back(warning("reference_inputs_failed", "period " + p_id(c, t / 2),
+                                     "period " + p_id(c, t / 2) + ": moorspec on the reference run " +
+                                         c.periods[t / 2].reference_run + "'s inputs failed: " + errors[t]));
       }
     }
   for (int i = 0; i < n; ++i) predictions += (predictable[i] ? 1 : 0) + (has_reference[i] ? 1 : 0);
@@ -355,7 +359,7 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
     const Period& p = c.periods[i];
     PeriodReport& r = out.reports[i];
     const bool predicted = !out.baseline[i].lines.empty();
-    r.warnings.insert(r.warnings.end(), out.baseline[i].warnings.begin(), out.baseline[i].warnings.end());
+    append(r.warnings, out.baseline[i].warnings, "period " + p.id + ": ");
     const ReferenceRun* run = p.find_run(p.reference_run);
     for (const auto& g : c.groups) {
       GroupComparison gc;
@@ -579,13 +583,18 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
       while (lo > 0 && !failed[lo - 1]) --lo;
       while (hi < K - 1 && !failed[hi + 1]) ++hi;
       if (hi - lo + 1 < 3) {
-        built.warnings.push_back("candidate " + specs[ci].name + " left out (fewer than 3 nodes predict): " + first);
+        built.warnings.push_back(warning("candidate_left_out", "candidate " + specs[ci].name,
+                                         "candidate " + specs[ci].name + " left out (fewer than 3 nodes predict): " + first,
+                                         hi - lo + 1, 3, "nodes"));
         built.predictions[ci].clear();
         continue;
       }
       if (lo > 0 || hi < K - 1)
-        built.warnings.push_back("candidate " + specs[ci].name + " range trimmed to [" + std::to_string(specs[ci].grid[lo]) +
-                                 ", " + std::to_string(specs[ci].grid[hi]) + "]: " + first);
+        built.warnings.push_back(warning("candidate_range_trimmed", "candidate " + specs[ci].name,
+                                         "candidate " + specs[ci].name + " range trimmed to [" +
+                                             std::to_string(specs[ci].grid[lo]) + ", " +
+                                             std::to_string(specs[ci].grid[hi]) + "]: " + first,
+                                         hi - lo + 1, static_cast<double>(K), "nodes"));
       built.grid[ci].assign(specs[ci].grid.begin() + lo, specs[ci].grid.begin() + hi + 1);
       built.predictions[ci] = std::vector<std::vector<PeriodPrediction>>(built.predictions[ci].begin() + lo,
                                                                            built.predictions[ci].begin() + hi + 1);
@@ -857,7 +866,9 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
         },
         derr);
     for (std::size_t i = 0; i < c.periods.size(); ++i) {
-      if (!derr[i].empty()) res.warnings.push_back("extension failed on period " + c.periods[i].id + ": " + derr[i]);
+      if (!derr[i].empty())
+        res.warnings.push_back(warning("extension_failed", "period " + c.periods[i].id,
+                                       "extension failed on period " + c.periods[i].id + ": " + derr[i]));
       if (direct[i].lines.empty()) continue;
       ++res.predictions;
       PeriodReport& r = res.periods[i];
@@ -1056,7 +1067,8 @@ nlohmann::json periods_json(const std::vector<PeriodReport>& periods, double sca
                  {"missing_values", p.missing_values},
                  {"groups", groups},
                  {"lines", lines},
-                 {"warnings", p.warnings}});
+                 {"warnings", messages(p.warnings)},
+                 {"diagnostics", diagnostics_json(p.warnings)}});
   }
   return a;
 }
@@ -1130,7 +1142,8 @@ nlohmann::json validation_json(const ValidationResult& r, const std::string& u) 
                {"per_group", pg},
                {"definition", "100 (1 - weighted RSS of ln ratios after / before), 10-min mean maxima"}};
   j["performance"] = {{"wall_time_s", r.wall_time_s}, {"response_analyses", r.predictions}};
-  j["warnings"] = r.warnings;
+  j["warnings"] = messages(r.warnings);
+  j["diagnostics"] = diagnostics_json(r.warnings);
   return j;
 }
 

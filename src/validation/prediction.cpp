@@ -381,7 +381,7 @@ PeriodPrediction CampaignModel::predict_uncached(const Period& period, const Mod
   std::vector<std::pair<double, double>> k;
   if (options_.sampled_intervals > 0) k = sampling_correction(period);
   PeriodPrediction p;
-  p.warnings = messages(r.result.warnings);
+  p.warnings = r.result.warnings;
   const double f2 = a.slow_drift_factor * a.slow_drift_factor;
   for (std::size_t i = 0; i < r.result.quantities.size(); ++i) {
     const auto& q = r.result.quantities[i];

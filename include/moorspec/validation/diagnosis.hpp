@@ -105,7 +105,7 @@ struct PeriodReport {
   std::vector<GroupComparison> groups;
   std::vector<LineComparison> lines;
   int missing_values = 0;  ///< measured line values absent (skipped, counted)
-  std::vector<std::string> warnings;
+  Diagnostics warnings;    ///< the period's predictions' (response chain) and reference_inputs_failed
 };
 
 struct CandidateResult {
@@ -146,7 +146,7 @@ struct ValidationResult {
   std::vector<std::pair<std::pair<Cause, Cause>, double>> confounded;  ///< sensitivity correlation > 0.9
   Extension extension;
   Gain gain;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;  ///< the emulator's (candidate_range_trimmed, candidate_left_out), extension_failed
   double wall_time_s = 0;
   int predictions = 0;                ///< response analyses run
 };
@@ -160,7 +160,7 @@ struct EmulatorNodes {
   std::vector<std::vector<double>> grid;        ///< per candidate (candidate_specs order), after trimming
   /// predictions[candidate][node][used period]
   std::vector<std::vector<std::vector<PeriodPrediction>>> predictions;
-  std::vector<std::string> warnings;            ///< trimmed or dropped candidates
+  Diagnostics warnings;  ///< candidate_range_trimmed, candidate_left_out
   int analyses = 0;
 };
 

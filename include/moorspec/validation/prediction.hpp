@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "moorspec/core/diagnostics.hpp"
 #include "moorspec/mooring/design.hpp"
 #include "moorspec/response/response.hpp"
 #include "moorspec/validation/campaign.hpp"
@@ -49,7 +50,7 @@ struct LinePrediction {
 
 struct PeriodPrediction {
   std::vector<LinePrediction> lines;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;  ///< the response chain's (statics, database choice, clipping, ...)
   const LinePrediction* find(int id) const;
 };
 
