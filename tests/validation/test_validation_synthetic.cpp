@@ -94,7 +94,7 @@ void check_planted_cause(std::size_t ci, std::mt19937_64& rng) {
 // sign-flip test cannot go below about 2^-k for an effect on k periods (p = 0.0625 measured), so
 // loading is tested below on a campaign with every period measured twice; the slow-drift factor's
 // whole range moves the group maxima by less than the sampling noise (tested below as a limit).
-bool tested_separately(Cause c) { return c == Cause::loading || c == Cause::slow_drift || c == Cause::wind; }
+bool tested_separately(Cause c) { return c == Cause::loading || c == Cause::slow_drift; }
 
 }  // namespace
 
@@ -109,55 +109,40 @@ TEST_CASE("each planted cause is named first, recovered within its tolerance, wi
   }
 }
 
-namespace {
-
-// Plants `cause` in campaigns with each of the 7 periods measured twice (14 periods, independent
-// noise), five seeds, strength and sign drawn as above; returns how many pass all three checks.
-int found_with_repeats(Cause cause, std::uint64_t rng_seed, std::uint64_t seed_base) {
+// Loading, with each of the 7 periods measured twice (14 periods, independent noise): the effect
+// now moves 8 or more periods. Five seeds, strength and sign drawn as above; the requirement, fixed
+// before the run, is all three checks in at least 4 of the 5.
+TEST_CASE("a planted loading offset is found when every period is measured twice") {
   Fixture& f = fixture();
-  const std::size_t ci = static_cast<std::size_t>(cause);
+  const std::size_t ci = static_cast<std::size_t>(Cause::loading);
   const CandidateSpec& spec = candidate_specs()[ci];
-  REQUIRE(spec.cause == cause);
-  REQUIRE_FALSE(f.nodes.grid[ci].empty());
-  std::mt19937_64 rng(rng_seed);
+  REQUIRE(spec.cause == Cause::loading);
+  std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int found = 0;
-  for (int s = 0; s < 5; ++s) {
+  const int seeds = 5;
+  for (int s = 0; s < seeds; ++s) {
     const double end = u(rng) < 0.5 ? f.nodes.grid[ci].back() : f.nodes.grid[ci].front();
     const double value = spec.baseline + (0.6 + 0.4 * u(rng)) * (end - spec.baseline);
     SynthesisOptions o;
     o.plants = {{spec.cause, value}};
-    o.seed = seed_base + static_cast<std::uint64_t>(s);
+    o.seed = 900 + static_cast<std::uint64_t>(s);
     o.repeats = 2;
     SynthesisRecord record;
     const Campaign c = synthesise_campaign(f.base, f.model, o, &record);
     REQUIRE(record.periods.size() == 14);
     const ValidationResult r = validate(c, f.model);  // predictions are kept by the model: cheap
     REQUIRE(r.periods_used == 14);
-    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == cause;
+    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == Cause::loading;
     const bool recovered = named && std::abs(r.extension.parameters.front() - value) <= spec.tolerance;
     const bool ok = named && recovered && r.gain.cross_validated_pct > 0;
-    WARN(spec.name << " x2 planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
-                   << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
-                   << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
-                   << (ok ? " OK" : " MISS"));
+    WARN("loading x2 planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
+                               << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
+                               << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
+                               << (ok ? " OK" : " MISS"));
     found += ok ? 1 : 0;
   }
-  return found;
-}
-
-}  // namespace
-
-// Loading, with every period measured twice: the effect now moves 8 or more periods. The
-// requirement, fixed before the run, is all three checks in at least 4 of the 5 seeds.
-TEST_CASE("a planted loading offset is found when every period is measured twice") {
-  CHECK(found_with_repeats(Cause::loading, 8, 900) >= 4);
-}
-
-// Wind (issue 11 wiring): the recorded wind of 5 of the 7 periods (2-7.4 m/s) enters the
-// predictions; a wind-speed factor at the berth moves only those, so it is tested like loading.
-TEST_CASE("a planted wind-speed factor is found when every period is measured twice") {
-  CHECK(found_with_repeats(Cause::wind, 11, 950) >= 4);
+  CHECK(found >= 4);
 }
 
 // Slow drift, measured as a limit: at the campaign's swell heights (0.24-0.31 m) the low-frequency
