@@ -269,6 +269,8 @@ ErrorTable error_table(const std::vector<PeriodReport>& periods, const std::vect
   return t;
 }
 
+const std::string& p_id(const Campaign& c, int i) { return c.periods[static_cast<std::size_t>(i)].id; }
+
 template <typename Task>
 void parallel_tasks(int n, Task task, std::vector<std::string>& errors) {
   errors.assign(static_cast<std::size_t>(n), "");
@@ -346,7 +348,9 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
         r.status = "skipped";
         r.reason = "prediction failed: " + errors[t];
       } else {
-        r.warnings.push_back("moorspec on the reference run's inputs failed: " + errors[t]);
+        r.warnings.push_back(warning("reference_inputs_failed", "period " + p_id(c, t / 2),
+                                     "period " + p_id(c, t / 2) + ": moorspec on the reference run " +
+                                         c.periods[t / 2].reference_run + "'s inputs failed: " + errors[t]));
       }
     }
   for (int i = 0; i < n; ++i) predictions += (predictable[i] ? 1 : 0) + (has_reference[i] ? 1 : 0);
@@ -355,7 +359,7 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
     const Period& p = c.periods[i];
     PeriodReport& r = out.reports[i];
     const bool predicted = !out.baseline[i].lines.empty();
-    r.warnings.insert(r.warnings.end(), out.baseline[i].warnings.begin(), out.baseline[i].warnings.end());
+    append(r.warnings, out.baseline[i].warnings, "period " + p.id + ": ");
     const ReferenceRun* run = p.find_run(p.reference_run);
     for (const auto& g : c.groups) {
       GroupComparison gc;
@@ -526,6 +530,13 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
     struct Task {
       int cand, node, period;
     };
+    // Periods at the same conditions (condition_key) predict alike: each is run once and copied.
+    std::vector<int> same_as(P);
+    {
+      std::map<std::string, int> first;
+      for (int pi = 0; pi < P; ++pi)
+        same_as[pi] = first.emplace(condition_key(c.periods[prep.used[pi]]), pi).first->second;
+    }
     std::vector<Task> tasks;
     for (int ci = 0; ci < C; ++ci) {
       built.predictions[ci].resize(specs[ci].grid.size(), std::vector<PeriodPrediction>(P));
@@ -534,7 +545,8 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
           for (int pi = 0; pi < P; ++pi) built.predictions[ci][k][pi] = prep.baseline[prep.used[pi]];
           continue;
         }
-        for (int pi = 0; pi < P; ++pi) tasks.push_back({ci, k, pi});
+        for (int pi = 0; pi < P; ++pi)
+          if (same_as[pi] == pi) tasks.push_back({ci, k, pi});
       }
     }
     say(o, "validate: " + std::to_string(tasks.size()) + " candidate predictions (" + std::to_string(C) +
@@ -549,6 +561,10 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
               model.predict(c.periods[prep.used[tasks[t].period]], a);
         },
         errors);
+    for (int ci = 0; ci < C; ++ci)
+      for (auto& node : built.predictions[ci])
+        for (int pi = 0; pi < P; ++pi)
+          if (same_as[pi] != pi) node[pi] = node[same_as[pi]];
     built.analyses = static_cast<int>(tasks.size());
     for (int ci = 0; ci < C; ++ci) {
       const int K = static_cast<int>(specs[ci].grid.size());
@@ -567,13 +583,18 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
       while (lo > 0 && !failed[lo - 1]) --lo;
       while (hi < K - 1 && !failed[hi + 1]) ++hi;
       if (hi - lo + 1 < 3) {
-        built.warnings.push_back("candidate " + specs[ci].name + " left out (fewer than 3 nodes predict): " + first);
+        built.warnings.push_back(warning("candidate_left_out", "candidate " + specs[ci].name,
+                                         "candidate " + specs[ci].name + " left out (fewer than 3 nodes predict): " + first,
+                                         hi - lo + 1, 3, "nodes"));
         built.predictions[ci].clear();
         continue;
       }
       if (lo > 0 || hi < K - 1)
-        built.warnings.push_back("candidate " + specs[ci].name + " range trimmed to [" + std::to_string(specs[ci].grid[lo]) +
-                                 ", " + std::to_string(specs[ci].grid[hi]) + "]: " + first);
+        built.warnings.push_back(warning("candidate_range_trimmed", "candidate " + specs[ci].name,
+                                         "candidate " + specs[ci].name + " range trimmed to [" +
+                                             std::to_string(specs[ci].grid[lo]) + ", " +
+                                             std::to_string(specs[ci].grid[hi]) + "]: " + first,
+                                         hi - lo + 1, static_cast<double>(K), "nodes"));
       built.grid[ci].assign(specs[ci].grid.begin() + lo, specs[ci].grid.begin() + hi + 1);
       built.predictions[ci] = std::vector<std::vector<PeriodPrediction>>(built.predictions[ci].begin() + lo,
                                                                            built.predictions[ci].begin() + hi + 1);
@@ -845,7 +866,9 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
         },
         derr);
     for (std::size_t i = 0; i < c.periods.size(); ++i) {
-      if (!derr[i].empty()) res.warnings.push_back("extension failed on period " + c.periods[i].id + ": " + derr[i]);
+      if (!derr[i].empty())
+        res.warnings.push_back(warning("extension_failed", "period " + c.periods[i].id,
+                                       "extension failed on period " + c.periods[i].id + ": " + derr[i]));
       if (direct[i].lines.empty()) continue;
       ++res.predictions;
       PeriodReport& r = res.periods[i];
@@ -911,6 +934,41 @@ ValidationResult validate(const Campaign& c, const CampaignModel& model, const V
   if (keep && reuse) *keep = *reuse;
   res.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
+}
+
+double signal_to_noise(const Campaign& c, const EmulatorNodes& nodes, std::size_t ci, std::size_t k,
+                       double* max_change_log) {
+  if (ci >= nodes.predictions.size() || nodes.predictions[ci].empty() || k >= nodes.grid[ci].size())
+    throw ModelError("signal_to_noise: no emulator node " + std::to_string(k) + " of candidate " + std::to_string(ci));
+  const CandidateSpec& spec = candidate_specs()[ci];
+  std::size_t b = 0;
+  while (b < nodes.grid[ci].size() && nodes.grid[ci][b] != spec.baseline) ++b;
+  if (b == nodes.grid[ci].size()) throw ModelError("signal_to_noise: candidate " + spec.name + " has no baseline node");
+  double snr2 = 0, dmax = 0;
+  for (std::size_t pi = 0; pi < nodes.period_ids.size(); ++pi) {
+    const auto p = std::find_if(c.periods.begin(), c.periods.end(),
+                                [&](const Period& q) { return q.id == nodes.period_ids[pi]; });
+    if (p == c.periods.end() || p->intervals < 1) continue;
+    for (const auto& g : c.groups) {
+      std::vector<int> lines;
+      double cv = 0;
+      for (int id : g.lines)
+        if (const LineStatistics* l = p->find_line(id); l && present(l->max_std_N) && l->max_mean_N > 0) {
+          lines.push_back(id);
+          cv += l->max_std_N / l->max_mean_N;
+        }
+      if (lines.empty()) continue;
+      const double se = std::max(cv / static_cast<double>(lines.size()), 1e-3) / std::sqrt(static_cast<double>(p->intervals));
+      const double at = group_mean(nodes.predictions[ci][k][pi], lines, false);
+      const double at_base = group_mean(nodes.predictions[ci][b][pi], lines, false);
+      if (!(at > 0) || !(at_base > 0)) continue;
+      const double d = std::log(at / at_base);
+      snr2 += d * d / (se * se);
+      dmax = std::max(dmax, std::abs(d));
+    }
+  }
+  if (max_change_log) *max_change_log = dmax;
+  return std::sqrt(snr2);
 }
 
 ValidationResult predict_campaign(const Campaign& other, const Extension& extension, const std::string& default_hydro,
@@ -1009,7 +1067,8 @@ nlohmann::json periods_json(const std::vector<PeriodReport>& periods, double sca
                  {"missing_values", p.missing_values},
                  {"groups", groups},
                  {"lines", lines},
-                 {"warnings", p.warnings}});
+                 {"warnings", messages(p.warnings)},
+                 {"diagnostics", diagnostics_json(p.warnings)}});
   }
   return a;
 }
@@ -1083,7 +1142,8 @@ nlohmann::json validation_json(const ValidationResult& r, const std::string& u) 
                {"per_group", pg},
                {"definition", "100 (1 - weighted RSS of ln ratios after / before), 10-min mean maxima"}};
   j["performance"] = {{"wall_time_s", r.wall_time_s}, {"response_analyses", r.predictions}};
-  j["warnings"] = r.warnings;
+  j["warnings"] = messages(r.warnings);
+  j["diagnostics"] = diagnostics_json(r.warnings);
   return j;
 }
 

@@ -105,7 +105,7 @@ struct PeriodReport {
   std::vector<GroupComparison> groups;
   std::vector<LineComparison> lines;
   int missing_values = 0;  ///< measured line values absent (skipped, counted)
-  std::vector<std::string> warnings;
+  Diagnostics warnings;    ///< the period's predictions' (response chain) and reference_inputs_failed
 };
 
 struct CandidateResult {
@@ -146,7 +146,7 @@ struct ValidationResult {
   std::vector<std::pair<std::pair<Cause, Cause>, double>> confounded;  ///< sensitivity correlation > 0.9
   Extension extension;
   Gain gain;
-  std::vector<std::string> warnings;
+  Diagnostics warnings;  ///< the emulator's (candidate_range_trimmed, candidate_left_out), extension_failed
   double wall_time_s = 0;
   int predictions = 0;                ///< response analyses run
 };
@@ -160,9 +160,19 @@ struct EmulatorNodes {
   std::vector<std::vector<double>> grid;        ///< per candidate (candidate_specs order), after trimming
   /// predictions[candidate][node][used period]
   std::vector<std::vector<std::vector<PeriodPrediction>>> predictions;
-  std::vector<std::string> warnings;            ///< trimmed or dropped candidates
+  Diagnostics warnings;  ///< candidate_range_trimmed, candidate_left_out
   int analyses = 0;
 };
+
+/// How far a candidate's emulator node moves the predictions, in units of the campaign's sampling
+/// noise: sqrt(sum over period x group units of (ln pred(node) - ln pred(baseline))^2 / se^2), se
+/// the relative standard error of the unit's measured group-mean maximum (std / mean of the maxima
+/// / sqrt(n), lines of a group fully correlated, as validate weighs them) [-]. Below about 1 no
+/// test on this campaign can see the cause at that strength. `max_change_log`: the largest
+/// |ln pred(node) - ln pred(baseline)| of a unit [-]. Periods of `nodes` missing from `measured`
+/// (or without max_std) are left out.
+double signal_to_noise(const Campaign& measured, const EmulatorNodes& nodes, std::size_t candidate, std::size_t node,
+                       double* max_change_log = nullptr);
 
 /// The whole workflow. InputError when the campaign has fewer than 3 usable periods (a 1-parameter
 /// fit with leave-one-out needs 3), or its design/database is missing.
