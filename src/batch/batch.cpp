@@ -137,7 +137,7 @@ void BatchRunner::build_condition(ConditionModel& m) const {
       for (std::size_t q = 0; q < m.quantities.size(); ++q)
         if (m.quantities[q].kind == response::QuantityKind::point)
           for (int p = 0; p < 3; ++p) m.drift.mean_per_force[q * 3 + static_cast<std::size_t>(p)] = 0.0;
-      m.warnings.push_back(m.drift.note);
+      m.warnings.push_back(note("slow_drift_method", "batch fast path", m.drift.note));
     }
   } catch (const std::exception& e) {
     m.error = "condition water level " + num(m.water_level_m, 4) + " m, loading " + num(m.loading_pct, 4) + " %: " + e.what();
