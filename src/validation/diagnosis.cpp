@@ -42,6 +42,10 @@ const std::vector<CandidateSpec>& candidate_specs() {
        "extra sway and yaw viscous damping, fraction of critical", 0.0, {0, 0.025, 0.05, 0.1, 0.15, 0.2}, 0.03},
       {Cause::slow_drift, "slow_drift", "slow_drift_factor", "low-frequency (slow-drift) response std x factor", 1.0,
        {0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0}, 0.4},
+      // Added with the wind wiring (issue 11); tolerance a tenth of the range, as the others.
+      {Cause::wind, "wind", "wind_speed_factor",
+       "wind speed at the berth = factor x recorded (mean load ~ factor^2, gusts Harris-DNV)", 1.0,
+       {0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0}, 0.3},
   };
   return specs;
 }
@@ -71,6 +75,7 @@ void set_parameter(ModelAdjustment& a, Cause c, double v) {
     case Cause::roll_damping: a.roll_damping_factor = v; break;
     case Cause::sway_yaw_damping: a.sway_yaw_damping_ratio = v; break;
     case Cause::slow_drift: a.slow_drift_factor = v; break;
+    case Cause::wind: a.wind_speed_factor = v; break;
   }
 }
 
@@ -87,6 +92,7 @@ double get_parameter(const ModelAdjustment& a, Cause c) {
     case Cause::roll_damping: return a.roll_damping_factor;
     case Cause::sway_yaw_damping: return a.sway_yaw_damping_ratio;
     case Cause::slow_drift: return a.slow_drift_factor;
+    case Cause::wind: return a.wind_speed_factor;
   }
   return 0;
 }
@@ -321,7 +327,8 @@ Prepared prepare(const Campaign& c, const CampaignModel& model, const Validation
       r.reason = need_measured ? "no measured line statistics" + (p.lines_source.empty() ? "" : " (" + p.lines_source + ")") : "";
     } else if (p.dominant_load == "wind" && !o.include_wind_periods) {
       r.status = "compared";
-      r.reason = "dominant load wind: wind loads are not modelled yet, so the period is compared but not diagnosed";
+      r.reason = "dominant load wind: predicted with the recorded wind (10 m height and Harris-DNV gusts assumed), "
+                 "compared but not diagnosed (--include-wind-periods diagnoses it)";
     } else {
       r.status = "used";
     }

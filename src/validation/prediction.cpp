@@ -68,6 +68,7 @@ Eigen::MatrixXd simulate_line_records(const PeriodResponse& r, int intervals, do
     // Low-frequency part: each line's own slow-drift spectrum (x factor^2), independent phases.
     if (res.mu_rad_s.size() > 1) {
       const double f2 = r.slow_drift_factor * r.slow_drift_factor;
+      const bool gusts = res.wind_spectra.size() > 0;
       const double mlo = res.mu_rad_s[0], mhi = res.mu_rad_s[res.mu_rad_s.size() - 1];
       for (Eigen::Index q = 0; q < Q; ++q) {
         const Eigen::Index row = line_rows[q];
@@ -77,7 +78,9 @@ Eigen::MatrixXd simulate_line_records(const PeriodResponse& r, int intervals, do
           if (mu < mlo) continue;
           while (i + 2 < res.mu_rad_s.size() && res.mu_rad_s[i + 1] < mu) ++i;
           const double t = (mu - res.mu_rad_s[i]) / (res.mu_rad_s[i + 1] - res.mu_rad_s[i]);
-          const double s = f2 * ((1 - t) * res.low_frequency_spectra(row, i) + t * res.low_frequency_spectra(row, i + 1));
+          const double lf = (1 - t) * res.low_frequency_spectra(row, i) + t * res.low_frequency_spectra(row, i + 1);
+          const double wind = gusts ? (1 - t) * res.wind_spectra(row, i) + t * res.wind_spectra(row, i + 1) : 0.0;
+          const double s = f2 * (lf - wind) + wind;  // the factor scales the slow-drift part only
           if (s > 0) spectrum[static_cast<std::size_t>(q)][j] += std::sqrt(2.0 * s * dw) * std::polar(1.0, phase(rng));
         }
       }
@@ -166,6 +169,8 @@ std::string condition_key(const Period& period) {
     key += "|" + std::to_string(w.hs_m) + "," + std::to_string(w.period_s) + "," + std::to_string(w.period_is_tm01) +
            "," + std::to_string(w.gamma) + "," + std::to_string(w.direction_deg) + "," +
            std::to_string(w.spreading_deg.value_or(-1));
+  for (const auto* f : {&period.wind, &period.current})
+    key += f->has_value() ? "|" + std::to_string((*f)->speed_m_s) + "," + std::to_string((*f)->direction_deg) : "|-";
   return key;
 }
 
@@ -346,64 +351,101 @@ PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustmen
   BerthCondition condition;
   condition.water_level_m = period.water_level_m + a.water_level_offset_m;
   condition.loading_pct = loading;
-  out.result = response::analyse(*design, condition, out.database->database, out.sea, options_.response);
+  response::ResponseOptions ro = options_.response;
+  if (options_.model_wind_and_current) {
+    // Directions as the report's input (6.2): where wind and current go TO, relative to the ship.
+    if (period.wind && period.wind->speed_m_s * a.wind_speed_factor > 0) {
+      ro.environment.wind.speed_m_s = period.wind->speed_m_s * a.wind_speed_factor;
+      ro.environment.wind.direction_rad = period.wind->direction_deg * units::deg;
+      ro.environment.wind.height_m = environment::reference_height_m;
+      ro.environment.wind.spectrum = options_.gust_spectrum;
+    }
+    if (period.current && period.current->speed_m_s > 0) {
+      ro.environment.current.speed_m_s = period.current->speed_m_s;
+      ro.environment.current.direction_rad = period.current->direction_deg * units::deg;
+    }
+  }
+  out.result = response::analyse(*design, condition, out.database->database, out.sea, ro);
   return out;
 }
 
 namespace {
 std::string adjustment_key(const ModelAdjustment& a) {
-  char buf[400];
-  std::snprintf(buf, sizeof buf, "%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
+  char buf[420];
+  std::snprintf(buf, sizeof buf, "%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
                 a.direction_offset_deg, a.spreading_factor, a.shoaling_factor, a.period_factor, a.tail_strain_factor,
                 a.pretension_factor, a.water_level_offset_m, a.loading_offset_pct, a.roll_damping_factor,
-                a.sway_yaw_damping_ratio, a.slow_drift_factor);
+                a.sway_yaw_damping_ratio, a.slow_drift_factor, a.wind_speed_factor);
   return buf;
 }
 }  // namespace
 
 PeriodPrediction CampaignModel::predict(const Period& period, const ModelAdjustment& a) const {
-  // A prediction depends on the period's conditions and the adjustment only: kept, so that
-  // campaigns with the same conditions (synthetic ones, repeated periods) reuse it.
-  const std::string key = condition_key(period) + "#" + adjustment_key(a);
+  // The analysis depends on the period's conditions and the adjustment only, and not on the
+  // slow-drift factor (it scales the drift part of the low-frequency moments afterwards) nor, for
+  // a period without wind, on the wind factor: its spectral moments are kept under that key, so
+  // emulator nodes, repeated periods and further campaigns at the same conditions reuse them.
+  ModelAdjustment analysed = a;
+  analysed.slow_drift_factor = 1.0;
+  if (!options_.model_wind_and_current || !period.wind || !(period.wind->speed_m_s > 0)) analysed.wind_speed_factor = 1.0;
+  const std::string key = condition_key(period) + "#" + adjustment_key(analysed);
+  std::shared_ptr<const KeptAnalysis> kept;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = predictions_.find(key);
-    if (it != predictions_.end()) return it->second;
+    auto it = analyses_.find(key);
+    if (it != analyses_.end()) kept = it->second;
   }
-  PeriodPrediction p = predict_uncached(period, a);
-  std::lock_guard<std::mutex> lock(mutex_);
-  predictions_.emplace(key, p);
-  return p;
-}
-
-PeriodPrediction CampaignModel::predict_uncached(const Period& period, const ModelAdjustment& a) const {
-  const PeriodResponse r = respond(period, a);
+  if (!kept) {
+    kept = analyse_moments(period, analysed);
+    std::lock_guard<std::mutex> lock(mutex_);
+    analyses_.emplace(key, kept);
+  }
   std::vector<std::pair<double, double>> k;
   if (options_.sampled_intervals > 0) k = sampling_correction(period);
   PeriodPrediction p;
-  p.warnings = r.result.warnings;
+  p.warnings = kept->warnings;
   const double f2 = a.slow_drift_factor * a.slow_drift_factor;
-  for (std::size_t i = 0; i < r.result.quantities.size(); ++i) {
-    const auto& q = r.result.quantities[i];
-    if (q.quantity.kind != response::QuantityKind::line) continue;
-    const Eigen::Index row = static_cast<Eigen::Index>(i);
-    const auto mw = response::row_moments(r.result.omega_rad_s, r.result.wave_spectra, row);
-    statistics::SpectralMoments ml;
-    if (r.result.mu_rad_s.size() > 1) ml = response::row_moments(r.result.mu_rad_s, r.result.low_frequency_spectra, row);
-    const statistics::SpectralMoments mt{mw.m0 + f2 * ml.m0, mw.m1 + f2 * ml.m1, mw.m2 + f2 * ml.m2,
-                                         mw.m4 + f2 * ml.m4};
-    const auto st = response::quantity_statistics(mt, q.quantity.mean, options_.response.statistics);
+  for (const auto& b : kept->lines) {
+    const statistics::SpectralMoments mt{b.wave.m0 + f2 * b.drift.m0 + b.wind.m0, b.wave.m1 + f2 * b.drift.m1 + b.wind.m1,
+                                         b.wave.m2 + f2 * b.drift.m2 + b.wind.m2, b.wave.m4 + f2 * b.drift.m4 + b.wind.m4};
+    const auto st = response::quantity_statistics(mt, b.mean_N, options_.response.statistics);
     LinePrediction l;
-    l.id = q.quantity.index + 1;
-    l.mean_N = q.quantity.mean;
+    l.id = b.id;
+    l.mean_N = b.mean_N;
     l.std_N = st.std;
-    const std::size_t at = static_cast<std::size_t>(q.quantity.index);
+    const std::size_t at = static_cast<std::size_t>(b.id - 1);
     l.max_mean_N = st.mean_max_interval * (at < k.size() ? k[at].first : 1.0);
     l.max_std_N = st.std_max_interval;
     l.max_3h_N = st.max_duration * (at < k.size() ? k[at].second : 1.0);
     p.lines.push_back(l);
   }
   return p;
+}
+
+std::shared_ptr<const CampaignModel::KeptAnalysis> CampaignModel::analyse_moments(const Period& period,
+                                                                                   const ModelAdjustment& a) const {
+  const PeriodResponse r = respond(period, a);
+  auto out = std::make_shared<KeptAnalysis>();
+  out->warnings = r.result.warnings;
+  const bool gusts = r.result.wind_spectra.size() > 0 && r.result.mu_rad_s.size() > 1;
+  for (std::size_t i = 0; i < r.result.quantities.size(); ++i) {
+    const auto& q = r.result.quantities[i];
+    if (q.quantity.kind != response::QuantityKind::line) continue;
+    const Eigen::Index row = static_cast<Eigen::Index>(i);
+    KeptAnalysis::Line b;
+    b.id = q.quantity.index + 1;
+    b.mean_N = q.quantity.mean;
+    b.wave = response::row_moments(r.result.omega_rad_s, r.result.wave_spectra, row);
+    // Low frequency = slow drift + wind gusts (independent, their spectra add): split them, the
+    // slow-drift factor acts on the drift part only.
+    if (r.result.mu_rad_s.size() > 1) b.drift = response::row_moments(r.result.mu_rad_s, r.result.low_frequency_spectra, row);
+    if (gusts) {
+      b.wind = response::row_moments(r.result.mu_rad_s, r.result.wind_spectra, row);
+      b.drift = {b.drift.m0 - b.wind.m0, b.drift.m1 - b.wind.m1, b.drift.m2 - b.wind.m2, b.drift.m4 - b.wind.m4};
+    }
+    out->lines.push_back(b);
+  }
+  return out;
 }
 
 }  // namespace moorspec::validation

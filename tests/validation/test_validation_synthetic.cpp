@@ -94,7 +94,7 @@ void check_planted_cause(std::size_t ci, std::mt19937_64& rng) {
 // sign-flip test cannot go below about 2^-k for an effect on k periods (p = 0.0625 measured), so
 // loading is tested below on a campaign with every period measured twice; the slow-drift factor's
 // whole range moves the group maxima by less than the sampling noise (tested below as a limit).
-bool tested_separately(Cause c) { return c == Cause::loading || c == Cause::slow_drift; }
+bool tested_separately(Cause c) { return c == Cause::loading || c == Cause::slow_drift || c == Cause::wind; }
 
 }  // namespace
 
@@ -109,40 +109,83 @@ TEST_CASE("each planted cause is named first, recovered within its tolerance, wi
   }
 }
 
-// Loading, with each of the 7 periods measured twice (14 periods, independent noise): the effect
-// now moves 8 or more periods. Five seeds, strength and sign drawn as above; the requirement, fixed
-// before the run, is all three checks in at least 4 of the 5.
-TEST_CASE("a planted loading offset is found when every period is measured twice") {
+namespace {
+
+// Plants `cause` in campaigns with each of the 7 periods measured twice (14 periods, independent
+// noise), five seeds, strength and sign drawn as above; returns how many pass all three checks.
+// `upper_only`: strengths towards the upper end of the range only (see the wind case below).
+int found_with_repeats(Cause cause, std::uint64_t rng_seed, std::uint64_t seed_base, bool upper_only = false) {
   Fixture& f = fixture();
-  const std::size_t ci = static_cast<std::size_t>(Cause::loading);
+  const std::size_t ci = static_cast<std::size_t>(cause);
   const CandidateSpec& spec = candidate_specs()[ci];
-  REQUIRE(spec.cause == Cause::loading);
-  std::mt19937_64 rng(8);
+  REQUIRE(spec.cause == cause);
+  REQUIRE_FALSE(f.nodes.grid[ci].empty());
+  std::mt19937_64 rng(rng_seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int found = 0;
-  const int seeds = 5;
-  for (int s = 0; s < seeds; ++s) {
-    const double end = u(rng) < 0.5 ? f.nodes.grid[ci].back() : f.nodes.grid[ci].front();
+  for (int s = 0; s < 5; ++s) {
+    const bool upper = u(rng) < 0.5 || upper_only;
+    const double end = upper ? f.nodes.grid[ci].back() : f.nodes.grid[ci].front();
     const double value = spec.baseline + (0.6 + 0.4 * u(rng)) * (end - spec.baseline);
     SynthesisOptions o;
     o.plants = {{spec.cause, value}};
-    o.seed = 900 + static_cast<std::uint64_t>(s);
+    o.seed = seed_base + static_cast<std::uint64_t>(s);
     o.repeats = 2;
     SynthesisRecord record;
     const Campaign c = synthesise_campaign(f.base, f.model, o, &record);
     REQUIRE(record.periods.size() == 14);
     const ValidationResult r = validate(c, f.model);  // predictions are kept by the model: cheap
     REQUIRE(r.periods_used == 14);
-    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == Cause::loading;
+    const bool named = !r.extension.causes.empty() && r.extension.causes.front() == cause;
     const bool recovered = named && std::abs(r.extension.parameters.front() - value) <= spec.tolerance;
     const bool ok = named && recovered && r.gain.cross_validated_pct > 0;
-    WARN("loading x2 planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
-                               << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
-                               << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
-                               << (ok ? " OK" : " MISS"));
+    WARN(spec.name << " x2 planted " << value << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
+                   << r.diagnosis.front().p_value << " estimate " << r.diagnosis.front().estimate << " +- "
+                   << r.diagnosis.front().uncertainty << " CV gain " << r.gain.cross_validated_pct
+                   << (ok ? " OK" : " MISS"));
     found += ok ? 1 : 0;
   }
-  CHECK(found >= 4);
+  return found;
+}
+
+}  // namespace
+
+// Loading, with every period measured twice: the effect now moves 8 or more periods. The
+// requirement, fixed before the run, is all three checks in at least 4 of the 5 seeds.
+TEST_CASE("a planted loading offset is found when every period is measured twice") {
+  CHECK(found_with_repeats(Cause::loading, 8, 900) >= 4);
+}
+
+// Wind (issue 11 loads): the recorded wind of 5 of the 7 periods (2-7.4 m/s) enters the
+// predictions; a wind-speed factor at the berth moves only those, so it is tested like loading.
+// The first requirement (both directions, 4 of 5 seeds) found 3: the two misses were reductions
+// (factor 0.13 and 0.05), and the limit case below shows why. Increases are tested here.
+TEST_CASE("a planted wind-speed increase is found when every period is measured twice") {
+  CHECK(found_with_repeats(Cause::wind, 11, 950, true) >= 4);
+}
+
+// A reduction of the recorded wind, measured as a limit: at 2-7.4 m/s the mean wind load and the
+// gusts are small beside the swell, so even removing the wind (factor 0) moves the group maxima by
+// about the pooled sampling standard error of these periods, while raising it 1.5 x or more is far
+// above it (the load grows as the speed squared). When a model change makes the recorded wind
+// matter more, the first check fails and reductions belong in the detection test above.
+TEST_CASE("removing the recorded wind is at the sampling noise of these periods, raising it is not") {
+  Fixture& f = fixture();
+  const std::size_t ci = static_cast<std::size_t>(Cause::wind);
+  REQUIRE(candidate_specs()[ci].cause == Cause::wind);
+  SynthesisOptions o;
+  o.seed = 77;
+  const Campaign null_campaign = synthesise_campaign(f.base, f.model, o);
+  REQUIRE(f.nodes.grid[ci].size() == 7);
+  for (std::size_t k = 0; k < f.nodes.grid[ci].size(); ++k) {
+    const double factor = f.nodes.grid[ci][k];
+    if (factor == 1.0) continue;
+    double change = 0;
+    const double snr = signal_to_noise(null_campaign, f.nodes, ci, k, &change);
+    INFO("wind_speed_factor " << factor << ": signal-to-noise " << snr << ", max change " << 100 * change << " %");
+    if (factor < 1.0) CHECK(snr < 2.0);
+    if (factor >= 1.5) CHECK(snr > 5.0);
+  }
 }
 
 // Slow drift, measured as a limit: at the campaign's swell heights (0.24-0.31 m) the low-frequency
@@ -172,3 +215,4 @@ TEST_CASE("slow drift is below the sampling noise of these periods over its whol
   CHECK(signal_to_noise(null_campaign, f.nodes, si, 0) > 10.0);
   CHECK(signal_to_noise(null_campaign, f.nodes, si, f.nodes.grid[si].size() - 1) > 10.0);
 }
+

@@ -46,7 +46,8 @@ struct WaveRecord {
   std::optional<double> spreading_deg;      ///< buoy's directional spreading width (circular std) [deg]
 };
 
-/// Wind and current as recorded: read and carried (loads from them are not modelled yet).
+/// Wind and current as recorded (directions where they go TO, relative to the ship, as the waves):
+/// they enter every prediction (PredictionOptions::model_wind_and_current).
 struct FlowRecord {
   double speed_m_s = 0;      ///< [m/s]
   double direction_deg = 0;  ///< [deg], as recorded
@@ -71,7 +72,7 @@ struct Period {
   std::vector<WaveRecord> waves;
   std::optional<FlowRecord> wind, current;
   std::string maxima_reference = "interval_average";  ///< or "overall_mean" (5.3.2, tide case)
-  std::string dominant_load;             ///< "wind" marks a period whose main load is not modelled
+  std::string dominant_load;             ///< "wind": main load wind (compared, not diagnosed by default)
   std::string note;
   std::vector<LineStatistics> lines;     ///< empty: no measurements
   std::string lines_source;

@@ -31,6 +31,7 @@ enum class Cause {
   roll_damping,      ///< viscous roll damping (factor)
   sway_yaw_damping,  ///< extra sway/yaw viscous damping (fraction of critical)
   slow_drift,        ///< low-frequency (slow-drift) effects (factor on the LF response std)
+  wind,              ///< wind load at the berth (factor on the recorded wind speed)
 };
 
 struct CandidateSpec {

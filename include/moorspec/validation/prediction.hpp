@@ -36,6 +36,8 @@ struct ModelAdjustment {
   double sway_yaw_damping_ratio = 0.0; ///< extra linear sway and yaw damping [fraction of critical
                                        ///< of the moored sway/yaw modes of the baseline]
   double slow_drift_factor = 1.0;      ///< low-frequency (slow-drift) response std x factor [-]
+  double wind_speed_factor = 1.0;      ///< berth wind speed = factor x recorded speed [-] (mean
+                                       ///< load ~ factor^2, gust load spectrum with it)
 };
 
 /// One line's predicted statistics, comparable with LineStatistics [N].
@@ -64,6 +66,12 @@ struct PredictionOptions {
   /// Rayleigh amplitudes; narrow-band records have fewer independent peaks (docs/validation.md).
   int sampled_intervals = 256;
   std::uint64_t sampling_seed = 20240917;
+  /// The recorded wind and current enter every prediction (issue 11 loads: mean forces in the
+  /// statics, gusts in the low-frequency response). The campaign records no anemometer height or
+  /// gust spectrum: the speed is taken at the 10 m reference height, gusts as `gust_spectrum`
+  /// (Harris-DNV, the report's usual choice, 6.2).
+  bool model_wind_and_current = true;
+  environment::GustSpectrumKind gust_spectrum = environment::GustSpectrumKind::harris_dnv;
 };
 
 /// A full response of a period (for the synthetic generator: transfer functions and spectra).
@@ -91,7 +99,7 @@ std::vector<LineStatistics> reduce_record(const Eigen::MatrixXd& record, const s
                                           const std::vector<int>& spring_lines, bool overall_mean_reference);
 
 /// What a prediction depends on of a period (loading, water level, maxima reference, every wave
-/// system's inputs), not its name or measurements: periods with equal keys predict alike.
+/// system's inputs, wind and current), not its name or measurements: equal keys predict alike.
 std::string condition_key(const Period& period);
 
 /// Tm01 / Tp of a JONSWAP spectrum with peak enhancement gamma [-] (numerical moments).
@@ -108,8 +116,9 @@ class CampaignModel {
   /// hydro location (the campaign's, else `default_hydro`).
   CampaignModel(const Campaign& campaign, const std::string& default_hydro, PredictionOptions options = {});
 
-  /// The period's line statistics with the adjustment. Kept per (condition_key, adjustment): a
-  /// second call with the same conditions returns the kept prediction.
+  /// The period's line statistics with the adjustment. The analysis is kept per (condition_key,
+  /// adjustment but the slow-drift factor, and the wind factor where the period has no wind): a
+  /// second call with the same conditions costs no analysis.
   PeriodPrediction predict(const Period& period, const ModelAdjustment& adjustment) const;
   PeriodResponse respond(const Period& period, const ModelAdjustment& adjustment) const;
   /// The sea state at the berth for the given records and adjustment.
@@ -123,7 +132,18 @@ class CampaignModel {
   std::shared_ptr<const response::DatabaseChoice> database_for(double draft_m, double depth_m) const;
   /// Per line (id - 1): (sampled / spectral) of the 10-min mean maximum and of the 3-h maximum.
   std::vector<std::pair<double, double>> sampling_correction(const Period& period) const;
-  PeriodPrediction predict_uncached(const Period& period, const ModelAdjustment& adjustment) const;
+  /// What one analysis leaves for the statistics: per line the mean and the spectral moments of the
+  /// wave-frequency, slow-drift and wind-gust parts.
+  struct KeptAnalysis {
+    struct Line {
+      int id = 0;
+      double mean_N = 0;
+      statistics::SpectralMoments wave, drift, wind;
+    };
+    std::vector<Line> lines;
+    Diagnostics warnings;
+  };
+  std::shared_ptr<const KeptAnalysis> analyse_moments(const Period& period, const ModelAdjustment& adjustment) const;
   Vec6 sway_yaw_critical_damping(const Period& period) const;
 
   nlohmann::json design_json_;
@@ -134,7 +154,7 @@ class CampaignModel {
   mutable std::map<std::pair<double, double>, std::shared_ptr<const response::DatabaseChoice>> databases_;
   mutable std::map<std::string, Vec6> critical_damping_;
   mutable std::map<std::string, std::vector<std::pair<double, double>>> corrections_;
-  mutable std::map<std::string, PeriodPrediction> predictions_;
+  mutable std::map<std::string, std::shared_ptr<const KeptAnalysis>> analyses_;
   std::vector<int> spring_lines_;
 };
 
