@@ -740,12 +740,12 @@ struct FrcLine {
 
 std::vector<FrcLine> read_frc_lines(const std::string& path) {
   std::vector<FrcLine> out;
-  for_each_line(path, [&](const std::string& text, int line) {
+  for_each_line(path, [&](std::string& text, int line) {
     if (line == 1) return;  // title line
-    std::istringstream ss(text);
     FrcLine fl;
     fl.line = line;
-    for (std::string t; ss >> t;) {
+    // split_tokens drops a CRLF file's '\r': left on the last token it stopped the number there.
+    for (const std::string& t : split_tokens(text)) {
       double v = 0;
       if (!parse_number(t, v)) break;
       if (!std::isfinite(v)) fail_line(path, line, "value '" + t + "' is not finite");

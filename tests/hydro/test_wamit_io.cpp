@@ -546,3 +546,25 @@ TEST_CASE(".frc IALTFRC = 1: VCG and radii of gyration give the mass matrix when
   CHECK_FALSE(iea.external_damping);
   fs::remove_all(dir);
 }
+
+TEST_CASE(".frc with CRLF line ends reads as the LF file", "[wamit]") {
+  // Files written on Windows end lines in CR LF; the last number of each line must not be lost.
+  const std::string dir = scratch("frc_crlf");
+  std::ifstream in(tanker_stem() + ".frc");
+  std::string crlf;
+  for (std::string text; std::getline(in, text);) crlf += text + "\r\n";
+  write_text(dir + "/t.frc", crlf);
+  const auto lf = wamit::read_force_control(tanker_stem() + ".frc");
+  const auto cr = wamit::read_force_control(dir + "/t.frc");
+  REQUIRE(lf.mass_matrix);
+  REQUIRE(cr.mass_matrix);
+  CHECK(cr.ialtfrc == lf.ialtfrc);
+  CHECK(*cr.rho_kg_m3 == *lf.rho_kg_m3);
+  CHECK(cr.centre_of_gravity_m == lf.centre_of_gravity_m);
+  CHECK(*cr.mass_matrix == *lf.mass_matrix);
+  REQUIRE(lf.external_damping);
+  REQUIRE(cr.external_damping);
+  CHECK(*cr.external_damping == *lf.external_damping);
+  CHECK((*lf.mass_matrix)(5, 5) > 0.0);  // the last column of a row is the one CR used to cut
+  fs::remove_all(dir);
+}
