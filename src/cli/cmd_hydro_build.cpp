@@ -8,6 +8,7 @@
 
 #include "common.hpp"
 #include "moorspec/bem/berth_database.hpp"
+#include "hydro_set_cli.hpp"
 #include "moorspec/bem/mesh_checks.hpp"
 #include "registry.hpp"
 
@@ -15,10 +16,11 @@ namespace moorspec::cli {
 namespace {
 
 struct BuildArgs {
-  std::string design, hull, out_dir, loadings = "0,100", levels, only;
+  std::string design, hull, out_dir, loadings = "0,100", levels;
   double depth_step_m = 1.5, shortest_period_s = 0.0;
   int panels_length = 60, panels_girth = 20;
-  bool no_lid = false, list = false, parallel_frequencies = false, json = false, quiet = false;
+  bool no_lid = false;
+  hydro::DatabaseSetFlags set;
 };
 
 void run(const BuildArgs& a) {
@@ -50,7 +52,7 @@ void run(const BuildArgs& a) {
   const std::string out_dir =
       a.out_dir.empty() ? (std::filesystem::path(a.design).parent_path() / "hydro").string() : a.out_dir;
 
-  if (a.list) {
+  if (a.set.list) {
     nlohmann::json dbs = nlohmann::json::array();
     for (const auto& c : spec.conditions)
       for (double h : spec.water_depths_m)
@@ -60,7 +62,7 @@ void run(const BuildArgs& a) {
                               {"panels_girth", spec.panels_girth}, {"largest_panel_m", panel_m},
                               {"irregular_frequency_lid", spec.irregular_frequency_lid},
                               {"roll_damping_Nms_rad", spec.roll_damping_Nms_rad}};
-    if (a.json) {
+    if (a.set.json) {
       print_json(j);
       return;
     }
@@ -74,28 +76,7 @@ void run(const BuildArgs& a) {
                 << fixed(d["water_depth_m"].get<double>(), 1) << " m\n";
     return;
   }
-  bem::DatabaseSetOptions o;
-  o.only = a.only;
-  o.parallel_frequencies = a.parallel_frequencies;
-  if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  std::vector<bem::BuiltDatabaseEntry> entries;
-  const nlohmann::json manifest = bem::build_database_set(spec, out_dir, o, "moorspec hydro build " + a.design, &entries);
-  if (a.json) {
-    print_json(manifest);
-    return;
-  }
-  int failed = 0;
-  for (const auto& e : entries) {
-    if (!e.failure.empty()) {
-      ++failed;
-      std::cout << e.stem << ": FAILED: " << e.failure << "\n";
-    } else {
-      std::cout << e.stem << ": " << fixed(e.wall_time_s, 1) << " s, " << e.warnings.size()
-                << " warnings, energy identity <= " << fixed(100 * e.energy_identity_worst, 2) << " %\n";
-    }
-  }
-  std::cout << "total " << fixed(manifest["total_wall_time_s"].get<double>(), 1) << " s; " << entries.size() - failed
-            << " of " << entries.size() << " built into " << out_dir << " (use --hydro " << out_dir << ")\n";
+  hydro::build_and_print(spec, out_dir, a.set, "", "moorspec hydro build " + a.design);
 }
 
 CommandRegistration reg([](CLI::App& app) {
@@ -117,11 +98,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--no-lid", a->no_lid, "no irregular-frequency lid (2-3x faster; periods near the hull's interior "
                                        "eigenfrequencies then unusable)");
   sub->add_option("--out-dir", a->out_dir, "output directory (default: hydro/ beside the design file)");
-  sub->add_option("--only", a->only, "build only the databases whose stem contains this text (no manifest)");
-  sub->add_flag("--list", a->list, "list the databases, periods and mesh that would be built and exit");
-  sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently");
-  sub->add_flag("--quiet", a->quiet, "no progress output");
-  sub->add_flag("--json", a->json, "print one JSON object (the manifest)");
+  hydro::add_database_set_flags(sub, a->set);
   sub->callback([a] { run(*a); });
 });
 

@@ -10,6 +10,7 @@
 
 #include "source_dir.hpp"
 #include "common.hpp"
+#include "hydro_set_cli.hpp"
 #include "moorspec/bem/berth_database.hpp"
 #include "registry.hpp"
 
@@ -19,9 +20,8 @@ namespace {
 struct BuildDefaultArgs {
   std::string out_dir = "hydro";
   std::string source_dir = moorspec::configured_source_dir();
-  std::string only;
   int panels_length = 0, panels_girth = 0;
-  bool list = false, parallel_frequencies = false, json = false, quiet = false;
+  hydro::DatabaseSetFlags set;
 };
 
 void run(const BuildDefaultArgs& a) {
@@ -37,15 +37,15 @@ void run(const BuildDefaultArgs& a) {
   for (const auto& c : spec.conditions)
     for (double h : spec.water_depths_m) {
       const std::string stem = spec.stem(c, h);
-      if (!a.only.empty() && stem.find(a.only) == std::string::npos) continue;
+      if (!a.set.only.empty() && stem.find(a.set.only) == std::string::npos) continue;
       jobs.push_back({&c, h, stem});
     }
-  if (jobs.empty()) throw InputError("<command line>", "--only", "no default database matches \"" + a.only + "\"");
-  if (a.list) {
+  if (jobs.empty()) throw InputError("<command line>", "--only", "no default database matches \"" + a.set.only + "\"");
+  if (a.set.list) {
     nlohmann::json j = nlohmann::json::array();
     for (const auto& job : jobs) j.push_back({{"stem", job.stem}, {"hull", job.condition->hull_file},
                                               {"draft_m", job.condition->draft_m}, {"water_depth_m", job.depth_m}});
-    if (a.json) print_json({{"databases", j}, {"periods_s", spec.periods_s}, {"headings_deg", spec.headings_deg},
+    if (a.set.json) print_json({{"databases", j}, {"periods_s", spec.periods_s}, {"headings_deg", spec.headings_deg},
                             {"panels_length", spec.panels_length}, {"panels_girth", spec.panels_girth}});
     else
       for (const auto& job : jobs)
@@ -53,24 +53,7 @@ void run(const BuildDefaultArgs& a) {
                   << job.depth_m << " m\n";
     return;
   }
-  bem::DatabaseSetOptions o;
-  o.hull_base_dir = a.source_dir;
-  o.only = a.only;
-  o.parallel_frequencies = a.parallel_frequencies;
-  if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
-  std::vector<bem::BuiltDatabaseEntry> entries;
-  const nlohmann::json manifest = bem::build_database_set(spec, a.out_dir, o, "moorspec hydro build-default", &entries);
-  if (a.json) {
-    print_json(manifest);
-    return;
-  }
-  if (!a.quiet)
-    for (const auto& e : entries)
-      std::cout << e.stem << ": "
-                << (e.failure.empty() ? fixed(e.wall_time_s, 1) + " s, " + std::to_string(e.warnings.size()) + " warnings"
-                                      : "FAILED: " + e.failure)
-                << "\n";
-  std::cout << "total " << fixed(manifest["total_wall_time_s"].get<double>(), 1) << " s\n";
+  hydro::build_and_print(spec, a.out_dir, a.set, a.source_dir, "moorspec hydro build-default");
 }
 
 CommandRegistration reg([](CLI::App& app) {
@@ -80,13 +63,9 @@ CommandRegistration reg([](CLI::App& app) {
       "build-default", "Regenerate the default databases in hydro/ (drafts 9.0, 10.95, 11.3 m x depths 15-20 m)");
   sub->add_option("--out-dir", a->out_dir, "output directory (default: hydro)");
   sub->add_option("--source-dir", a->source_dir, "source tree holding designs/ (default: the build's source tree)");
-  sub->add_option("--only", a->only, "build only the databases whose stem contains this text (no manifest)");
   sub->add_option("--panels-length", a->panels_length, "override the mesh resolution (convergence studies)");
   sub->add_option("--panels-girth", a->panels_girth, "override the mesh resolution (convergence studies)");
-  sub->add_flag("--list", a->list, "list the databases that would be built and exit");
-  sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently");
-  sub->add_flag("--quiet", a->quiet, "no progress output");
-  sub->add_flag("--json", a->json, "print one JSON object (the manifest)");
+  hydro::add_database_set_flags(sub, a->set);
   sub->callback([a] { run(*a); });
 });
 
