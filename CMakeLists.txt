@@ -17,7 +17,7 @@ find_package(Catch2 2 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP)
 # Reliability builds (docs/reliability.md): scripts/sanitize configures build-sanitize with
-# MOORSPEC_SANITIZE, scripts/fuzz configures build-fuzz with clang and MOORSPEC_FUZZ.
+# MOORSPEC_FUZZ (clang; implies the sanitizers), shared by scripts/sanitize and scripts/fuzz.
 option(MOORSPEC_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(MOORSPEC_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers)" OFF)
 if(MOORSPEC_SANITIZE OR MOORSPEC_FUZZ)
@@ -70,6 +70,11 @@ enable_testing()
 add_library(moorspec_catch_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/catch_main.cpp)
 target_link_libraries(moorspec_catch_main PUBLIC Catch2::Catch2 moorspec_source_dir)
 file(GLOB_RECURSE MOORSPEC_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
+if(MOORSPEC_SANITIZE OR MOORSPEC_FUZZ)
+  # The allocation-count test replaces malloc and operator new, which AddressSanitizer owns: it
+  # runs in the normal build only (docs/reliability.md).
+  list(FILTER MOORSPEC_TEST_SOURCES EXCLUDE REGEX ".*/test_response_no_allocation\\.cpp$")
+endif()
 foreach(test_source ${MOORSPEC_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
@@ -100,6 +105,12 @@ if(MOORSPEC_MPI)
     if(TARGET test_batch_mpi)
       set_property(TEST test_batch_mpi APPEND PROPERTY ENVIRONMENT "MOORSPEC_MPI_DRIVER=$<TARGET_FILE:moorspec-mpi>")
       add_dependencies(test_batch_mpi moorspec-mpi)
+      if(MOORSPEC_SANITIZE OR MOORSPEC_FUZZ)
+        # OpenMPI keeps MPI_Init's allocations to exit: suppressed by library, on full stacks.
+        set_property(TEST test_batch_mpi APPEND PROPERTY ENVIRONMENT
+          "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:fast_unwind_on_malloc=0"
+          "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitize/lsan-openmpi.supp")
+      endif()
     endif()
   else()
     message(STATUS "MPI not found: moorspec-mpi is not built (install openmpi-bin libopenmpi-dev)")
