@@ -1,5 +1,6 @@
 #include "moorspec/mooring/statics.hpp"
 #include "moorspec/core/option_check.hpp"
+#include "moorspec/mooring/mode_labels.hpp"
 
 #include <algorithm>
 #include <array>
@@ -774,28 +775,18 @@ PretensionResult set_lengths_from_pretension(Design& design, const StaticOptions
 Vec6 natural_periods_s(const Mat6& mass, const Mat6& stiffness, std::vector<std::string>* notes) {
   Eigen::GeneralizedEigenSolver<Mat6> ges(stiffness, mass);
   Vec6 periods = Vec6::Constant(std::numeric_limits<double>::infinity());
-  std::array<bool, 6> taken{};
-  // Collect modes, then assign each to its dominant kinetic-energy DOF (largest first).
-  struct Mode { double omega2; Vec6 shape; };
-  std::vector<Mode> modes;
+  // Labels by kinetic energy, clearest mode first (mooring/mode_labels.hpp), not in the solver's
+  // output order.
+  Mat6 fractions;
+  Vec6 omega2;
   for (int k = 0; k < 6; ++k) {
-    const std::complex<double> lam = ges.eigenvalues()[k];
-    Vec6 v = ges.eigenvectors().col(k).real();
-    modes.push_back({lam.real(), v});
+    omega2[k] = ges.eigenvalues()[k].real();
+    fractions.col(k) = mode_energy_fractions(mass, ges.eigenvectors().col(k).real());
   }
-  for (const auto& mode : modes) {
-    Vec6 energy;
-    for (int j = 0; j < 6; ++j) energy[j] = mass(j, j) * mode.shape[j] * mode.shape[j];
-    int dof = -1;
-    double best = -1;
-    for (int j = 0; j < 6; ++j)
-      if (!taken[j] && energy[j] > best) {
-        best = energy[j];
-        dof = j;
-      }
-    if (dof < 0) continue;
-    taken[dof] = true;
-    if (mode.omega2 > 0) periods[dof] = 2 * units::pi / std::sqrt(mode.omega2);
+  const std::array<int, 6> label = label_modes(fractions);
+  for (int dof = 0; dof < 6; ++dof) {
+    const double w2 = omega2[label[dof]];
+    if (w2 > 0) periods[dof] = 2 * units::pi / std::sqrt(w2);
     else if (notes) notes->push_back(std::string(kModeNames[dof]) + " has no restoring stiffness");
   }
   return periods;

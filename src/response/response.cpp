@@ -4,6 +4,7 @@
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
 #include "moorspec/core/option_check.hpp"
+#include "moorspec/mooring/mode_labels.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -215,34 +216,6 @@ Eigenmodes eigenmodes(const Mat6& inertia, const Mat6& stiffness) {
   return e;
 }
 
-/// Kinetic-energy fractions of a shape per degree of freedom, (M+A)_jj v_j^2 / sum (SI, about
-/// the CoG, so translations and rotations compare as energies).
-Vec6 energy_fractions(const Mat6& inertia, const Vec6& v) {
-  Vec6 e;
-  for (int j = 0; j < 6; ++j) e[j] = std::abs(inertia(j, j)) * v[j] * v[j];
-  const double sum = e.sum();
-  return sum > 0 ? Vec6(e / sum) : e;
-}
-
-/// Labels: modes taken in decreasing order of their largest energy fraction (the most clearly
-/// identified first), each given its largest-energy degree of freedom not yet taken. The order
-/// does not depend on the eigen-solver's (arbitrary) output order, which the greedy pass before
-/// did: a coupled mode that came first could take the label of a purer one.
-std::array<int, 6> assign_labels(const Mat6& fractions /* (dof, mode) */) {
-  std::array<int, 6> order = {0, 1, 2, 3, 4, 5}, label{};  // label[dof] = mode
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int x, int y) { return fractions.col(x).maxCoeff() > fractions.col(y).maxCoeff(); });
-  std::array<bool, 6> taken{};
-  for (int m : order) {
-    int best = -1;
-    for (int d = 0; d < 6; ++d)
-      if (!taken[d] && (best < 0 || fractions(d, m) > fractions(best, m))) best = d;
-    taken[best] = true;
-    label[best] = m;
-  }
-  return label;
-}
-
 /// One-to-one matching of labelled shapes (rows) to modes (columns) with the largest total MAC
 /// (all 720 permutations).
 std::array<int, 6> match_shapes(const Mat6& macs) {
@@ -303,9 +276,9 @@ NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& s) {
   Mat6 fractions;
   for (int m = 0; m < 6; ++m) {
     if (omega2[m] > 0) radiation_at_cog(db, s.transport, std::sqrt(omega2[m]), a, b);
-    fractions.col(m) = energy_fractions(s.mass + a, shape.col(m));
+    fractions.col(m) = mode_energy_fractions(s.mass + a, shape.col(m));
   }
-  const std::array<int, 6> label = assign_labels(fractions);
+  const std::array<int, 6> label = label_modes(fractions);  // mooring/mode_labels.hpp
   for (int i = 0; i < 6; ++i) {
     const int m = label[i];
     if (!(omega2[m] > 0)) {
