@@ -112,7 +112,10 @@ void run(const SolveArgs& a) {
   std::cout << "\n";
   for (const auto& w : r.warnings) std::cout << "  warning: " << w.message << "\n";
   std::cout << "  written";
-  for (const auto& f : result_json(r, a.out_stem)["files"]) std::cout << " " << f.get<std::string>();
+  // Named: a range-for over a member of the temporary would read freed memory (ASan found it in
+  // the same pattern in a test).
+  const nlohmann::json result = result_json(r, a.out_stem);
+  for (const auto& f : result["files"]) std::cout << " " << f.get<std::string>();
   std::cout << "\n";
 }
 

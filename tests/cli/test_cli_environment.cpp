@@ -58,7 +58,8 @@ TEST_CASE("response with wind: wind std in the lines, mean wind load in the JSON
   // The command line overrides the file: no gusts, no wind std.
   REQUIRE(test::run_cli("response " + test::source_path(kDesign) + " --sea " + sea +
                             " --water-level 1.3 --loading 100 --wind-spectrum none --json", &out, &err) == 0);
-  for (const auto& l : nlohmann::json::parse(out)["lines"]) CHECK(l["std_wind_kN"].get<double>() == 0.0);
+  const auto steady = nlohmann::json::parse(out);  // named: a range-for over a temporary's member dangles
+  for (const auto& l : steady["lines"]) CHECK(l["std_wind_kN"].get<double>() == 0.0);
 }
 
 TEST_CASE("bad wind and current input exits 2 with one clear line", "[cli][environment][errors]") {
