@@ -96,7 +96,7 @@ void BatchRunner::build_condition(ConditionModel& m) const {
     append(m.warnings, m.equilibrium.warnings, "statics: ");
     // analyse() builds its own system per case (mean drift in the statics); the quantities' kinds,
     // names and order are the same, which is all the measures read.
-    m.quantities = response::standard_quantities(design_, m.equilibrium, {response::manifold_point(design_, m.equilibrium.loading)});
+    m.quantities = response::standard_quantities(design_, m.equilibrium, response::reported_points(design_, m.equilibrium.loading));
     if (options_.full_response) return;
     m.system = response::make_motion_system(design_, m.equilibrium, *m.database, options_.system);
     append(m.warnings, m.system.warnings);
@@ -299,7 +299,7 @@ CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
     const auto& stats = statistics(c, ws);
     const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
     ws.extremes.resize(stats.size());
-    for (std::size_t i = 0; i < stats.size(); ++i) ws.extremes[i] = {stats[i].mean, stats[i].max_duration};
+    for (std::size_t i = 0; i < stats.size(); ++i) ws.extremes[i] = {stats[i].mean, stats[i].max_duration, stats[i].std, stats[i].tz_s};
     out.measures = criteria::case_measures(design_, m.quantities, ws.extremes);
     out.pass = true;
     if (criteria_) {

@@ -20,7 +20,10 @@ BatchSession::BatchSession(const BatchJob& job, std::vector<SeaCase> cases) : jo
 
 void BatchSession::start() {
   design_ = load_prepared_design(job_.design_file, &warnings_);
-  if (!job_.criteria_file.empty()) criteria_ = criteria::read_criteria_file(job_.criteria_file);
+  if (!job_.criteria_file.empty()) {
+    criteria_ = criteria::read_criteria_file(job_.criteria_file);
+    criteria::check_points(*criteria_, design_);  // a point the design lacks: before any case runs
+  }
   runner_ = std::make_unique<BatchRunner>(design_, job_.options, criteria_ ? &*criteria_ : nullptr);
   std::vector<SeaCase> mine;
   for (std::size_t i = 0; i < cases_.size(); ++i)

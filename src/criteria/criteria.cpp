@@ -33,7 +33,26 @@ constexpr MeasureInfo kMeasures[kMeasureCount] = {
     {Measure::roll_peak_to_peak_deg, "roll_peak_to_peak_deg", "deg", "roll: 2 x expected 3-h maximum"},
     {Measure::pitch_peak_to_peak_deg, "pitch_peak_to_peak_deg", "deg", "pitch: 2 x expected 3-h maximum"},
     {Measure::yaw_peak_to_peak_deg, "yaw_peak_to_peak_deg", "deg", "yaw: 2 x expected 3-h maximum"},
+    {Measure::point_translation_m, "point_translation_m", "m",
+     "named point translation (component and statistic in the criterion; deviation from the mean): x, y, z "
+     "2 x (peak_to_peak) or 1 x (zero_to_peak) the expected 3-h maximum; horizontal: upper bound of the resultant's "
+     "expected 3-h maximum"},
 };
+
+const char* kComponentNames[4] = {"x", "y", "z", "horizontal"};
+
+std::string point_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += std::string(s.empty() ? "" : ", ") + "\"" + n + "\"";
+  return s;
+}
+
+[[noreturn]] void unknown_point(const Criterion& c, const std::vector<std::string>& names, const std::string& file,
+                                std::size_t index) {
+  throw InputError(file, "/criteria/" + std::to_string(index) + "/point",
+                   "criterion \"" + c.id + "\": no point \"" + c.point + "\" in the design; its points are " +
+                       point_names(names) + " (the manifold and ship.points)");
+}
 
 const MeasureInfo& info(Measure m) { return kMeasures[static_cast<int>(m)]; }
 
@@ -78,7 +97,7 @@ CriteriaSet read_criteria(const JsonView& v) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JsonView c = list.at(i);
     c.expect_object();
-    c.allow_only({"id", "measure", "limit", "unit", "source", "clause", "note"});
+    c.allow_only({"id", "measure", "limit", "unit", "source", "clause", "note", "point", "component", "statistic"});
     Criterion k;
     k.id = c.string("id");
     if (k.id.empty() || !ids.insert(k.id).second) c.fail_at("id", "expected a unique, non-empty id");
@@ -99,6 +118,24 @@ CriteriaSet read_criteria(const JsonView& v) {
     if (blank(k.source)) c.fail_at("source", "the source must not be empty");
     if (blank(k.clause)) c.fail_at("clause", "the clause must not be empty");
     k.note = c.string_or("note", "");
+    if (k.measure == Measure::point_translation_m) {
+      k.point = c.string("point");
+      const std::string comp = c.string("component");
+      const auto at = std::find(std::begin(kComponentNames), std::end(kComponentNames), comp);
+      if (at == std::end(kComponentNames))
+        c.fail_at("component", "expected \"x\", \"y\", \"z\" or \"horizontal\" (ship axes), got \"" + comp + "\"");
+      k.component = static_cast<PointComponent>(at - std::begin(kComponentNames));
+      const std::string stat = c.string("statistic");
+      if (stat == "peak_to_peak") k.statistic = PointStatistic::peak_to_peak;
+      else if (stat == "zero_to_peak") k.statistic = PointStatistic::zero_to_peak;
+      else c.fail_at("statistic", "expected \"peak_to_peak\" or \"zero_to_peak\", got \"" + stat + "\"");
+      if (k.component == PointComponent::horizontal && k.statistic != PointStatistic::zero_to_peak)
+        c.fail_at("statistic", "the horizontal translation is a radius sqrt(x^2 + y^2): only \"zero_to_peak\" applies");
+    } else {
+      for (const char* key : {"point", "component", "statistic"})
+        if (c.has(key))
+          c.fail_at(key, std::string("\"") + key + "\" belongs to measure point_translation_m, not " + word);
+    }
     set.criteria.push_back(std::move(k));
   }
   return set;
@@ -144,17 +181,34 @@ CaseMeasures case_measures(const Design& design, const std::vector<response::Qua
           m.worst_fender = q.index;
         break;
       }
-      case QuantityKind::point:
+      case QuantityKind::point: {
+        // "NAME.x|y|z": the axis is the last character after the last dot.
+        const std::size_t dot = q.name.rfind('.');
+        if (dot != std::string::npos && dot + 2 == q.name.size() && q.name[dot + 1] >= 'x' && q.name[dot + 1] <= 'z')
+          m.points[q.name.substr(0, dot)].max_3h_m[q.name[dot + 1] - 'x'] = dyn;
         if (q.name == "manifold.x") set_max(Measure::manifold_surge_peak_to_peak_m, 2.0 * dyn);
         if (q.name == "manifold.y") set_max(Measure::manifold_sway_zero_to_peak_m, dyn);
         if (q.name == "manifold.z") set_max(Measure::manifold_heave_peak_to_peak_m, 2.0 * dyn);
         break;
+      }
       case QuantityKind::motion:
         if (q.index == 3) set_max(Measure::roll_peak_to_peak_deg, 2.0 * units::to_deg(dyn));
         if (q.index == 4) set_max(Measure::pitch_peak_to_peak_deg, 2.0 * units::to_deg(dyn));
         if (q.index == 5) set_max(Measure::yaw_peak_to_peak_deg, 2.0 * units::to_deg(dyn));
         break;
     }
+  }
+  // Horizontal bounds of each point from its x and y quantities.
+  for (std::size_t i = 0; i < quantities.size(); ++i) {
+    const auto& q = quantities[i];
+    if (q.kind != QuantityKind::point || q.name.size() < 2 || q.name.compare(q.name.size() - 2, 2, ".x") != 0) continue;
+    const std::string name = q.name.substr(0, q.name.size() - 2);
+    for (std::size_t j = 0; j < quantities.size(); ++j)
+      if (quantities[j].kind == QuantityKind::point && quantities[j].name == name + ".y") {
+        PointMeasure& p = m.points[name];
+        response::horizontal_maximum_bounds(extremes[i].std, extremes[i].tz_s, extremes[i].max_3h, extremes[j].std, extremes[j].tz_s,
+                                  extremes[j].max_3h, extremes[i].duration_s, &p.horizontal_lower_m, &p.horizontal_bound_m);
+      }
   }
   if (m.worst_line >= 0) m.value[static_cast<int>(Measure::line_utilisation_pct_wll)] = m.line_utilisation_pct_wll[static_cast<std::size_t>(m.worst_line)];
   if (m.worst_fender >= 0)
@@ -167,17 +221,41 @@ CaseMeasures case_measures(const Design& design, const response::ResponseResult&
   std::vector<QuantityExtreme> e;
   for (const auto& x : r.quantities) {
     q.push_back(x.quantity);
-    e.push_back({x.quantity.mean, x.combined.max_duration});
+    e.push_back({x.quantity.mean, x.combined.max_duration, x.combined.std, x.combined.tz_s, r.duration_s});
   }
   return case_measures(design, q, e);
+}
+
+double value_of(const Criterion& c, const CaseMeasures& measures, const std::string& file, std::size_t index) {
+  if (c.measure != Measure::point_translation_m) return measures.at(c.measure);
+  const auto it = measures.points.find(c.point);
+  if (it == measures.points.end()) {
+    std::vector<std::string> names;
+    for (const auto& [name, p] : measures.points) names.push_back(name);
+    unknown_point(c, names, file, index);
+  }
+  const PointMeasure& p = it->second;
+  if (c.component == PointComponent::horizontal) return p.horizontal_bound_m;
+  const double max3h = p.max_3h_m[static_cast<int>(c.component)];
+  return c.statistic == PointStatistic::peak_to_peak ? 2.0 * max3h : max3h;
+}
+
+void check_points(const CriteriaSet& set, const Design& design) {
+  std::vector<std::string> names = {"manifold"};
+  for (const auto& p : design.ship.points) names.push_back(p.name);
+  for (std::size_t i = 0; i < set.criteria.size(); ++i) {
+    const Criterion& c = set.criteria[i];
+    if (c.measure == Measure::point_translation_m && std::find(names.begin(), names.end(), c.point) == names.end())
+      unknown_point(c, names, set.file, i);
+  }
 }
 
 std::vector<CriterionResult> evaluate(const CriteriaSet& set, const CaseMeasures& measures) {
   std::vector<CriterionResult> out;
   out.reserve(set.criteria.size());
-  for (const auto& c : set.criteria) {
-    const double v = measures.at(c.measure);
-    out.push_back({v, v <= c.limit});
+  for (std::size_t i = 0; i < set.criteria.size(); ++i) {
+    const double v = value_of(set.criteria[i], measures, set.file, i);
+    out.push_back({v, v <= set.criteria[i].limit});
   }
   return out;
 }

@@ -98,6 +98,34 @@ LoadingCondition read_condition(const JsonView& v, const Ship& ship, double rho)
   return c;
 }
 
+/// ship.points: named points of the hull. The box a point must lie in: half a beam beyond either
+/// end of the LOA, half a beam outboard of either side (|y| <= B), keel to depth + 60 m (a
+/// loading-arm envelope reaches well above the deck). A point outside it is a typing error (a
+/// sign, a unit, a coordinate from another origin), not a point of this ship.
+std::vector<ShipPoint> read_points(const JsonView& v, const Ship& ship) {
+  v.expect_array();
+  std::vector<ShipPoint> out;
+  std::set<std::string> names;
+  const double x_max = 0.5 * ship.loa_m + 0.5 * ship.beam_m, y_max = ship.beam_m, z_max = ship.depth_m + 60.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const JsonView e = v.at(i);
+    e.expect_object();
+    e.allow_only({"name", "x_from_midship_m", "y_from_centreline_m", "z_above_keel_m", "notes"});
+    ShipPoint p;
+    p.name = e.string("name");
+    if (p.name.find_first_not_of(" \t") == std::string::npos) e.fail_at("name", "a point needs a non-empty name");
+    if (p.name == "manifold")
+      e.fail_at("name", "\"manifold\" is reserved: the manifold point is always reported (ship.manifold_from_midship_m); "
+                        "name a flange or arm point otherwise, e.g. \"manifold flange\"");
+    if (!names.insert(p.name).second) e.fail_at("name", "duplicate point name \"" + p.name + "\"");
+    p.x_from_midship_m = e.number("x_from_midship_m", "m forward of midship", -x_max, x_max);
+    p.y_from_centreline_m = e.number("y_from_centreline_m", "m to port of the centreline", -y_max, y_max);
+    p.z_above_keel_m = e.number("z_above_keel_m", "m above keel", 0.0, z_max);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 std::shared_ptr<LineType> read_line_type(const JsonView& v, const std::string& name) {
   v.allow_only({"mbl_kN", "mbl_t", "strain_pct", "load_pct_mbl", "description", "material"});
   auto t = std::make_shared<LineType>();
@@ -239,7 +267,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
   {
     JsonView s = root.at("ship");
     s.allow_only({"name", "lpp_m", "beam_m", "depth_m", "loa_m", "block_coefficient", "waterplane_coefficient",
-                  "manifold_from_midship_m", "ballast", "laden", "notes"});
+                  "manifold_from_midship_m", "ballast", "laden", "points", "notes"});
     Ship& ship = d.ship;
     ship.name = s.string_or("name", "ship");
     ship.lpp_m = s.number("lpp_m", "m", 10.0, 500.0);
@@ -253,6 +281,7 @@ Design design_from_json(const nlohmann::json& j, const std::string& source) {
     ship.laden = read_condition(s.at("laden"), ship, d.water_density_kg_m3);
     if (ship.laden.displacement_kg < ship.ballast.displacement_kg)
       s.fail_at("laden", "laden displacement must not be less than ballast displacement");
+    if (s.has("points")) ship.points = read_points(s.at("points"), ship);
   }
 
   // --- rope and fender types

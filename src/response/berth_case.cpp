@@ -1,7 +1,9 @@
 // One berth case for every command and study (see include/moorspec/response/berth_case.hpp).
 #include "moorspec/response/berth_case.hpp"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -406,6 +408,119 @@ nlohmann::json force_json(const QuantityResult& r) {
   return j;
 }
 
+/// Output scale and unit suffix of a quantity: m as is, rad -> deg, N -> kN.
+double output_scale(const Quantity& q) { return q.unit == "rad" ? 1.0 / units::deg : (q.unit == "N" ? 1.0 / units::kN : 1.0); }
+std::string output_unit(const Quantity& q) { return q.unit == "rad" ? "deg" : (q.unit == "N" ? "kN" : q.unit); }
+
+/// Every named point's translations by point and axis, units in the keys, plus the horizontal
+/// resultant's bounds (criteria::PointMeasure; here from the same formula).
+nlohmann::json point_translations_json(const ResponseResult& r) {
+  nlohmann::json out = nlohmann::json::object();
+  std::map<std::string, std::array<const QuantityResult*, 3>> by_point;
+  std::vector<std::string> order;
+  for (const auto& q : r.quantities) {
+    if (q.quantity.kind != QuantityKind::point) continue;
+    const std::size_t dot = q.quantity.name.rfind('.');
+    if (dot == std::string::npos || dot + 2 != q.quantity.name.size()) continue;
+    const std::string name = q.quantity.name.substr(0, dot);
+    const int axis = q.quantity.name[dot + 1] - 'x';
+    if (axis < 0 || axis > 2) continue;
+    if (!by_point.count(name)) order.push_back(name), by_point[name] = {nullptr, nullptr, nullptr};
+    by_point[name][static_cast<std::size_t>(axis)] = &q;
+  }
+  const char* axes[3] = {"x", "y", "z"};
+  for (const auto& name : order) {
+    nlohmann::json p;
+    for (int k = 0; k < 3; ++k) {
+      const QuantityResult* q = by_point[name][static_cast<std::size_t>(k)];
+      if (!q) continue;
+      p[axes[k]] = {{"std_m", q->combined.std},
+                    {"std_wave_frequency_m", q->wave_frequency.std},
+                    {"std_low_frequency_m", q->low_frequency.std},
+                    {"mean_max_10min_m", q->combined.mean_max_interval},
+                    {"max_3h_m", q->combined.max_duration},
+                    {"max_3h_form", form_name(q->combined.form)}};
+    }
+    const QuantityResult *x = by_point[name][0], *y = by_point[name][1];
+    if (x && y) {
+      double lower = 0, bound = 0;
+      horizontal_maximum_bounds(x->combined.std, x->combined.tz_s, x->combined.max_duration, y->combined.std,
+                                y->combined.tz_s, y->combined.max_duration, r.duration_s, &lower, &bound);
+      p["horizontal"] = {{"max_3h_lower_bound_m", lower}, {"max_3h_upper_bound_m", bound},
+                         {"how", "resultant sqrt(x^2 + y^2): lower bound max(E max x, E max y); upper bound "
+                                 "sqrt(E[X^2] + E[Y^2]), X, Y the largest of 2N Rayleigh amplitudes of |x|, |y| (eq. 6.3)"}};
+    }
+    out[name] = p;
+  }
+  return out;
+}
+
+/// Per wave system: each quantity's wave-frequency std and share of the variance, and the slow
+/// drift of the system alone (units in the keys: m, deg, kN).
+nlohmann::json components_json(const ResponseResult& r) {
+  nlohmann::json list = nlohmann::json::array();
+  const std::size_t nq = r.quantities.size();
+  std::vector<double> wf_total(nq, 0.0), sd_total(nq, 0.0);
+  for (const auto& s : r.systems)
+    for (std::size_t q = 0; q < nq && q < s.wave_frequency_variance.size(); ++q) wf_total[q] += s.wave_frequency_variance[q];
+  for (std::size_t q = 0; q < nq && q < r.slow_drift_remainder_variance.size(); ++q) {
+    sd_total[q] = r.slow_drift_remainder_variance[q];
+    for (const auto& s : r.systems) sd_total[q] += s.slow_drift_variance[q];
+  }
+  auto pct = [](double part, double total) { return total > 0 ? 100.0 * part / total : 0.0; };
+  for (const auto& s : r.systems) {
+    nlohmann::json c = {{"label", s.label}, {"hs_m", s.hs_m}, {"tp_s", s.tp_s}, {"direction_deg", s.direction_deg}};
+    nlohmann::json qs;
+    for (std::size_t q = 0; q < nq && q < s.wave_frequency_variance.size(); ++q) {
+      const Quantity& quantity = r.quantities[q].quantity;
+      const double scale = output_scale(quantity);
+      const std::string u = output_unit(quantity);
+      nlohmann::json e = {{"std_wave_frequency_" + u, scale * std::sqrt(std::max(0.0, s.wave_frequency_variance[q]))},
+                          {"share_wave_frequency_variance_pct", pct(s.wave_frequency_variance[q], wf_total[q])}};
+      if (q < s.slow_drift_variance.size()) {
+        e["std_slow_drift_alone_" + u] = scale * std::sqrt(std::max(0.0, s.slow_drift_variance[q]));
+        e["share_slow_drift_variance_pct"] = pct(s.slow_drift_variance[q], sd_total[q]);
+      }
+      qs[quantity.name] = e;
+    }
+    c["quantities"] = qs;
+    list.push_back(c);
+  }
+  return list;
+}
+
+/// Compact table of the wave systems' shares: per quantity the wave-frequency std of each system
+/// alone and its share of the variance (m, deg, t).
+std::string components_text(const ResponseResult& r) {
+  if (r.systems.empty()) return "";
+  std::ostringstream o;
+  o << "\n wave systems: wave-frequency std of each alone [m, deg, t] and share of the variance [%]";
+  if (!r.systems.front().slow_drift_variance.empty()) o << "; slow drift of each alone in the JSON (components[])";
+  o << "\n";
+  o << "  ";
+  pad(o, "quantity", 14, true);
+  for (const auto& s : r.systems) {
+    pad(o, s.label.substr(0, 12) + " Hs " + fixed(s.hs_m, 2) + " Tp " + fixed(s.tp_s, 1) + " dir " + fixed(s.direction_deg, 0),
+        36, true);
+  }
+  o << "\n";
+  for (std::size_t q = 0; q < r.quantities.size(); ++q) {
+    const Quantity& quantity = r.quantities[q].quantity;
+    double total = 0;
+    for (const auto& s : r.systems) total += q < s.wave_frequency_variance.size() ? s.wave_frequency_variance[q] : 0.0;
+    const double scale = quantity.unit == "N" ? units::N_to_tonnef(1.0) : output_scale(quantity);
+    o << "  ";
+    pad(o, quantity.name, 14, true);
+    for (const auto& s : r.systems) {
+      const double v = q < s.wave_frequency_variance.size() ? s.wave_frequency_variance[q] : 0.0;
+      std::string cell = fixed(scale * std::sqrt(std::max(0.0, v)), 3) + " (" + fixed(total > 0 ? 100 * v / total : 0.0, 1) + " %)";
+      pad(o, cell, 36, true);
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
 nlohmann::json environment_json(const EnvironmentSetup& e) {
   auto loads = [](const Vec6& f) {
     return nlohmann::json{{"surge_kN", f[0] / units::kN}, {"sway_kN", f[1] / units::kN},
@@ -457,6 +572,25 @@ nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea
   }
   out["motions"] = motions;
   out["points"] = points;
+  out["point_translations"] = point_translations_json(r);
+  out["point_translations_statistics"] =
+      "deviations from the mean position (ship axes: x to the bow, y to port, z up); 10-min: mean of the interval "
+      "maxima (eq. 6.3); 3-h: expected maximum (eq. 6.4/6.5)";
+  out["components"] = components_json(r);
+  out["components_note"] =
+      "per wave system: wave-frequency std and share of the variance (spectra add over independent systems: exact, "
+      "the shares sum to 100 %); slow drift of the system alone and its share of the whole sea's slow-drift variance "
+      "(no swell x wind-sea cross terms in the model, docs/response.md §5; the remainder, from the systems' own "
+      "integration grids, in components_slow_drift_remainder_pct); wind gusts are not a wave system";
+  if (!r.slow_drift_remainder_variance.empty()) {
+    nlohmann::json rem;
+    for (std::size_t q = 0; q < r.quantities.size() && q < r.slow_drift_remainder_variance.size(); ++q) {
+      double total = r.slow_drift_remainder_variance[q];
+      for (const auto& s : r.systems) total += s.slow_drift_variance[q];
+      rem[r.quantities[q].quantity.name] = total > 0 ? 100.0 * r.slow_drift_remainder_variance[q] / total : 0.0;
+    }
+    out["components_slow_drift_remainder_pct"] = rem;
+  }
   out["lines"] = lines;
   out["fenders"] = fenders;
   out["natural_periods_s"] = natural_periods_json(r.modes.period_s);
@@ -500,7 +634,8 @@ nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea
 std::string full_report(const BerthCase& c, const ResponseResult& r) {
   std::ostringstream o;
   o << "Response at " << c.condition_summary() << "; hydrostatics from the " << r.system.hydrostatics_source << "\n";
-  o << "motions (CoG)      mean        std(WF)     std(LF)   signif.    mean max 10min   E max 3h\n";
+  o << "motions (CoG) and named points (translations, ship axes); std and maxima are deviations from the mean\n";
+  o << "                   mean        std(WF)     std(LF)   signif.    mean max 10min   E max 3h\n";
   for (const auto& q : r.quantities) {
     if (q.quantity.kind != QuantityKind::motion && q.quantity.kind != QuantityKind::point) continue;
     auto v = [&](double x) { return fixed(deg_if_rotation(q.quantity, x), 3); };
@@ -514,6 +649,15 @@ std::string full_report(const BerthCase& c, const ResponseResult& r) {
     pad(o, v(q.combined.max_duration), 12);
     o << (q.quantity.unit == "rad" ? " deg" : " m") << "\n";
   }
+  {
+    const nlohmann::json pts = point_translations_json(r);
+    for (const auto& [name, p] : pts.items())
+      if (p.contains("horizontal"))
+        o << "  " << name << ".horizontal: E max 3h of sqrt(x^2 + y^2) between "
+          << fixed(p["horizontal"]["max_3h_lower_bound_m"].get<double>(), 3) << " and "
+          << fixed(p["horizontal"]["max_3h_upper_bound_m"].get<double>(), 3) << " m (bounds; docs/response.md §3)\n";
+  }
+  o << components_text(r);
   o << "\n line/fender     mean_t   std_t  mean max 10min_t  max 3h_t  form      %MBL  %limit\n";
   for (const auto& q : r.quantities) {
     if (q.quantity.kind != QuantityKind::line && q.quantity.kind != QuantityKind::fender) continue;
@@ -551,7 +695,7 @@ MooredRaos run_rao_case(const BerthCase& c, const std::vector<double>& headings_
   MooredRaos r;
   r.equilibrium = solve_equilibrium(MooringModel(c.design, c.condition));
   r.system = make_motion_system(c.design, r.equilibrium, db, options);
-  r.quantities = standard_quantities(c.design, r.equilibrium, {manifold_point(c.design, r.equilibrium.loading)});
+  r.quantities = standard_quantities(c.design, r.equilibrium, reported_points(c.design, r.equilibrium.loading));
   r.omega_rad_s = Eigen::Map<const Eigen::VectorXd>(db.omega_rad_s.data(), static_cast<Eigen::Index>(db.frequency_count()));
   const TransferTable t = compute_transfer(db, r.system, r.omega_rad_s, quantity_rows(r.quantities));
   r.headings_deg = headings_deg;

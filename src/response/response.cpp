@@ -3,6 +3,7 @@
 // components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
+#include "response/system_contributions.hpp"
 #include "moorspec/core/option_check.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -333,6 +334,33 @@ NaturalModes natural_modes(const HydroDatabase& db, const MotionSystem& s) {
 NamedPoint manifold_point(const Design& design, const LoadingCondition& c) {
   // Manifold on the centreline at main-deck level (depth above keel), forward of midship.
   return {"manifold", Vec3(design.ship.manifold_from_midship_m - c.lcg_m, 0.0, design.ship.depth_m - c.kg_m)};
+}
+
+void horizontal_maximum_bounds(double std_x, double tz_x, double max_x, double std_y, double tz_y, double max_y,
+                               double duration_s, double* lower, double* upper) {
+  *lower = std::max(max_x, max_y);
+  // E[X^2] of the largest of 2N Rayleigh amplitudes (both signs of N = duration / Tz cycles), eq. 6.3.
+  auto second_moment = [&](double sigma, double tz) {
+    if (!(sigma > 0) || !(tz > 0)) return 0.0;
+    double mean = 0, std = 0;
+    maxima_moments(sigma, 2.0 * duration_s / tz, mean, std);
+    return mean * mean + std * std;
+  };
+  *upper = std::max(*lower, std::sqrt(second_moment(std_x, tz_x) + second_moment(std_y, tz_y)));
+}
+
+std::vector<NamedPoint> design_points(const Design& design, const LoadingCondition& c) {
+  std::vector<NamedPoint> out;
+  out.reserve(design.ship.points.size());
+  for (const ShipPoint& p : design.ship.points)
+    out.push_back({p.name, Vec3(p.x_from_midship_m - c.lcg_m, p.y_from_centreline_m, p.z_above_keel_m - c.kg_m)});
+  return out;
+}
+
+std::vector<NamedPoint> reported_points(const Design& design, const LoadingCondition& c) {
+  std::vector<NamedPoint> out = design_points(design, c);
+  out.insert(out.begin(), manifold_point(design, c));
+  return out;
 }
 
 std::vector<Quantity> standard_quantities(const Design& design, const Equilibrium& eq,
@@ -776,9 +804,18 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   element_std.expected_forces = o.linearisation.mean_offset_shift;
   element_std.line_distance_m.assign(n_lines, 0.0);
   element_std.fender_deflection_m.assign(n_fenders, 0.0);
-  std::vector<NamedPoint> points = o.points;
-  points.insert(points.begin(), manifold_point(design, r.equilibrium.loading));
+  std::vector<NamedPoint> points = reported_points(design, r.equilibrium.loading);
+  for (const NamedPoint& extra : o.points) {
+    for (const NamedPoint& p : points)
+      if (p.name == extra.name)
+        throw InputError(design.file, "/ship/points", "point \"" + extra.name +
+                                                           "\" is given twice (the design and ResponseOptions::points)");
+    points.push_back(extra);
+  }
   std::vector<Quantity> quantities;
+  TransferTable table;  // of the last pass (the systems' contributions below)
+  double mu_max = 0.0;
+  SlowDriftMethod drift_method = o.drift.slow_drift_method;
   const std::size_t warnings_before_pass = r.warnings.size();
   for (int pass = 0;; ++pass) {
     r.warnings.resize(warnings_before_pass);  // each pass states its own warnings
@@ -819,7 +856,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
       for (const FenderState& f : r.equilibrium.fenders) rows.row(row++) = f.deflection_jacobian.transpose();
     }
 
-    const TransferTable table = compute_transfer(db, r.system, r.omega_rad_s, rows, o.transfer);
+    table = compute_transfer(db, r.system, r.omega_rad_s, rows, o.transfer);
     SpectrumWorkspace ws;
     response_spectra(table, sea, ws);
     r.wave_spectra = ws.spectra;
@@ -831,11 +868,12 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     for (int i : {0, 1, 5})
       if (std::isfinite(r.modes.period_s[i]) && r.modes.period_s[i] > 0)
         wn_max = std::max(wn_max, kTwoPi / r.modes.period_s[i]);
-    const double mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
+    mu_max = std::max(0.5 * wp_min, 2.0 * wn_max);
     std::size_t lf_count = static_cast<std::size_t>(std::ceil(mu_max / o.drift.omega_step_rad_s)) + 2;
     double lf_step = o.drift.omega_step_rad_s;
     if (drift) {
       const DriftForceSpectrum force = drift_force_spectrum(db, cog_db, sea, o.drift);
+      drift_method = force.method;
       for (const auto& n : force.notes) r.warnings.push_back(note("slow_drift", "slow drift", n));
       const LowFrequencyResponse lf = low_frequency_response(db, r.system, force, rows, r.modes, mu_max, o.drift);
       for (const auto& n : lf.notes) r.warnings.push_back(note("low_frequency", "low frequency", n));
@@ -911,6 +949,13 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
                                        " iterations (element std change " + num(r.linearisation.last_change, 3) +
                                        " x the tolerance); the last iterate is used",
                                    r.linearisation.last_change, 1.0, "-"));
+  }
+
+  {
+    DriftOptions drift_options = o.drift;
+    drift_options.slow_drift_method = drift_method;  // the systems alone with the form the whole sea used
+    r.duration_s = o.statistics.duration_s;
+    system_contributions(db, sea, table, quantity_rows(quantities), drift ? mu_max : 0.0, cog_db, drift_options, r);
   }
 
   const statistics::LfWfCombination other = o.combination == statistics::LfWfCombination::root_sum_square

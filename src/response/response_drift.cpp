@@ -296,6 +296,23 @@ Eigen::Matrix3d DriftForceSpectrum::quadrature_at(double mu) const {
   return interpolate_samples(quadrature, mu_step_rad_s, mu);
 }
 
+std::optional<std::vector<std::vector<std::size_t>>> components_of_systems(const waves::DirectionalSeaState& sea) {
+  std::vector<std::vector<std::size_t>> out;
+  std::size_t next = 0;
+  for (const auto& s : sea.systems) {
+    const auto headings = waves::discretise_spreading(s.spreading, s.direction_rad);
+    std::vector<std::size_t> idx;
+    for (const auto& h : headings) {
+      if (next >= sea.components.size() || std::abs(sea.components[next].heading_rad - h.heading_rad) > 1e-9)
+        return std::nullopt;
+      idx.push_back(next++);
+    }
+    out.push_back(std::move(idx));
+  }
+  if (next != sea.components.size()) return std::nullopt;
+  return out;
+}
+
 namespace {
 
 /// Second-order interaction between directional components (docs/response.md §5). Within one
@@ -318,26 +335,18 @@ struct InteractingSystem {
   std::vector<PairGroup> groups;
 };
 
-/// Which components belong to which system: the systems' own discretisation, in the order
-/// make_sea_state lays them out. Nullopt when the components do not map onto the systems.
+/// Which components interact: the components of each system (components_of_systems), with the
+/// two directions of a two-direction split apart (independent wave trains).
 std::optional<std::vector<std::vector<std::size_t>>> components_by_system(const waves::DirectionalSeaState& sea) {
+  const auto systems = components_of_systems(sea);
+  if (!systems) return std::nullopt;
   std::vector<std::vector<std::size_t>> out;
-  std::size_t next = 0;
-  for (const auto& s : sea.systems) {
-    const auto headings = waves::discretise_spreading(s.spreading, s.direction_rad);
-    std::vector<std::size_t> idx;
-    for (const auto& h : headings) {
-      if (next >= sea.components.size() || std::abs(sea.components[next].heading_rad - h.heading_rad) > 1e-9)
-        return std::nullopt;
-      idx.push_back(next++);
-    }
-    // The two directions of a two-direction split are independent wave trains.
-    if (s.spreading.type == waves::SpreadingType::two_direction)
-      for (std::size_t i : idx) out.push_back({i});
+  for (std::size_t k = 0; k < systems->size(); ++k) {
+    if (sea.systems[k].spreading.type == waves::SpreadingType::two_direction)
+      for (std::size_t i : (*systems)[k]) out.push_back({i});
     else
-      out.push_back(std::move(idx));
+      out.push_back((*systems)[k]);
   }
-  if (next != sea.components.size()) return std::nullopt;
   return out;
 }
 

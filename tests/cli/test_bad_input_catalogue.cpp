@@ -317,6 +317,88 @@ TEST_CASE("catalogue: design files", "[bad-input][catalogue]") {
   run_catalogue(cases);
 }
 
+TEST_CASE("catalogue: named points (ship.points) and point criteria", "[bad-input][catalogue]") {
+  nlohmann::json base = design_json();
+  auto pt = [](const std::string& name, const nlohmann::json& x, double y, double z) {
+    return nlohmann::json{{"name", name}, {"x_from_midship_m", x}, {"y_from_centreline_m", y}, {"z_above_keel_m", z}};
+  };
+  base["ship"]["points"] = {pt("bow", 125.0, 0.0, 26.0), pt("stern", -125.0, 0.0, 26.0)};
+  std::vector<BadCase> cases;
+  int n = 0;
+  auto add_design = [&](const nlohmann::json& j, std::vector<std::string> expected) {
+    const std::string path = write_file("points" + std::to_string(n++) + ".json", j.dump(1));
+    expected.push_back(path);
+    cases.push_back({"static " + path + " --json", expected});
+  };
+  auto with = [&](const std::string& p, const nlohmann::json& v) {
+    nlohmann::json j = base;
+    j[nlohmann::json::json_pointer(p)] = v;
+    return j;
+  };
+  add_design(with("/ship/points/0/x_from_midship_m", "x"), {"/ship/points/0/x_from_midship_m"});
+  add_design(with("/ship/points/0/x_from_midship_m", 500.0), {"/ship/points/0/x_from_midship_m", "m forward of midship"});
+  add_design(with("/ship/points/0/y_from_centreline_m", -80.0), {"/ship/points/0/y_from_centreline_m", "to port"});
+  add_design(with("/ship/points/0/z_above_keel_m", -3.0), {"/ship/points/0/z_above_keel_m", "above keel"});
+  add_design(with("/ship/points/0/z_above_keel_m", 400.0), {"/ship/points/0/z_above_keel_m"});
+  add_design(with("/ship/points/1/name", "bow"), {"/ship/points/1/name", "duplicate"});
+  add_design(with("/ship/points/0/name", "manifold"), {"/ship/points/0/name", "reserved"});
+  add_design(with("/ship/points/0/name", " "), {"/ship/points/0/name", "non-empty"});
+  add_design(with("/ship/points/0/name", 3), {"/ship/points/0/name"});
+  add_design(with("/ship/points/0/colour", "red"), {"/ship/points/0/colour", "unknown key"});
+  add_design(with("/ship/points", {{"bow", 1}}), {"/ship/points"});
+  add_design(with("/ship/points/0", 7), {"/ship/points/0"});
+  {
+    nlohmann::json j = base;
+    j["ship"]["points"][0].erase("z_above_keel_m");
+    add_design(j, {"/ship/points/0", "z_above_keel_m", "missing"});
+  }
+  {
+    std::string t = base.dump(1);
+    const auto at = t.find("\"x_from_midship_m\": 125") + 20;
+    t.replace(at, 3, "1e400");
+    const std::string path = write_file("points" + std::to_string(n++) + ".json", t);
+    cases.push_back({"static " + quoted(path) + " --json", {path, "number overflow"}});
+  }
+  // Criteria on points (read by batch before any case runs).
+  const std::string design = write_file("points-design.json", base.dump(1));
+  const std::string sea_cases = write_file("points-cases.csv", "hs_m,tp_s,direction_deg\n1,10,180\n");
+  const nlohmann::json good = {{"id", "bow-x"}, {"measure", "point_translation_m"}, {"point", "bow"}, {"component", "x"},
+                               {"statistic", "peak_to_peak"}, {"limit", 2.0}, {"unit", "m"}, {"source", "terminal"},
+                               {"clause", "loading-arm envelope"}};
+  auto add_criterion = [&](const std::string& key, const nlohmann::json& v, std::vector<std::string> expected) {
+    nlohmann::json c = good;
+    if (v.is_null()) c.erase(key);
+    else c[key] = v;
+    const std::string path = write_file("points-criteria" + std::to_string(n++) + ".json",
+                                        nlohmann::json{{"criteria", {c}}}.dump(1));
+    expected.push_back(path);
+    cases.push_back({"batch " + design + " --cases " + sea_cases + " --criteria " + path + " --out " + work_dir() + "/o.csv",
+                     expected});
+  };
+  add_criterion("point", "bridge", {"/criteria/0/point", "\"bridge\"", "\"manifold\", \"bow\", \"stern\""});
+  add_criterion("point", nullptr, {"/criteria/0", "point"});
+  add_criterion("component", "w", {"/criteria/0/component", "horizontal"});
+  add_criterion("component", nullptr, {"/criteria/0", "component"});
+  add_criterion("statistic", "rms", {"/criteria/0/statistic", "peak_to_peak"});
+  add_criterion("statistic", nullptr, {"/criteria/0", "statistic"});
+  add_criterion("unit", "deg", {"/criteria/0/unit"});
+  add_criterion("limit", -1.0, {"/criteria/0/limit"});
+  {
+    nlohmann::json c = good;
+    c["component"] = "horizontal";
+    const std::string path = write_file("points-criteria" + std::to_string(n++) + ".json", nlohmann::json{{"criteria", {c}}}.dump(1));
+    cases.push_back({"batch " + design + " --cases " + sea_cases + " --criteria " + path + " --out " + work_dir() + "/o.csv",
+                     {path, "/criteria/0/statistic", "radius"}});
+    c = good;
+    c["measure"] = "roll_peak_to_peak_deg";
+    c["unit"] = "deg";
+    const std::string path2 = write_file("points-criteria" + std::to_string(n++) + ".json", nlohmann::json{{"criteria", {c}}}.dump(1));
+    cases.push_back({"batch " + design + " --cases " + sea_cases + " --criteria " + path2 + " --out " + work_dir() + "/o.csv",
+                     {path2, "/criteria/0/point", "point_translation_m"}});
+  }
+  run_catalogue(cases);
+}
+
 TEST_CASE("catalogue: sea-state files", "[bad-input][catalogue]") {
   const std::string d = design_path();
   const nlohmann::json base = {{"name", "swell"},

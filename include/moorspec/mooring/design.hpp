@@ -37,6 +37,16 @@ struct LoadingCondition {
   std::vector<std::string> estimates;  // which values were estimated (and how), for the record
 };
 
+/// A point of the ship named by the user (bow, stern, manifold flange, loading-arm envelope corner)
+/// whose translations are reported and may carry motion criteria (docs/design-format.md "points").
+/// Fixed to the hull: its vector from the CoG follows the loading condition's KG and LCG.
+struct ShipPoint {
+  std::string name;
+  double x_from_midship_m = 0.0;      ///< forward of midship [m]
+  double y_from_centreline_m = 0.0;   ///< to port of the centreline [m]
+  double z_above_keel_m = 0.0;        ///< above the keel [m]
+};
+
 struct Ship {
   std::string name;
   double lpp_m = 0.0, beam_m = 0.0, depth_m = 0.0, loa_m = 0.0;
@@ -44,6 +54,7 @@ struct Ship {
   LoadingCondition ballast;  // loading 0 %
   LoadingCondition laden;    // loading 100 %
   double manifold_from_midship_m = 0.0;  // manifold forward of midship
+  std::vector<ShipPoint> points;         // user-named points (ship.points), besides the manifold
 
   /// Condition at a loading percentage (0 = ballast, 100 = laden), interpolating every property
   /// linearly in the loading fraction (displacement and draft vary nearly linearly between the two).

@@ -155,6 +155,11 @@ std::vector<Quantity> standard_quantities(const Design& design, const Equilibriu
                                           const std::vector<NamedPoint>& points);
 /// The manifold point (ship.manifold_from_midship_m forward of midship, centreline, deck level).
 NamedPoint manifold_point(const Design& design, const LoadingCondition& loading);
+/// The design's own points (ship.points) at a loading, relative to its CoG (lcg, 0, KG) like the
+/// manifold: p - G = (x - LCG, y, z - KG) [m], so they move with the loading condition.
+std::vector<NamedPoint> design_points(const Design& design, const LoadingCondition& loading);
+/// The points every command reports: the manifold first, then the design's points in file order.
+std::vector<NamedPoint> reported_points(const Design& design, const LoadingCondition& loading);
 /// The rows of the quantities stacked (n x 6).
 Eigen::MatrixXd quantity_rows(const std::vector<Quantity>& quantities);
 
@@ -195,6 +200,11 @@ TransferTable compute_transfer(const HydroDatabase& db, const MotionSystem& syst
 /// Frequencies [rad/s] within 1e-12 (relative to the range) outside [lo, hi] moved onto the end
 /// point: a grid computed to end at lo or hi may miss it by an ulp. Farther ones are left as they are.
 Eigen::VectorXd snap_to_range(const Eigen::VectorXd& omega_rad_s, double lo_rad_s, double hi_rad_s);
+
+/// Indices of the directional components of each wave system of `sea`, in the layout of
+/// waves::make_sea_state (each system's spreading discretised in turn); nullopt when the
+/// components do not map onto the systems (a sea assembled by hand).
+std::optional<std::vector<std::vector<std::size_t>>> components_of_systems(const waves::DirectionalSeaState& sea);
 
 /// Heading set used by compute_transfer: the database's, completed by port/starboard symmetry.
 HydroDatabase prepare_headings(const HydroDatabase& db);
@@ -247,6 +257,19 @@ struct QuantityStatistics {
 /// Mean and std of the largest of N Rayleigh amplitudes (eq. 6.3) [unit of sigma], from a table of
 /// the exact moments (relative error < 1e-5); N below 2 is held at 2.
 void maxima_moments(double sigma, double n_cycles, double& mean, double& std);
+
+/// Bounds of the expected maximum over `duration_s` [s] of the horizontal resultant
+/// r(t) = sqrt(x(t)^2 + y(t)^2) of two translations (deviations from the mean) from their std [m],
+/// zero-crossing periods [s] and expected maxima [m]. The maximum of r is bracketed, not computed:
+///   lower: r >= |x| >= x at every instant, so E max r >= max(E max x, E max y) (the larger of the
+///          two axes: a lower bound, NOT the resultant's maximum);
+///   upper: max r^2 <= max x^2 + max y^2 in every record, so by Jensen
+///          E max r <= sqrt(E[X^2] + E[Y^2]), X, Y the maxima of |x|, |y|: each the largest of 2N
+///          Rayleigh amplitudes (both signs of N = duration / Tz cycles; eq. 6.3 exact moments,
+///          E[X^2] = mean^2 + std^2). It holds for any correlation of x and y.
+/// Verified against random-phase records of correlated x, y (tests/response/test_points.cpp).
+void horizontal_maximum_bounds(double std_x_m, double tz_x_s, double max_x_m, double std_y_m, double tz_y_s,
+                               double max_y_m, double duration_s, double* lower_m, double* upper_m);
 
 /// Statistics from the moments of the dynamic part (eq. 6.3-6.5, 8.7). m0 = 0 gives zeros.
 QuantityStatistics quantity_statistics(const statistics::SpectralMoments& moments, double mean,
@@ -436,7 +459,9 @@ struct ResponseOptions {
   /// [-] of the variance. Default 1: refuse only when the omitted part could match the computed
   /// one (the answer is then not determined); set e.g. 0.01 to require the tail to be provably small.
   double high_frequency_tail_tolerance = 1.0;
-  std::vector<NamedPoint> points;            ///< extra named points (the manifold is always added)
+  /// Extra named points besides the design's (the manifold and ship.points are always reported);
+  /// a name the design already has is an InputError in analyse().
+  std::vector<NamedPoint> points;
   /// Combination used for the combined maxima (both are reported).
   statistics::LfWfCombination combination = statistics::LfWfCombination::root_sum_square;
   /// Tangent (default) or equivalent linearisation of the lines and fenders.
@@ -454,6 +479,25 @@ struct QuantityResult {
   QuantityStatistics combined;         ///< WF + LF spectra summed (root-sum-square form)
   double dnv_extreme = 0;              ///< max(MPM_wf + 2 s_lf, 2 s_wf + MPM_lf) over the duration
   double rss_extreme = 0;              ///< sigma_tot sqrt(2 ln(duration/Tz_tot))
+};
+
+/// One wave system's part of the response (issue 15: swell vs wind sea). Wave-frequency response
+/// spectra add over independent systems, S_q = sum_s S_q,s, so each system's m0 is exact and the
+/// systems' m0 sum to the total. Slow drift is quadratic in the wave field: `low_frequency_variance`
+/// is the slow drift of the system alone; the model has no swell x wind-sea cross terms
+/// (docs/response.md §5), so the remainder total - sum of the systems' is the difference of their
+/// own integration grids, reported as ResponseResult::slow_drift_remainder_variance.
+struct SystemContribution {
+  std::string label;          ///< the wave system's label ("swell", "wind sea")
+  double hs_m = 0;            ///< its significant wave height (shoaling applied) [m]
+  double tp_s = 0;            ///< its peak period [s]
+  double direction_deg = 0;   ///< its mean direction (waves travel to; 180 = head-on) [deg]
+  /// Per quantity (ResponseResult::quantities order): m0 of the wave-frequency response to this
+  /// system alone [unit^2].
+  std::vector<double> wave_frequency_variance;
+  /// Per quantity: m0 of the slow drift of this system alone [unit^2]; empty without slow drift
+  /// or with a single system (then it is the total).
+  std::vector<double> slow_drift_variance;
 };
 
 struct ResponseResult {
@@ -474,6 +518,13 @@ struct ResponseResult {
   /// (transfer functions held at the database's highest frequency; 0 without a tail).
   double high_frequency_tail_bound = 0.0;
   LinearisationReport linearisation;
+  double duration_s = 10800.0;  ///< duration of the maxima (StatisticsOptions::duration_s) [s]
+  /// Per wave system of the sea (one per directional component when the components do not map
+  /// onto the sea's systems).
+  std::vector<SystemContribution> systems;
+  /// Per quantity: slow-drift m0 of the whole sea minus the sum of the systems' alone [unit^2]
+  /// (empty when slow_drift_variance is). Wind gusts are not wave systems and are not in it.
+  std::vector<double> slow_drift_remainder_variance;
   Diagnostics warnings;
 };
 
