@@ -31,7 +31,22 @@ std::string csv_cell(std::string s) {
 
 const char* status_of(const CaseOutcome& o) { return o.ok ? "ok" : "failed"; }
 
-constexpr criteria::Measure kAllMeasures[criteria::kMeasureCount] = {
+/// The reported points of the design (the manifold, then ship.points), in that order.
+std::vector<std::string> point_names(const Design& d) {
+  std::vector<std::string> names = {"manifold"};
+  for (const auto& p : d.ship.points) names.push_back(p.name);
+  return names;
+}
+
+/// Per point: E max 3 h of x, y, z and the horizontal resultant's upper bound [m] (deviations from the mean).
+std::vector<double> point_values(const criteria::CaseMeasures& m, const std::string& name) {
+  const auto it = m.points.find(name);
+  if (it == m.points.end()) return {0, 0, 0, 0};
+  return {it->second.max_3h_m[0], it->second.max_3h_m[1], it->second.max_3h_m[2], it->second.horizontal_bound_m};
+}
+
+/// The case-wide measures (point_translation_m is per point: the point columns below).
+constexpr criteria::Measure kAllMeasures[] = {
     criteria::Measure::line_utilisation_pct_wll,      criteria::Measure::line_utilisation_pct_mbl,
     criteria::Measure::fender_reaction_pct_rated,     criteria::Measure::manifold_surge_peak_to_peak_m,
     criteria::Measure::manifold_sway_zero_to_peak_m,  criteria::Measure::manifold_heave_peak_to_peak_m,
@@ -53,6 +68,8 @@ std::string case_csv(const BatchRunner& runner, const CaseOutcome& o) {
   for (std::size_t i = 0; i < d.lines.size(); ++i) cells.push_back(ok ? g9(o.measures.line_utilisation_pct_wll[i]) : "");
   for (std::size_t i = 0; i < d.jetty.fenders.size(); ++i)
     cells.push_back(ok ? g9(o.measures.fender_max_reaction_N[i] / units::kN) : "");
+  for (const auto& name : point_names(d))
+    for (double v : point_values(o.measures, name)) cells.push_back(ok ? g9(v) : "");
   if (runner.criteria()) {
     for (std::size_t i = 0; i < runner.criteria()->criteria.size(); ++i)
       cells.push_back(ok ? (o.criteria[i].pass ? "1" : "0") : "");
@@ -70,6 +87,9 @@ std::string results_csv(const BatchRunner& runner, const std::vector<CaseOutcome
   for (auto m : kAllMeasures) h.push_back(criteria::to_string(m));
   for (const auto& l : d.lines) h.push_back("line_" + std::to_string(l.id) + "_pct_wll");
   for (const auto& f : d.jetty.fenders) h.push_back("fender_" + f.id + "_max_kN");
+  for (const auto& name : point_names(d))
+    for (const char* k : {"_x_max_3h_m", "_y_max_3h_m", "_z_max_3h_m", "_horizontal_max_3h_upper_bound_m"})
+      h.push_back("point_" + name + k);
   if (runner.criteria()) {
     for (const auto& c : runner.criteria()->criteria) h.push_back("pass_" + c.id);
     h.push_back("pass");
@@ -102,6 +122,12 @@ nlohmann::json case_json(const BatchRunner& runner, const CaseOutcome& o) {
   std::vector<double> kn;
   for (double v : o.measures.fender_max_reaction_N) kn.push_back(v / units::kN);
   j["fenders_max_kN"] = kn;
+  nlohmann::json pts = nlohmann::json::object();  // deviations from the mean position
+  for (const auto& name : point_names(d)) {
+    const auto v = point_values(o.measures, name);
+    pts[name] = {{"x_max_3h_m", v[0]}, {"y_max_3h_m", v[1]}, {"z_max_3h_m", v[2]}, {"horizontal_max_3h_upper_bound_m", v[3]}};
+  }
+  j["points"] = pts;
   if (runner.criteria()) {
     nlohmann::json cr = nlohmann::json::object();
     for (std::size_t i = 0; i < runner.criteria()->criteria.size(); ++i)

@@ -112,7 +112,42 @@ std::string render_response(const nlohmann::json& r, const ReportContext& ctx) {
         }
     rows.push_back({name, fmt(v, 3), criteria::statistic_of(k), limit, verdict, source});
   }
+  // Criteria on named points (point_translation_m), from the result's point_translations.
+  if (ctx.criteria && r.contains("point_translations"))
+    for (const auto& c : ctx.criteria->criteria) {
+      if (c.measure != criteria::Measure::point_translation_m) continue;
+      const char* comp[4] = {"x", "y", "z", "horizontal"};
+      const std::string axis = comp[static_cast<int>(c.component)];
+      double v = std::nan("");
+      if (r["point_translations"].contains(c.point) && r["point_translations"][c.point].contains(axis)) {
+        const auto& a = r["point_translations"][c.point][axis];
+        v = axis == "horizontal" ? number(a, "max_3h_upper_bound_m")
+                                 : (c.statistic == criteria::PointStatistic::peak_to_peak ? 2.0 : 1.0) * number(a, "max_3h_m");
+      }
+      const std::string stat = axis == "horizontal" ? "upper bound of the resultant's expected 3-h maximum"
+                               : c.statistic == criteria::PointStatistic::peak_to_peak ? "2 x expected 3-h maximum"
+                                                                                       : "expected 3-h maximum";
+      rows.push_back({c.point + " " + axis + " (" + c.id + ")", fmt(v, 3), stat + " (deviation from the mean)",
+                      fmt(c.limit, 2) + " " + c.unit, std::isfinite(v) ? (v <= c.limit ? "pass" : "FAIL") : "no such point",
+                      c.source + "; " + c.clause});
+    }
   h += "<h2>Manifold and ship motions</h2>\n" + html_table({"measure", "value", "statistic", "limit", "verdict", "source"}, rows);
+  if (r.contains("point_translations") && !r["point_translations"].empty()) {
+    std::vector<std::vector<std::string>> prow;
+    for (const auto& [name, p] : r["point_translations"].items())
+      for (const char* axis : {"x", "y", "z"})
+        if (p.contains(axis))
+          prow.push_back({name, axis, fmt(number(p[axis], "std_m"), 3), fmt(number(p[axis], "mean_max_10min_m"), 3),
+                          fmt(number(p[axis], "max_3h_m"), 3),
+                          axis == std::string("y") && p.contains("horizontal")
+                              ? fmt(number(p["horizontal"], "max_3h_lower_bound_m"), 3) + " – " +
+                                    fmt(number(p["horizontal"], "max_3h_upper_bound_m"), 3)
+                              : ""});
+    h += "<h2>Named points</h2>\n<p class=\"note\">Translations in ship axes (x to the bow, y to port, z up); every "
+         "column is a deviation from the mean position. Horizontal: bounds of the expected 3-h maximum of "
+         "sqrt(x² + y²) (docs/criteria.md).</p>\n" +
+         html_table({"point", "axis", "std [m]", "10-min mean max [m]", "3-h max [m]", "horizontal 3-h max [m]"}, prow);
+  }
   rows.clear();
   if (r.contains("natural_periods_s"))
     for (auto& [mode, t] : r["natural_periods_s"].items())

@@ -489,6 +489,13 @@ nlohmann::json components_json(const ResponseResult& r) {
   return list;
 }
 
+/// Width of the name column of the text tables: the longest motion or point name + 2 (at least 14).
+int name_width(const ResponseResult& r) {
+  std::size_t w = 12;
+  for (const auto& q : r.quantities) w = std::max(w, q.quantity.name.size());
+  return static_cast<int>(w) + 2;
+}
+
 /// Compact table of the wave systems' shares: per quantity the wave-frequency std of each system
 /// alone and its share of the variance (m, deg, t).
 std::string components_text(const ResponseResult& r) {
@@ -498,7 +505,8 @@ std::string components_text(const ResponseResult& r) {
   if (!r.systems.front().slow_drift_variance.empty()) o << "; slow drift of each alone in the JSON (components[])";
   o << "\n";
   o << "  ";
-  pad(o, "quantity", 14, true);
+  const int width = name_width(r);
+  pad(o, "quantity", width, true);
   for (const auto& s : r.systems) {
     pad(o, s.label.substr(0, 12) + " Hs " + fixed(s.hs_m, 2) + " Tp " + fixed(s.tp_s, 1) + " dir " + fixed(s.direction_deg, 0),
         36, true);
@@ -510,7 +518,7 @@ std::string components_text(const ResponseResult& r) {
     for (const auto& s : r.systems) total += q < s.wave_frequency_variance.size() ? s.wave_frequency_variance[q] : 0.0;
     const double scale = quantity.unit == "N" ? units::N_to_tonnef(1.0) : output_scale(quantity);
     o << "  ";
-    pad(o, quantity.name, 14, true);
+    pad(o, quantity.name, width, true);
     for (const auto& s : r.systems) {
       const double v = q < s.wave_frequency_variance.size() ? s.wave_frequency_variance[q] : 0.0;
       std::string cell = fixed(scale * std::sqrt(std::max(0.0, v)), 3) + " (" + fixed(total > 0 ? 100 * v / total : 0.0, 1) + " %)";
@@ -635,12 +643,21 @@ std::string full_report(const BerthCase& c, const ResponseResult& r) {
   std::ostringstream o;
   o << "Response at " << c.condition_summary() << "; hydrostatics from the " << r.system.hydrostatics_source << "\n";
   o << "motions (CoG) and named points (translations, ship axes); std and maxima are deviations from the mean\n";
-  o << "                   mean        std(WF)     std(LF)   signif.    mean max 10min   E max 3h\n";
+  const int width = name_width(r);
+  o << "  ";
+  pad(o, "", width, true);
+  pad(o, "mean", 10);
+  pad(o, "std(WF)", 12);
+  pad(o, "std(LF)", 12);
+  pad(o, "signif.", 10);
+  pad(o, "mean max 10min", 16);
+  pad(o, "E max 3h", 12);
+  o << "\n";
   for (const auto& q : r.quantities) {
     if (q.quantity.kind != QuantityKind::motion && q.quantity.kind != QuantityKind::point) continue;
     auto v = [&](double x) { return fixed(deg_if_rotation(q.quantity, x), 3); };
     o << "  ";
-    pad(o, q.quantity.name, 14, true);
+    pad(o, q.quantity.name, width, true);
     pad(o, v(q.quantity.mean), 10);
     pad(o, v(q.wave_frequency.std), 12);
     pad(o, v(q.low_frequency.std), 12);
@@ -651,11 +668,17 @@ std::string full_report(const BerthCase& c, const ResponseResult& r) {
   }
   {
     const nlohmann::json pts = point_translations_json(r);
-    for (const auto& [name, p] : pts.items())
+    for (const auto& q : r.quantities) {
+      if (q.quantity.kind != QuantityKind::point || q.quantity.name.size() < 2 ||
+          q.quantity.name.compare(q.quantity.name.size() - 2, 2, ".x") != 0)
+        continue;
+      const std::string name = q.quantity.name.substr(0, q.quantity.name.size() - 2);
+      const nlohmann::json& p = pts[name];
       if (p.contains("horizontal"))
         o << "  " << name << ".horizontal: E max 3h of sqrt(x^2 + y^2) between "
           << fixed(p["horizontal"]["max_3h_lower_bound_m"].get<double>(), 3) << " and "
           << fixed(p["horizontal"]["max_3h_upper_bound_m"].get<double>(), 3) << " m (bounds; docs/response.md §3)\n";
+    }
   }
   o << components_text(r);
   o << "\n line/fender     mean_t   std_t  mean max 10min_t  max 3h_t  form      %MBL  %limit\n";
