@@ -135,6 +135,8 @@ std::string render_report(const nlohmann::json& result, const std::string& sourc
   } else {
     ctx.design_note = "the result names no design file (berth plan and WLL omitted)";
   }
+  // A point criterion on a point the design does not have is bad input, not a silent "no such point".
+  if (ctx.criteria && ctx.design) criteria::check_points(*ctx.criteria, *ctx.design);
   std::string body;
   for (const auto& r : kRenderers)
     if (kind == r.kind) body = r.render(j, ctx);
