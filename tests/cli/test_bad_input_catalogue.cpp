@@ -396,6 +396,16 @@ TEST_CASE("catalogue: named points (ship.points) and point criteria", "[bad-inpu
     cases.push_back({"batch " + design + " --cases " + sea_cases + " --criteria " + path2 + " --out " + work_dir() + "/o.csv",
                      {path2, "/criteria/0/point", "point_translation_m"}});
   }
+  {
+    // report --design: the same unknown point, named against the design's points.
+    nlohmann::json c = good;
+    c["point"] = "bridge";
+    const std::string path = write_file("points-criteria" + std::to_string(n++) + ".json", nlohmann::json{{"criteria", {c}}}.dump(1));
+    cases.push_back({"report --design " + design + " --hydro " + moorspec::test::source_path("hydro") +
+                         " --hs 0.5 --tp 10 --direction 150 --criteria " + path + " --out " +
+                         work_dir() + "/report",
+                     {path, "/criteria/0/point", "\"bridge\"", "\"stern\""}});
+  }
   run_catalogue(cases);
 }
 
