@@ -14,6 +14,41 @@ using namespace moorspec::bem;
 
 namespace {
 
+// Requested accuracy of the brute-force reference (adaptive 4x4 Gauss, see below): its absolute
+// error target per cell, scaled by |S| + |grad S| + 1.
+constexpr double kBruteForceRelTol = 1e-10;
+// Closed form vs brute force over 230 points per panel, 1e-3 to 3 diameters off the plane and in
+// it: measured worst < 5e-11 (value) and < 5e-11 (gradient; -s prints 0 to 10 decimals) on
+// 2026-12-18. The bounds are the reference's own 1e-10 target with x1000 / x10000 margin for its
+// error accumulation over the cells; no sharper derivation.
+constexpr double kExactVsBruteValueRelTol = 1e-7;
+constexpr double kExactVsBruteGradientRelTol = 1e-6;
+// Closed forms against closed forms (Hess & Smith square, -2 pi jump, polar sum, mirror images):
+// only floating-point round-off separates them (measured 0 at 10 decimals).
+constexpr double kClosedFormRoundOffRelTol = 1e-12;
+constexpr double kSquareSelfValueRoundOffRelTol = 1e-13;
+constexpr double kSquareSelfJumpRoundOffRelTol = 1e-14;
+constexpr double kSquareSelfInPlaneRoundOffAbs = 1e-12;  // in-plane gradient at the centre: 0 by symmetry
+// Points 1e-9 off the plane: the normal derivative differs from its one-sided limit by O(1e-9 / D)
+// (measured 2.4e-9 relative); 1e-6 bounds it with x400 margin.
+constexpr double kOneSidedLimitRelTol = 1e-6;
+// Central differences, step h: truncation O(h^2 S''') plus round-off O(eps S / h). h = 1e-6 m gives
+// round-off ~1e-10 (measured 7.5e-10 relative); h = 1e-5 D gives truncation ~1e-10 and round-off
+// ~1e-11. No derivation of the bounds beyond these orders.
+constexpr double kInPlaneFiniteDifferenceRelTol = 1e-6;
+constexpr double kGradientFiniteDifferenceAbs = 1e-6;
+// panel_integrals.hpp: quadrature at 3 D is good to ~(D/R)^4/40 = 3.1e-4 (measured 1.1e-4 quad,
+// 2.5e-4 triangle); for the monopole at 8 D it quotes 1.2e-3 (measured 1.6e-3 quad, 1.2e-3
+// triangle: the header understates the quad by x1.3; left alone).
+constexpr double kQuadratureAt3DRelTol = 3e-4;
+constexpr double kMonopoleAt8DRelTol = 2e-3;
+// Solid-angle identity on a closed flat-panel polyhedron is exact (Gauss); what remains is
+// round-off of the sum over 288 panels (measured 0 at 10 decimals). No derivation of the values.
+constexpr double kSolidAngleRoundOffRelTol = 1e-10;
+constexpr double kSolidAngleOutsideRoundOffAbs = 1e-10;
+constexpr double kSolidAngleNearSurfaceRoundOffAbs = 1e-9;  // 0.01 R outside the pole
+constexpr double kSolidAngleOnSurfaceRoundOffAbs = 1e-9;    // at every collocation point
+
 // Adaptive Gauss-Legendre (4x4) quadrature on the bilinear map of the quadrilateral (a triangle is
 // a quadrilateral with a collapsed edge): a cell is split in four until the children's sum agrees
 // with the parent to `tol` (absolute, scaled by the cell's share of the area). Independent of the
@@ -102,7 +137,7 @@ TEST_CASE("exact panel integrals match adaptive quadrature near and far", "[pane
       in_plane -= (in_plane - p.centroid).dot(p.normal) * p.normal;
       const Vec3 x = in_plane + height * p.normal;
       const RankineIntegral exact = rankine_integral_exact(p, x);
-      const Brute ref = brute_force(pv, x, 1e-10);
+      const Brute ref = brute_force(pv, x, kBruteForceRelTol);
       max_value_err = std::max(max_value_err, std::abs(exact.value_m - ref.value) / std::abs(ref.value));
       max_grad_err = std::max(max_grad_err, (exact.gradient - ref.gradient).norm() / (1.0 + ref.gradient.norm()));
       ++n_points;
@@ -115,15 +150,15 @@ TEST_CASE("exact panel integrals match adaptive quadrature near and far", "[pane
       const Vec3 on_edge_line = p.vertices[0] - (0.05 + 0.5 * (1.0 + u(rng))) * e;  // beyond the vertex
       for (const Vec3& y : {x, on_edge_line}) {
         const RankineIntegral exact = rankine_integral_exact(p, y);
-        const Brute ref = brute_force(pv, y, 1e-10);
+        const Brute ref = brute_force(pv, y, kBruteForceRelTol);
         max_value_err = std::max(max_value_err, std::abs(exact.value_m - ref.value) / std::abs(ref.value));
         max_grad_err = std::max(max_grad_err, (exact.gradient - ref.gradient).norm() / (1.0 + ref.gradient.norm()));
         ++n_points;
       }
     }
     INFO("vertices " << p.n_vertices << " points " << n_points);
-    CHECK(max_value_err < 1e-7);
-    CHECK(max_grad_err < 1e-6);
+    CHECK(max_value_err < kExactVsBruteValueRelTol);
+    CHECK(max_grad_err < kExactVsBruteGradientRelTol);
   }
 }
 
@@ -132,9 +167,9 @@ TEST_CASE("self influence: analytic square value and the one-sided normal-deriva
   const double s = 2.5;
   const FlatPanel sq = make_flat_panel({Vec3(0, 0, 0), Vec3(s, 0, 0), Vec3(s, s, 0), Vec3(0, s, 0)});
   const RankineIntegral self = rankine_integral_exact(sq, sq.centroid, true);
-  CHECK(self.value_m == Approx(4.0 * s * std::log(1.0 + std::sqrt(2.0))).epsilon(1e-13));
-  CHECK(self.gradient.z() == Approx(-2.0 * moorspec::units::pi).epsilon(1e-14));
-  CHECK(std::abs(self.gradient.x()) < 1e-12);
+  CHECK(self.value_m == Approx(4.0 * s * std::log(1.0 + std::sqrt(2.0))).epsilon(kSquareSelfValueRoundOffRelTol));
+  CHECK(self.gradient.z() == Approx(-2.0 * moorspec::units::pi).epsilon(kSquareSelfJumpRoundOffRelTol));
+  CHECK(std::abs(self.gradient.x()) < kSquareSelfInPlaneRoundOffAbs);
 
   // On a skew triangle at an off-centre point: value continuous, the normal component is the limit
   // from the normal side, the in-plane gradient matches the value's in-plane finite difference.
@@ -153,14 +188,14 @@ TEST_CASE("self influence: analytic square value and the one-sided normal-deriva
     const double dist = (x - foot).norm();
     polar += dist * (std::asinh((b - foot).dot(t) / dist) - std::asinh((a - foot).dot(t) / dist));
   }
-  CHECK(on.value_m == Approx(polar).epsilon(1e-12));
-  CHECK(on.gradient.dot(tri.normal) == Approx(above.gradient.dot(tri.normal)).epsilon(1e-6));
-  CHECK(below.gradient.dot(tri.normal) == Approx(2.0 * moorspec::units::pi).epsilon(1e-6));
+  CHECK(on.value_m == Approx(polar).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(on.gradient.dot(tri.normal) == Approx(above.gradient.dot(tri.normal)).epsilon(kOneSidedLimitRelTol));
+  CHECK(below.gradient.dot(tri.normal) == Approx(2.0 * moorspec::units::pi).epsilon(kOneSidedLimitRelTol));
   const Vec3 t = (tri.vertices[1] - tri.vertices[0]).normalized();
   const double h = 1e-6;
   const double fd = (rankine_integral_exact(tri, x + h * t, true).value_m -
                      rankine_integral_exact(tri, x - h * t, true).value_m) / (2 * h);
-  CHECK(on.gradient.dot(t) == Approx(fd).epsilon(1e-6));
+  CHECK(on.gradient.dot(t) == Approx(fd).epsilon(kInPlaneFiniteDifferenceRelTol));
 }
 
 TEST_CASE("gradient is the derivative of the value (finite differences)", "[panel]") {
@@ -174,7 +209,7 @@ TEST_CASE("gradient is the derivative of the value (finite differences)", "[pane
     for (int a = 0; a < 3; ++a) {
       const Vec3 e = Vec3::Unit(a) * h;
       const double fd = (rankine_integral_exact(p, x + e).value_m - rankine_integral_exact(p, x - e).value_m) / (2 * h);
-      CHECK(r.gradient[a] == Approx(fd).margin(1e-6));
+      CHECK(r.gradient[a] == Approx(fd).margin(kGradientFiniteDifferenceAbs));
     }
   }
 }
@@ -190,12 +225,12 @@ TEST_CASE("images of panels: mirrored panels give mirrored integrals", "[panel]"
   const RankineIntegral a = rankine_integral_exact(p, x);
   const RankineIntegral bz = rankine_integral_exact(pz, Vec3(x.x(), x.y(), -20.0 - x.z()));
   const RankineIntegral by = rankine_integral_exact(py, Vec3(x.x(), -x.y(), x.z()));
-  CHECK(bz.value_m == Approx(a.value_m).epsilon(1e-12));
-  CHECK(bz.gradient.z() == Approx(-a.gradient.z()).epsilon(1e-12));
-  CHECK(bz.gradient.x() == Approx(a.gradient.x()).epsilon(1e-12));
-  CHECK(by.value_m == Approx(a.value_m).epsilon(1e-12));
-  CHECK(by.gradient.y() == Approx(-a.gradient.y()).epsilon(1e-12));
-  CHECK(by.gradient.z() == Approx(a.gradient.z()).epsilon(1e-12));
+  CHECK(bz.value_m == Approx(a.value_m).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(bz.gradient.z() == Approx(-a.gradient.z()).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(bz.gradient.x() == Approx(a.gradient.x()).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(by.value_m == Approx(a.value_m).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(by.gradient.y() == Approx(-a.gradient.y()).epsilon(kClosedFormRoundOffRelTol));
+  CHECK(by.gradient.z() == Approx(a.gradient.z()).epsilon(kClosedFormRoundOffRelTol));
 }
 
 TEST_CASE("far-field shortcuts are accurate where they are used", "[panel]") {
@@ -218,8 +253,8 @@ TEST_CASE("far-field shortcuts are accurate where they are used", "[panel]") {
     }
     INFO("quadrature at " << options.exact_within_diameters << " D: " << q_err << ", monopole at "
                           << options.quadrature_within_diameters << " D: " << m_err);
-    CHECK(q_err < 3e-4);  // documented in panel_integrals.hpp: ~(D/R)^4/40
-    CHECK(m_err < 2e-3);
+    CHECK(q_err < kQuadratureAt3DRelTol);
+    CHECK(m_err < kMonopoleAt8DRelTol);
   }
 }
 
@@ -237,14 +272,14 @@ TEST_CASE("solid-angle identity: double layer of a closed surface is -4pi, -2pi,
     return sum;
   };
   const double pi = moorspec::units::pi;
-  CHECK(double_layer(Vec3(0.1, -0.2, 0.3), -1) == Approx(-4 * pi).epsilon(1e-10));
-  CHECK(double_layer(Vec3(0.0, 0.0, 0.0), -1) == Approx(-4 * pi).epsilon(1e-10));
-  CHECK(std::abs(double_layer(Vec3(1.5, 0.4, -0.9), -1)) < 1e-10);
-  CHECK(std::abs(double_layer(Vec3(0.0, 0.0, 1.01), -1)) < 1e-9);  // just outside near the pole
+  CHECK(double_layer(Vec3(0.1, -0.2, 0.3), -1) == Approx(-4 * pi).epsilon(kSolidAngleRoundOffRelTol));
+  CHECK(double_layer(Vec3(0.0, 0.0, 0.0), -1) == Approx(-4 * pi).epsilon(kSolidAngleRoundOffRelTol));
+  CHECK(std::abs(double_layer(Vec3(1.5, 0.4, -0.9), -1)) < kSolidAngleOutsideRoundOffAbs);
+  CHECK(std::abs(double_layer(Vec3(0.0, 0.0, 1.01), -1)) < kSolidAngleNearSurfaceRoundOffAbs);
   // On the surface at every panel centroid (collocation point): -2 pi, up to the polyhedral
   // curvature of the own panel's neighbourhood, exact for a flat-panel closed polyhedron.
   double worst = 0.0;
   for (int i = 0; i < static_cast<int>(panels.size()); ++i)
     worst = std::max(worst, std::abs(double_layer(panels[i].centroid, i) + 2 * pi));
-  CHECK(worst < 1e-9);
+  CHECK(worst < kSolidAngleOnSurfaceRoundOffAbs);
 }

@@ -11,6 +11,23 @@ using namespace moorspec::environment;
 
 namespace {
 
+// The checks with a bare Approx(x) use Catch2's default, 100 float epsilons (1.2e-5 relative): hand
+// calculations from the same table values, so round-off only; left as they are.
+
+// Central differences (h = 1e-6 rad) across a linear stretch of the table: no truncation, round-off
+// eps |F| / h ~ 2e-10 (measured 1.2e-10 relative). No derivation of 1e-6 beyond that.
+constexpr double kYawDerivativeFiniteDifferenceRelTol = 1e-6;
+// coefficient_damping differentiates the drag by central differences (h = 1e-4 V); F ~ V^2 in line
+// makes them exact but for round-off eps / 1e-4 ~ 2e-12 (measured 6.4e-13). No derivation of 1e-6.
+constexpr double kDampingFiniteDifferenceRelTol = 1e-6;
+// Isherwood's beam-wind CY of merchant ships lies around 0.7-1.0 (Isherwood 1972); the band is that
+// range widened by 0.1 each side, no sharper source.
+constexpr double kIsherwoodBeamCyMin = 0.6;
+constexpr double kIsherwoodBeamCyMax = 1.1;
+// UFC shallow-water factor at h/T = 1.1 vs deep water: the formula gives 4.6 for this hull; 3 is a
+// lower bound with no derivation.
+constexpr double kUfcShallowOverDeepMin = 3.0;
+
 const char* kWindJson = R"({
   "medium": "wind", "source": "test table",
   "loading": {
@@ -91,7 +108,7 @@ TEST_CASE("mean wind and current loads equal the hand calculation of eq. 4.9 and
   const Vec6 d = coefficient_load_yaw_derivative(Medium::wind, t, s, v, units::to_rad(45.0));
   const Vec6 fd = -(coefficient_load(Medium::wind, t, s, v, units::to_rad(45.0) + h) -
                     coefficient_load(Medium::wind, t, s, v, units::to_rad(45.0) - h)) / (2 * h);
-  CHECK((d - fd).norm() < 1e-6 * fd.norm());
+  CHECK((d - fd).norm() < kYawDerivativeFiniteDifferenceRelTol * fd.norm());
 }
 
 TEST_CASE("current damping is the velocity derivative of the drag: 2 F / V in line", "[environment]") {
@@ -105,7 +122,7 @@ TEST_CASE("current damping is the velocity derivative of the drag: 2 F / V in li
   const double v = 0.5;
   const Vec6 f = coefficient_load(Medium::current, t, s, v, units::to_rad(90.0));
   const Mat6 b = coefficient_damping(Medium::current, t, s, v, units::to_rad(90.0));
-  CHECK(b(1, 1) == Approx(2.0 * f[1] / v).epsilon(1e-6));
+  CHECK(b(1, 1) == Approx(2.0 * f[1] / v).epsilon(kDampingFiniteDifferenceRelTol));
   CHECK(b(1, 1) > 0);
 }
 
@@ -182,8 +199,8 @@ TEST_CASE("Isherwood estimate: signs and magnitudes of a head and a beam wind", 
   CHECK(t.at(units::pi).surge < 0);
   CHECK(t.at(0.0).surge > 0);
   const double cy_beam = t.at(units::pi / 2).sway;
-  CHECK(cy_beam > 0.6);
-  CHECK(cy_beam < 1.1);  // Isherwood's beam-wind CY of merchant ships lies around 0.7-1.0
+  CHECK(cy_beam > kIsherwoodBeamCyMin);
+  CHECK(cy_beam < kIsherwoodBeamCyMax);
   CHECK(t.at(-units::pi / 2).sway == Approx(-cy_beam));
   CHECK(t.at(0.0).sway == 0.0);
 }
@@ -203,6 +220,6 @@ TEST_CASE("UFC current estimate: shallow-water increase at small under-keel clea
   const double c0 = 0.22 * std::sqrt(chi);
   CHECK(deep == Approx(c0 + (3.2 - c0) * std::pow(11.0 / 200.0, 2)));
   CHECK(shallow == Approx(c0 + (3.2 - c0) * std::pow(11.0 / 12.1, 2)));
-  CHECK(shallow / deep > 3.0);
+  CHECK(shallow / deep > kUfcShallowOverDeepMin);
   CHECK_THROWS_AS(ufc_current(ship, c, 10.0), ModelError);
 }
