@@ -13,6 +13,14 @@ using namespace moorspec;
 
 namespace {
 
+// Synthetic excitation of modulus <= 12: interpolation at table points, on the heading arc, and the
+// mirror signs are exact up to round-off of O(10) numbers (~1e-15; -s prints 0 to 10 decimals on
+// 2026-12-18). No derivation of 1e-12. Bare Approx(x) uses Catch2's default (1.2e-5 relative).
+constexpr double kSyntheticRoundOffAbs = 1e-12;
+// Leave-one-out statistics skip force components below 1 % of the case's largest (their relative
+// error is noise); a selection threshold, not an assertion bound. No derivation.
+constexpr double kNegligibleForceFraction = 0.01;
+
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // Three frequencies, headings 0, 90, 180, 270 deg; X_i = (i+1) * omega * e^{i phase(beta)}.
@@ -80,7 +88,7 @@ TEST_CASE("outside the frequency range: ModelError naming the frequency and the 
 TEST_CASE("excitation: modulus/phase interpolation in omega, periodic linear in heading", "[hydro][interp]") {
   const HydroDatabase db = synthetic();
   // At a table point the value is exact, whatever the method.
-  CHECK(std::abs(db.excitation_at(1.0, units::pi)[2] - std::polar(3.0, units::pi + 0.3)) < 1e-12);
+  CHECK(std::abs(db.excitation_at(1.0, units::pi)[2] - std::polar(3.0, units::pi + 0.3)) < kSyntheticRoundOffAbs);
   // Between frequencies the modulus is linear and the phase too (shorter arc).
   const Complex mid = db.excitation_at(1.5, 0.0)[0];
   CHECK(std::abs(mid) == Approx(1.5));
@@ -93,12 +101,12 @@ TEST_CASE("excitation: modulus/phase interpolation in omega, periodic linear in 
   REQUIRE(db.headings_cover_circle());
   const Complex wrap = db.excitation_at(1.0, units::to_rad(315.0))[0];
   const Complex expect = 0.5 * (db.excitation.values[db.flat_index(1, 3)][0] + db.excitation.values[db.flat_index(1, 0)][0]);
-  CHECK(std::abs(wrap - expect) < 1e-12);
-  CHECK(std::abs(db.excitation_at(1.0, units::to_rad(-45.0))[0] - wrap) < 1e-12);  // -45 == 315
+  CHECK(std::abs(wrap - expect) < kSyntheticRoundOffAbs);
+  CHECK(std::abs(db.excitation_at(1.0, units::to_rad(-45.0))[0] - wrap) < kSyntheticRoundOffAbs);  // -45 == 315
   // All headings at once, into a caller-owned buffer.
   std::vector<Vec6c> out(db.heading_count());
   db.excitation_all_headings(1.5, out);
-  CHECK(std::abs(out[0][0] - mid) < 1e-12);
+  CHECK(std::abs(out[0][0] - mid) < kSyntheticRoundOffAbs);
   std::vector<Vec6c> wrong(2);
   CHECK_THROWS_AS(db.excitation_all_headings(1.5, wrong), ModelError);
 }
@@ -122,11 +130,12 @@ TEST_CASE("half-range headings: mirror for symmetric hulls, error otherwise", "[
   db.port_starboard_symmetric = true;
   const Vec6c x270 = db.excitation_at(1.0, units::to_rad(270.0));
   const Vec6c x90 = db.excitation_at(1.0, units::to_rad(90.0));
-  for (int i = 0; i < 6; ++i) CHECK(std::abs(x270[i] - kMirrorSigns[i] * x90[i]) < 1e-12);
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(x270[i] - kMirrorSigns[i] * x90[i]) < kSyntheticRoundOffAbs);
   const HydroDatabase full = complete_headings_by_symmetry(db);
   CHECK(full.heading_count() == 4);
   CHECK(full.headings_cover_circle());
-  for (int i = 0; i < 6; ++i) CHECK(std::abs(full.excitation_at(1.0, units::to_rad(270.0))[i] - x270[i]) < 1e-12);
+  const Vec6c full270 = full.excitation_at(1.0, units::to_rad(270.0));
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(full270[i] - x270[i]) < kSyntheticRoundOffAbs);
 }
 
 TEST_CASE("validate() rejects broken tables", "[hydro][bad-input]") {
@@ -205,7 +214,7 @@ TEST_CASE("tanker: leave-one-out interpolation error of X, modulus/phase vs real
       double case_max = 0;
       for (int i = 0; i < 3; ++i) case_max = std::max(case_max, std::abs(ref[i]));  // forces only
       for (int i = 0; i < 3; ++i) {
-        if (std::abs(ref[i]) < 0.01 * case_max) continue;
+        if (std::abs(ref[i]) < kNegligibleForceFraction * case_max) continue;
         err_mp.push_back(std::abs(mp[i] - ref[i]) / std::abs(ref[i]));
         err_ri.push_back(std::abs(ri[i] - ref[i]) / std::abs(ref[i]));
         mod_mp.push_back(std::abs(std::abs(mp[i]) - std::abs(ref[i])) / std::abs(ref[i]));

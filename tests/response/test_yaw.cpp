@@ -7,11 +7,41 @@
 
 using namespace moorspec;
 
+namespace {
+// Measured values below: build/test_yaw -s on 2026-12-18.
+// The report prints the eq. 8.12 factor 1.44 to two decimals: half a unit of the last digit
+// (measured 0.0025 and 0.0011 off).
+constexpr double kReportTwoDecimalsHalfUnit = 0.005;
+// Eq. 8.12 must depend on N: bounds with no derivation (measured 1.61 at N = 100 and 1.336 at
+// N = 20, the latter 1 % inside its bound).
+constexpr double kFactorAtN100Min = 1.55;
+constexpr double kFactorAtN20Max = 1.35;
+// Eq. 8.6 and its closed-form inverse tp_for_yaw: the same arithmetic, round-off only (measured 0).
+constexpr double kEq86RoundOffRelTol = 1e-12;
+constexpr double kEq86InverseRoundOffRelTol = 1e-9;
+// Table 8.6 vs eq. 8.6 from its own inputs: measured 16.6 % apart; 15 % has no derivation.
+constexpr double kTable86InconsistencyMin = 0.15;
+// Tp implied by the printed 0.0723 deg, quoted as 15.95 s to 0.05 s (measured 5.8e-4 s off).
+constexpr double kImpliedTpAbs_s = 0.05;
+// Table 8.7's 10.6 t with the report's "about 120 m" eccentricity: measured 3.5 % off (10.25 t);
+// 5 % has no derivation. With x = 124 m the printed 10.6 t (0.5 % rounding) is met to 0.09 %.
+constexpr double kTable87EccentricityRelTol = 0.05;
+constexpr double kTable87RoundingRelTol = 0.01;
+// kzz = 58.6 m printed to 0.1 m; the margin is two units (measured 0.022 m off).
+constexpr double kKzzAbs_m = 0.2;
+// Report 8.3's "~47 t/m" and "~120 m" for the breast lines of this design: measured up to 11 % and
+// 14 % off; eq. 8.10 vs the full tangent differ up to 29 %, close to the 30 % bound. No derivation.
+constexpr double kBreastStiffnessRelTol = 0.25;
+constexpr double kBreastEccentricityRelTol = 0.15;
+constexpr double kEq810VersusTangentRelTol = 0.3;
+}  // namespace
+
 TEST_CASE("eq. 8.12 with X6,s = 2 sigma gives the report's 1.44 for N = 35 and depends on N", "[yaw]") {
-  CHECK(yaw::mean_max_factor_eq812(35.0) == Approx(1.44).margin(0.005));
-  CHECK(yaw::mean_max_factor_eq812(600.0 / 17.0) == Approx(1.44).margin(0.005));  // run 4e-2: T2 = 17.0 s
-  CHECK(yaw::mean_max_factor_eq812(100.0) > 1.55);
-  CHECK(yaw::mean_max_factor_eq812(20.0) < 1.35);
+  CHECK(yaw::mean_max_factor_eq812(35.0) == Approx(1.44).margin(kReportTwoDecimalsHalfUnit));
+  // Run 4e-2: T2 = 17.0 s.
+  CHECK(yaw::mean_max_factor_eq812(600.0 / 17.0) == Approx(1.44).margin(kReportTwoDecimalsHalfUnit));
+  CHECK(yaw::mean_max_factor_eq812(100.0) > kFactorAtN100Min);
+  CHECK(yaw::mean_max_factor_eq812(20.0) < kFactorAtN20Max);
 }
 
 TEST_CASE("Table 8.6 row 4b-8: eq. 8.6 from the printed inputs vs the printed result", "[yaw]") {
@@ -23,13 +53,13 @@ TEST_CASE("Table 8.6 row 4b-8: eq. 8.6 from the printed inputs vs the printed re
   const yaw::Estimate e = yaw::estimate_yaw(in);
   // Eq. 8.6 with the printed inputs: 7.5e-6 * 17.6 * 18 * 16.8 * 8.8 * 0.24 = 0.0843 deg, not the
   // printed 0.0723 deg: Table 8.6 is not consistent with its own inputs.
-  CHECK(e.yaw_significant_deg == Approx(7.5e-6 * 17.6 * 18.0 * 16.8 * 8.8 * 0.24).epsilon(1e-12));
-  CHECK(std::abs(e.yaw_significant_deg - 0.0723) / 0.0723 > 0.15);
+  CHECK(e.yaw_significant_deg == Approx(7.5e-6 * 17.6 * 18.0 * 16.8 * 8.8 * 0.24).epsilon(kEq86RoundOffRelTol));
+  CHECK(std::abs(e.yaw_significant_deg - 0.0723) / 0.0723 > kTable86InconsistencyMin);
   // The printed value follows from Tp ~ 16 s (omega_p ~ 0.39 rad/s) with the other inputs kept.
   const double tp = yaw::tp_for_yaw(0.0723, 17.6, 198.0, 0.24);
-  CHECK(tp == Approx(15.95).margin(0.05));
+  CHECK(tp == Approx(15.95).margin(kImpliedTpAbs_s));
   in.tp_s = tp;
-  CHECK(yaw::estimate_yaw(in).yaw_significant_deg == Approx(0.0723).epsilon(1e-9));
+  CHECK(yaw::estimate_yaw(in).yaw_significant_deg == Approx(0.0723).epsilon(kEq86InverseRoundOffRelTol));
   CHECK(e.warnings.size() >= 1);
 }
 
@@ -38,8 +68,9 @@ TEST_CASE("Table 8.7 row 4b-8: breast-line mean 10-min maximum variation from eq
   // factor 1.44 (N = 35): estimation 10.6 t in Table 8.7.
   const double x6s = units::to_rad(0.0723);
   const double variation_t = yaw::mean_max_factor_eq812(35.0) * 47.0 * x6s * 120.0;
-  CHECK(variation_t == Approx(10.6).epsilon(0.05));  // 10.25 t: the printed 10.6 t implies x ~ 124 m
-  CHECK(1.44 * 47.0 * x6s * 124.0 == Approx(10.6).epsilon(0.01));
+  // 10.25 t: the printed 10.6 t implies x ~ 124 m.
+  CHECK(variation_t == Approx(10.6).epsilon(kTable87EccentricityRelTol));
+  CHECK(1.44 * 47.0 * x6s * 124.0 == Approx(10.6).epsilon(kTable87RoundingRelTol));
 }
 
 TEST_CASE("yaw estimate validity warnings", "[yaw]") {
@@ -75,7 +106,7 @@ TEST_CASE("mass-spring yaw model: report eq. 8.8", "[yaw]") {
   const double i66 = 1e11 / (0.382 * 0.382) - 3.2e11;
   CHECK(yaw::natural_frequency_rad_s(1e11, i66, 3.2e11) == Approx(0.382));
   // I66 = rho V kzz^2 for the S125 hydro file mass (106,454 t) implies kzz ~ 58.6 m (0.226 Lpp).
-  CHECK(std::sqrt(i66 / 1.06454e8) == Approx(58.6).margin(0.2));
+  CHECK(std::sqrt(i66 / 1.06454e8) == Approx(58.6).margin(kKzzAbs_m));
 }
 
 TEST_CASE("breast-line estimates with the Withnell Bay design", "[yaw][withnell]") {
@@ -88,11 +119,11 @@ TEST_CASE("breast-line estimates with the Withnell Bay design", "[yaw][withnell]
   REQUIRE(breast.size() == 6);
   for (const auto& b : breast) {
     // Report 8.3: lateral stiffness of a breast line ~47 t/m, eccentricity ~120 m.
-    CHECK(units::N_to_tonnef(b.lateral_stiffness_N_m) == Approx(47.0).epsilon(0.25));
-    CHECK(std::abs(b.fairlead_x_m) == Approx(120.0).epsilon(0.15));
+    CHECK(units::N_to_tonnef(b.lateral_stiffness_N_m) == Approx(47.0).epsilon(kBreastStiffnessRelTol));
+    CHECK(std::abs(b.fairlead_x_m) == Approx(120.0).epsilon(kBreastEccentricityRelTol));
     // Eq. 8.10 uses the lateral stiffness times the lever arm; the full tangent gives the tension
     // change per unit yaw directly: they agree for near-transverse lines.
-    CHECK(b.dynamic_significant_N == Approx(b.jacobian_dynamic_significant_N).epsilon(0.3));
+    CHECK(b.dynamic_significant_N == Approx(b.jacobian_dynamic_significant_N).epsilon(kEq810VersusTangentRelTol));
     CHECK(b.force_significant_N > b.pretension_N);
   }
 }
