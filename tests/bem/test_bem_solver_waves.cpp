@@ -26,6 +26,49 @@ namespace {
 const double kRho = units::rho_seawater_kg_m3;
 const double kG = units::gravity_m_s2;
 
+// Measured values below: build/test_bem_solver_waves -s on 2026-12-18 (worst over the checks).
+// WAMIT hemisphere, constant panels converge at first order: the two-mesh Richardson value is held
+// tightly, the finer mesh loosely. Measured Richardson 0.56 % (A), 1.25 % (B), 0.66 % (|X|); finer
+// mesh 2.3 % (A), 2.9 % (B), 0.64 % (|X|). No derivation of the bounds beyond these.
+constexpr double kRichardsonAddedMassRelTol = 0.01;
+constexpr double kRichardsonDampingRelTol = 0.015;
+constexpr double kRichardsonExcitationRelTol = 0.01;
+constexpr double kFineMeshRadiationRelTol = 0.035;
+constexpr double kFineMeshExcitationRelTol = 0.02;
+// WAMIT prints phases in whole degrees (sphere.out, +-0.5 deg rounding); 1.5 deg leaves 1 deg for the
+// solver (measured 0.66 deg).
+constexpr double kWamitPhaseAbs_deg = 1.5;
+// HAMS on its own 276-panel mesh: measured 1.65 % (A), 1.9 % (B), 1.8 % (|X|) and 0.35 deg
+// (phase). Two codes on the same panels; no derivation of 2 % and 1.5 deg.
+constexpr double kVersusHamsRelTol = 0.02;
+constexpr double kVersusHamsPhaseAbs_deg = 1.5;
+// Identities the solver does not impose, on the 48 x 12 x 12 cylinder: energy (measured 1.6 %),
+// far-field B (1.5 %), reciprocity (0.32 % of the largest diagonal), Haskind vs pressure X (0.52 of
+// the bound, floor 10 % of the largest force). Discretisation level; no derivation of the bounds.
+constexpr double kEnergyIdentityRelTol = 0.02;
+constexpr double kFarFieldDampingRelTol = 0.02;
+constexpr double kReciprocityRel = 0.01;
+constexpr double kHaskindVsPressureRelTol = 0.015;
+constexpr double kHaskindVsPressureFloorRel = 0.1;
+// The A15 coupling checked by reciprocity must not be trivially 0: measured >= 5.8 % of the diagonal.
+constexpr double kNonTrivialCouplingMin = 0.02;
+// Zero by port-starboard symmetry of the half mesh: round-off only (-s prints 0 to 10 decimals).
+constexpr double kSymmetryZeroRel = 1e-8;
+constexpr double kMirrorHeadingRel = 1e-9;
+// Dispersion relation: Newton stops at 4 eps (dispersion.cpp); measured 0. No derivation of 1e-9.
+constexpr double kWavenumberRelTol = 1e-9;
+// Capytaine a33 (notes/finite-depth-bem.md sec. 5, printed to 0.001 = 0.07 %): measured 0.59 % and
+// 0.22 % (slope); the 0.375 asymptote is leading order only (measured 2.3 %). No derivation of the
+// bounds.
+constexpr double kVersusCapytaineRelTol = 0.02;
+constexpr double kLeadingOrderSlopeRelTol = 0.03;
+// Optical theorem with a 180-point periodic trapezoid (spectral): measured 5.6e-6.
+constexpr double kOpticalTheoremRelTol = 1e-3;
+// Finite depth -> deep water: "vanish (< 0.5 %)" at h/R = 40 (measured 1.9e-5); at h/R = 2 the bed
+// must matter (> 5 %; measured 82 %). No derivation of either bound.
+constexpr double kDeepLimitRelTol = 0.005;
+constexpr double kShallowEffectMin = 0.05;
+
 // One period block of a WAMIT .out file: A(I,J), B(I,J) (divided by rho, rho omega) and the
 // diffraction exciting forces |X|/(rho g), phase [deg].
 struct WamitOutBlock {
@@ -91,11 +134,11 @@ TEST_CASE("WAMIT hemisphere R 5 m in 50 m: A, B, X converge to WAMIT", "[bem][wa
       const auto [a_ref, b_ref] = ref.ab.at(ij);
       INFO("T " << period << " A" << ij << " " << a_c << " " << a_f << " -> " << 2 * a_f - a_c << " WAMIT " << a_ref
                 << "; B" << ij << " " << b_c << " " << b_f << " -> " << 2 * b_f - b_c << " WAMIT " << b_ref);
-      CHECK(2 * a_f - a_c == Approx(a_ref).epsilon(0.01));
-      CHECK(a_f == Approx(a_ref).epsilon(0.035));
+      CHECK(2 * a_f - a_c == Approx(a_ref).epsilon(kRichardsonAddedMassRelTol));
+      CHECK(a_f == Approx(a_ref).epsilon(kFineMeshRadiationRelTol));
       if (b_ref > 1.0) {  // skip the tiny surge damping at 12 s (relative noise)
-        CHECK(2 * b_f - b_c == Approx(b_ref).epsilon(0.015));
-        CHECK(b_f == Approx(b_ref).epsilon(0.035));
+        CHECK(2 * b_f - b_c == Approx(b_ref).epsilon(kRichardsonDampingRelTol));
+        CHECK(b_f == Approx(b_ref).epsilon(kFineMeshRadiationRelTol));
       }
     }
     for (int i : {1, 3, 5}) {
@@ -105,9 +148,9 @@ TEST_CASE("WAMIT hemisphere R 5 m in 50 m: A, B, X converge to WAMIT", "[bem][wa
       const double mod_extrapolated = 2 * std::abs(xf) - std::abs(xc);
       INFO("T " << period << " |X" << i << "| " << std::abs(xc) << " " << std::abs(xf) << " -> " << mod_extrapolated
                 << " WAMIT " << mod_ref << "; phase " << phase_deg(xf) << " WAMIT " << pha_ref);
-      CHECK(mod_extrapolated == Approx(mod_ref).epsilon(0.01));
-      CHECK(std::abs(xf) == Approx(mod_ref).epsilon(0.02));
-      CHECK(std::abs(phase_deg(xf) - pha_ref) < 1.5);  // WAMIT prints whole degrees
+      CHECK(mod_extrapolated == Approx(mod_ref).epsilon(kRichardsonExcitationRelTol));
+      CHECK(std::abs(xf) == Approx(mod_ref).epsilon(kFineMeshExcitationRelTol));
+      CHECK(std::abs(phase_deg(xf) - pha_ref) < kWamitPhaseAbs_deg);
     }
   }
 }
@@ -131,8 +174,8 @@ TEST_CASE("HAMS truncated cylinder R 1 T 0.5 in 10 m on the HAMS mesh", "[bem][w
       const auto [a_ref, b_ref] = ab.at({key, ij});
       INFO("nu " << nu << " A" << ij << " " << r.added_mass(i, i) / kRho << " HAMS " << a_ref << "; B "
                  << r.damping(i, i) / (kRho * omega) << " HAMS " << b_ref);
-      CHECK(r.added_mass(i, i) / kRho == Approx(a_ref).epsilon(0.02));
-      CHECK(r.damping(i, i) / (kRho * omega) == Approx(b_ref).epsilon(0.02));
+      CHECK(r.added_mass(i, i) / kRho == Approx(a_ref).epsilon(kVersusHamsRelTol));
+      CHECK(r.damping(i, i) / (kRho * omega) == Approx(b_ref).epsilon(kVersusHamsRelTol));
     }
     INFO("not asserted (see docs/panel-method.md): A55 " << r.added_mass(4, 4) / kRho << " HAMS "
                                                          << ab.at({key, 55}).first);
@@ -141,8 +184,8 @@ TEST_CASE("HAMS truncated cylinder R 1 T 0.5 in 10 m on the HAMS mesh", "[bem][w
         const Complex ref = x.at({key, b == 0 ? 0L : 30L, i});
         const Complex got = r.excitation_diffraction[b][i - 1] / (kRho * kG);
         INFO("nu " << nu << " beta " << b * 30 << " X" << i << " " << got << " HAMS " << ref);
-        CHECK(std::abs(got) == Approx(std::abs(ref)).epsilon(0.02));
-        CHECK(std::abs(phase_deg(got) - phase_deg(ref)) < 1.5);
+        CHECK(std::abs(got) == Approx(std::abs(ref)).epsilon(kVersusHamsRelTol));
+        CHECK(std::abs(phase_deg(got) - phase_deg(ref)) < kVersusHamsPhaseAbs_deg);
       }
   }
 }
@@ -168,14 +211,14 @@ TEST_CASE("Haskind-Newman energy identity, reciprocity and Haskind vs pressure X
     energy *= k / (8 * units::pi * kRho * kG * cg);
     for (int j : {0, 1, 2, 3, 4}) {
       INFO("T " << period << " mode " << j + 1 << " B " << r.damping(j, j) << " energy " << energy[j]);
-      CHECK(energy[j] == Approx(r.damping(j, j)).epsilon(0.02));
+      CHECK(energy[j] == Approx(r.damping(j, j)).epsilon(kEnergyIdentityRelTol));
     }
     // Reciprocity A_kj = A_jk, B_kj = B_jk (not imposed anywhere in the solver).
     const double a_scale = r.added_mass.diagonal().cwiseAbs().maxCoeff();
     const double b_scale = r.damping.diagonal().cwiseAbs().maxCoeff();
-    CHECK((r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff() < 0.01 * a_scale);
-    CHECK((r.damping - r.damping.transpose()).cwiseAbs().maxCoeff() < 0.01 * b_scale);
-    CHECK(std::abs(r.added_mass(0, 4)) > 0.02 * a_scale);  // the coupling tested is not trivially 0
+    CHECK((r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff() < kReciprocityRel * a_scale);
+    CHECK((r.damping - r.damping.transpose()).cwiseAbs().maxCoeff() < kReciprocityRel * b_scale);
+    CHECK(std::abs(r.added_mass(0, 4)) > kNonTrivialCouplingMin * a_scale);  // the coupling tested is not trivially 0
     // Haskind vs pressure integration of the diffraction solution.
     for (std::size_t b = 0; b < options.headings_rad.size(); ++b) {
       const Vec6c& xd = r.excitation_diffraction[b];
@@ -183,14 +226,15 @@ TEST_CASE("Haskind-Newman energy identity, reciprocity and Haskind vs pressure X
       const double scale = xd.head<3>().cwiseAbs().maxCoeff();
       for (int i = 0; i < 6; ++i) {
         INFO("T " << period << " beta " << b << " mode " << i + 1 << " diffraction " << xd[i] << " Haskind " << xh[i]);
-        CHECK(std::abs(xd[i] - xh[i]) < 0.015 * std::max(std::abs(xd[i]), 0.1 * scale));
+        CHECK(std::abs(xd[i] - xh[i]) <
+              kHaskindVsPressureRelTol * std::max(std::abs(xd[i]), kHaskindVsPressureFloorRel * scale));
       }
     }
     // Head/following seas: no sway, roll, yaw excitation; port-starboard sign symmetry.
-    CHECK(std::abs(r.excitation_diffraction[0][1]) < 1e-8 * std::abs(r.excitation_diffraction[0][0]));
+    CHECK(std::abs(r.excitation_diffraction[0][1]) < kSymmetryZeroRel * std::abs(r.excitation_diffraction[0][0]));
     const Vec6c plus = solver.haskind_excitation(r, 40 * units::deg), minus = solver.haskind_excitation(r, -40 * units::deg);
-    CHECK(std::abs(plus[0] - minus[0]) < 1e-9 * std::abs(plus[0]));
-    CHECK(std::abs(plus[1] + minus[1]) < 1e-9 * std::abs(plus[1]));
+    CHECK(std::abs(plus[0] - minus[0]) < kMirrorHeadingRel * std::abs(plus[0]));
+    CHECK(std::abs(plus[1] + minus[1]) < kMirrorHeadingRel * std::abs(plus[1]));
   }
 }
 
@@ -205,16 +249,16 @@ TEST_CASE("low frequency in shallow water: heave added mass grows like ln(1/kh)"
   for (int i = 0; i < 3; ++i) {
     const double k = khs[i] / h, omega = std::sqrt(kG * k * std::tanh(khs[i]));
     const FrequencyResult r = solver.solve(FiniteDepthGreenFunction(omega, h));
-    CHECK(r.wavenumber_rad_m == Approx(k).epsilon(1e-9));
+    CHECK(r.wavenumber_rad_m == Approx(k).epsilon(kWavenumberRelTol));
     a33[i] = r.added_mass(2, 2) / rhoV;
     INFO("kh " << khs[i] << " a33/rhoV " << a33[i] << " Capytaine " << capytaine[i]);
-    CHECK(a33[i] == Approx(capytaine[i]).epsilon(0.02));
+    CHECK(a33[i] == Approx(capytaine[i]).epsilon(kVersusCapytaineRelTol));
   }
   const double slope = (a33[2] - a33[0]) / std::log(khs[0] / khs[2]);
   const double capytaine_slope = (capytaine[2] - capytaine[0]) / std::log(khs[0] / khs[2]);
   INFO("slope " << slope << " Capytaine " << capytaine_slope);
-  CHECK(slope == Approx(capytaine_slope).epsilon(0.02));
-  CHECK(slope == Approx(0.375).epsilon(0.03));  // leading-order asymptote: ln(1/kh) + const
+  CHECK(slope == Approx(capytaine_slope).epsilon(kVersusCapytaineRelTol));
+  CHECK(slope == Approx(0.375).epsilon(kLeadingOrderSlopeRelTol));  // ln(1/kh) + const
 }
 
 TEST_CASE("far field: radiated energy equals B, optical theorem", "[bem][wave]") {
@@ -240,12 +284,12 @@ TEST_CASE("far field: radiated energy equals B, optical theorem", "[bem][wave]")
     for (int j = 0; j < 6; ++j) {
       const double b_far = kRho * kG * cg / k * integral_a2(j);
       INFO("T " << period << " mode " << j + 1 << " B " << r.damping(j, j) << " far field " << b_far);
-      CHECK(b_far == Approx(r.damping(j, j)).epsilon(0.02));
+      CHECK(b_far == Approx(r.damping(j, j)).epsilon(kFarFieldDampingRelTol));
     }
     for (int b = 0; b < 2; ++b) {
       const Complex forward = solver.far_field_elevation(r, 6 + b, options.headings_rad[b]);
       const double optical = -2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real();
-      CHECK(integral_a2(6 + b) == Approx(optical).epsilon(1e-3));
+      CHECK(integral_a2(6 + b) == Approx(optical).epsilon(kOpticalTheoremRelTol));
     }
   }
 }
@@ -272,7 +316,7 @@ TEST_CASE("finite depth converges to the deep-water solution as the depth grows"
     INFO("h/R " << h << ": largest relative difference from deep water " << worst);
     CHECK(worst < previous);
     previous = worst;
-    if (h >= 40.0) CHECK(worst < 0.005);
-    if (h <= 2.0) CHECK(worst > 0.05);  // and the bed does matter in shallow water
+    if (h >= 40.0) CHECK(worst < kDeepLimitRelTol);
+    if (h <= 2.0) CHECK(worst > kShallowEffectMin);  // and the bed does matter in shallow water
   }
 }
