@@ -16,6 +16,10 @@ namespace {
 std::string campaign_1996() { return test::source_path("designs/withnell-bay/campaign-1996.json"); }
 std::string tables() { return test::source_path("../shared/reference/report-appendix-tables.json"); }
 double t(double n) { return units::N_to_tonnef(n); }
+// The campaign holds the tables' tonnes as N (x 9806.65) and t() converts back: round-off only,
+// ~1e-13 t for values below 1000 t (measured 0 at 10 decimals, -s on 2026-12-18). No derivation
+// of 1e-9. Bare Approx(x) below uses Catch2's default (1.2e-5 relative) on hand-computed values.
+constexpr double kTonneRoundTripAbs_t = 1e-9;
 }  // namespace
 
 TEST_CASE("campaign-1996 carries every Appendix F period and Appendix G run of the reference tables") {
@@ -36,10 +40,10 @@ TEST_CASE("campaign-1996 carries every Appendix F period and Appendix G run of t
       const auto& s = m["stats"]["mooring leg " + std::to_string(k)];
       const LineStatistics* l = found->find_line(k);
       REQUIRE(l != nullptr);
-      CHECK(t(l->max_mean_N) == Approx(s["max_mean"].get<double>()).margin(1e-9));
-      CHECK(t(l->max_std_N) == Approx(s["max_std"].get<double>()).margin(1e-9));
-      CHECK(t(l->max_3h_N) == Approx(s["max3h"].get<double>()).margin(1e-9));
-      CHECK(t(l->min_mean_N) == Approx(s["min_mean"].get<double>()).margin(1e-9));
+      CHECK(t(l->max_mean_N) == Approx(s["max_mean"].get<double>()).margin(kTonneRoundTripAbs_t));
+      CHECK(t(l->max_std_N) == Approx(s["max_std"].get<double>()).margin(kTonneRoundTripAbs_t));
+      CHECK(t(l->max_3h_N) == Approx(s["max3h"].get<double>()).margin(kTonneRoundTripAbs_t));
+      CHECK(t(l->min_mean_N) == Approx(s["min_mean"].get<double>()).margin(kTonneRoundTripAbs_t));
     }
   }
   CHECK(matched == tab["measured"].size());
@@ -53,9 +57,10 @@ TEST_CASE("campaign-1996 carries every Appendix F period and Appendix G run of t
     REQUIRE(run != nullptr);
     REQUIRE(run->lines.size() == 16);
     ++runs;
-    for (int k = 1; k <= 16; ++k)
-      CHECK(t(run->lines[k - 1].max_mean_N) ==
-            Approx(s["stats"]["mooring leg " + std::to_string(k)]["max_mean"].get<double>()).margin(1e-9));
+    for (int k = 1; k <= 16; ++k) {
+      const double printed_t = s["stats"]["mooring leg " + std::to_string(k)]["max_mean"].get<double>();
+      CHECK(t(run->lines[k - 1].max_mean_N) == Approx(printed_t).margin(kTonneRoundTripAbs_t));
+    }
   }
   CHECK(runs == tab["simulated"].size());
   // Table 6.2 periods without Appendix F tables are kept (and will be reported as skipped).
