@@ -13,6 +13,38 @@ using namespace moorspec;
 using namespace moorspec::bem;
 
 namespace {
+// Measured values below: build/test_bem_solver_limits -s on 2026-12-18.
+// Couplings that vanish for a body of revolution: round-off (-s prints 0 to 10 decimals). No
+// derivation of 1e-6 and 1e-9.
+constexpr double kSurgeHeaveCouplingRel = 1e-6;
+constexpr double kSwaySurgeCouplingRel = 1e-9;
+// A22 vs A11 on discrete azimuths: measured 0 to 10 decimals; no derivation of 2 %.
+constexpr double kDiscreteAzimuthRelTol = 2e-2;
+// First-order convergence: the error ratio per halving tends to 1/2. Measured e1/e0 <= 0.70,
+// e2/e1 in 0.54-0.56; the bands have no derivation.
+constexpr double kFirstHalvingRatioMax = 0.8;
+constexpr double kSecondHalvingRatioMin = 0.35;
+constexpr double kSecondHalvingRatioMax = 0.65;
+// 2304 panels: within 1.2 % of the exact 1/2 (measured 0.95 %); Richardson limit within 0.5 %
+// of 1/2 = 2.5e-3 (measured 1.7e-3).
+constexpr double kFinestMeshLimitAbs = 0.012;
+constexpr double kRichardsonLimitAbs = 2.5e-3;
+// Half vs full mesh: the same linear system up to round-off (measured 0); symmetry of A on the
+// full mesh: discretisation (measured 2.5e-6 of the largest term). No derivation of either.
+constexpr double kHalfVersusFullRoundOffRel = 1e-10;
+constexpr double kAddedMassSymmetryRel = 1e-3;
+// WAMIT A(inf) of the hemisphere (printed to 0.01 rho): Richardson measured 0.16 % (A11) and
+// 0.91 % (A33, x1.1 inside the bound), 16-level mesh 2.2 %. No derivation of 1 % and 3 %.
+constexpr double kWamitRichardsonRelTol = 0.01;
+constexpr double kWamitFineMeshRelTol = 0.03;
+// The bed at h/R = 10 changes A33 by "< 1 %" (measured 0.07 %).
+constexpr double kBedEffectAtTenRadiiMax = 0.01;
+// Spheroid: A66 = A55 by axial symmetry up to the azimuthal discretisation (measured 0.69 %);
+// Lamb's coefficients: Richardson measured 1.8 % (x1.1 inside), 32-level mesh 2.8 %. No derivation.
+constexpr double kSpheroidAxisymmetryRelTol = 1e-2;
+constexpr double kLambRichardsonRelTol = 0.02;
+constexpr double kLambFineMeshRelTol = 0.04;
+
 double hemisphere_volume(double R) { return 2.0 / 3.0 * units::pi * R * R * R; }
 }  // namespace
 
@@ -36,20 +68,20 @@ TEST_CASE("hemisphere omega -> inf: A33/(rho V) -> 1/2, omega -> 0: A11/(rho V) 
     INFO("level " << level << " panels " << 2 * mesh.panels.size() << " A33(inf)/rhoV " << a33.back()
                   << " A11(0)/rhoV " << a11.back());
     // Mode decoupling of a body of revolution: surge-heave, sway-roll-free couplings vanish.
-    CHECK(std::abs(inf.added_mass(0, 2)) < 1e-6 * rhoV);
-    CHECK(std::abs(inf.added_mass(1, 0)) < 1e-9 * rhoV);
-    CHECK(inf.added_mass(1, 1) == Approx(inf.added_mass(0, 0)).epsilon(2e-2));  // discrete azimuths
+    CHECK(std::abs(inf.added_mass(0, 2)) < kSurgeHeaveCouplingRel * rhoV);
+    CHECK(std::abs(inf.added_mass(1, 0)) < kSwaySurgeCouplingRel * rhoV);
+    CHECK(inf.added_mass(1, 1) == Approx(inf.added_mass(0, 0)).epsilon(kDiscreteAzimuthRelTol));
     CHECK(inf.damping.isZero());
   }
   for (const auto* series : {&a33, &a11}) {
     const auto& v = *series;
     INFO("A/(rho V) at 3 levels: " << v[0] << " " << v[1] << " " << v[2]);
     const double e0 = v[0] - 0.5, e1 = v[1] - 0.5, e2 = v[2] - 0.5;
-    CHECK(e1 / e0 < 0.8);  // first order: error ratio -> 1/2 per halving of the panel size
-    CHECK(e2 / e1 > 0.35);
-    CHECK(e2 / e1 < 0.65);
-    CHECK(std::abs(e2) < 0.012);                        // 2304 panels: within 1.2 %
-    CHECK(std::abs(2.0 * v[2] - v[1] - 0.5) < 2.5e-3);  // Richardson limit within 0.5 %
+    CHECK(e1 / e0 < kFirstHalvingRatioMax);
+    CHECK(e2 / e1 > kSecondHalvingRatioMin);
+    CHECK(e2 / e1 < kSecondHalvingRatioMax);
+    CHECK(std::abs(e2) < kFinestMeshLimitAbs);
+    CHECK(std::abs(2.0 * v[2] - v[1] - 0.5) < kRichardsonLimitAbs);
   }
 }
 
@@ -62,8 +94,8 @@ TEST_CASE("y-symmetric half mesh gives the same result as the full mesh", "[bem]
   const FrequencyResult a = PanelSolver(half, options).solve(g_inf);
   const FrequencyResult b = PanelSolver(full, options).solve(g_inf);
   const double scale = a.added_mass.cwiseAbs().maxCoeff();
-  CHECK((a.added_mass - b.added_mass).cwiseAbs().maxCoeff() < 1e-10 * scale);
-  CHECK((a.added_mass - a.added_mass.transpose()).cwiseAbs().maxCoeff() < 1e-3 * scale);
+  CHECK((a.added_mass - b.added_mass).cwiseAbs().maxCoeff() < kHalfVersusFullRoundOffRel * scale);
+  CHECK((a.added_mass - a.added_mass.transpose()).cwiseAbs().maxCoeff() < kAddedMassSymmetryRel * scale);
 }
 
 TEST_CASE("WAMIT hemisphere R 5 m in 50 m: infinite-frequency added mass", "[bem]") {
@@ -84,12 +116,12 @@ TEST_CASE("WAMIT hemisphere R 5 m in 50 m: infinite-frequency added mass", "[bem
   const double a11_extrapolated = 2.0 * a11[1] - a11[0], a33_extrapolated = 2.0 * a33[1] - a33[0];
   INFO("A11(inf)/rho " << a11[0] << " " << a11[1] << " -> " << a11_extrapolated << "; A33(inf)/rho " << a33[0]
                        << " " << a33[1] << " -> " << a33_extrapolated << "; deep A33 " << deep33);
-  CHECK(a11_extrapolated == Approx(71.70).epsilon(0.01));
-  CHECK(a33_extrapolated == Approx(130.91).epsilon(0.01));
-  CHECK(a33[1] == Approx(130.91).epsilon(0.03));
+  CHECK(a11_extrapolated == Approx(71.70).epsilon(kWamitRichardsonRelTol));
+  CHECK(a33_extrapolated == Approx(130.91).epsilon(kWamitRichardsonRelTol));
+  CHECK(a33[1] == Approx(130.91).epsilon(kWamitFineMeshRelTol));
   // The bed barely matters at h/R = 10 (< 1 %), and it increases the heave added mass.
   CHECK(a33[1] > deep33);
-  CHECK(a33[1] / deep33 - 1.0 < 0.01);
+  CHECK(a33[1] / deep33 - 1.0 < kBedEffectAtTenRadiiMax);
 }
 
 namespace {
@@ -143,14 +175,14 @@ TEST_CASE("prolate spheroid in unbounded fluid: Lamb's translational and rotatio
     c[l][0] = r.added_mass(0, 0) / (rho * V);
     c[l][1] = r.added_mass(1, 1) / (rho * V);
     c[l][2] = r.added_mass(4, 4) / (rho * V * (a * a + b * b) / 5);
-    CHECK(r.added_mass(5, 5) == Approx(r.added_mass(4, 4)).epsilon(1e-2));  // axisymmetric
+    CHECK(r.added_mass(5, 5) == Approx(r.added_mass(4, 4)).epsilon(kSpheroidAxisymmetryRelTol));  // axisymmetric
   }
   const double exact[3] = {k1, k2, kr};
   for (int m = 0; m < 3; ++m) {
     const double extrapolated = 2 * c[1][m] - c[0][m];
     INFO("coefficient " << m << ": " << c[0][m] << " " << c[1][m] << " -> " << extrapolated << " Lamb " << exact[m]);
-    CHECK(extrapolated == Approx(exact[m]).epsilon(0.02));
-    CHECK(c[1][m] == Approx(exact[m]).epsilon(0.04));
+    CHECK(extrapolated == Approx(exact[m]).epsilon(kLambRichardsonRelTol));
+    CHECK(c[1][m] == Approx(exact[m]).epsilon(kLambFineMeshRelTol));
   }
 }
 

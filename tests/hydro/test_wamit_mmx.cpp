@@ -79,6 +79,12 @@ HydroDatabase small_database() {
 }
 
 const double kRho = units::rho_seawater_kg_m3;
+// The fixture above prints MASS/RHO with %13.6E (7 significant digits, 5e-7 relative rounding of
+// each entry): x2 (measured 0 to 10 decimals, -s on 2026-12-18).
+constexpr double kFixtureSevenDigitsRel = 1e-6;
+// write_mass_matrix_file prints %16.9E (wamit_write.cpp, 10 digits, 5e-10): measured 9.0e-11 of
+// the largest entry after the round trip; x20 margin, no sharper derivation.
+constexpr double kWriterTenDigitsRel = 1e-8;
 
 }  // namespace
 
@@ -97,7 +103,7 @@ TEST_CASE(".mmx fixture in WAMIT's layout: two bodies, mass = rho MASS/RHO", "[w
   CHECK(d.bodies[1].number == 2);
   CHECK(d.bodies[1].ialtfrcn == 2);
   REQUIRE(d.bodies[1].normalised_mass);
-  CHECK((*d.bodies[1].normalised_mass - m2).cwiseAbs().maxCoeff() < 1e-6 * m2.cwiseAbs().maxCoeff());
+  CHECK((*d.bodies[1].normalised_mass - m2).cwiseAbs().maxCoeff() < kFixtureSevenDigitsRel * m2.cwiseAbs().maxCoeff());
   CHECK(d.bodies[0].centre_of_gravity_m->isApprox(Vec3(0.1, 0, -0.2)));
   CHECK(d.bodies[1].centre_of_buoyancy_m->z() == Approx(-0.4));
 
@@ -113,7 +119,7 @@ TEST_CASE(".mmx fixture in WAMIT's layout: two bodies, mass = rho MASS/RHO", "[w
   }
   const HydroDatabase db = wamit::read_database(dir + "/box", o);
   REQUIRE(db.mass_matrix);
-  CHECK((*db.mass_matrix - kRho * m2).cwiseAbs().maxCoeff() < 1e-6 * kRho * m2.cwiseAbs().maxCoeff());
+  CHECK((*db.mass_matrix - kRho * m2).cwiseAbs().maxCoeff() < kFixtureSevenDigitsRel * kRho * m2.cwiseAbs().maxCoeff());
   CHECK(*db.displaced_volume_m3 == Approx(4.0));
   CHECK(db.centre_of_gravity_m->isApprox(Vec3(-0.5, 0.25, 0.05)));
   fs::remove_all(dir);
@@ -132,7 +138,7 @@ TEST_CASE(".mmx round trip and precedence over the .frc", "[wamit][mmx]") {
   const auto d = wamit::read_mass_matrix_file(dir + "/tk.mmx");
   REQUIRE(d.bodies.size() == 1);
   CHECK((kRho * *d.bodies[0].normalised_mass - *db.mass_matrix).cwiseAbs().maxCoeff() <
-        1e-8 * db.mass_matrix->cwiseAbs().maxCoeff());
+        kWriterTenDigitsRel * db.mass_matrix->cwiseAbs().maxCoeff());
 
   // Same mass in .frc and .mmx: no warning; external damping from the .frc.
   HydroDatabase back = wamit::read_database(dir + "/tk");
@@ -151,7 +157,7 @@ TEST_CASE(".mmx round trip and precedence over the .frc", "[wamit][mmx]") {
   wamit::write_mass_matrix_file(dir + "/tk.mmx", heavier);
   back = wamit::read_database(dir + "/tk");
   CHECK(has_warning(back));
-  CHECK((*back.mass_matrix)(0, 0) == Approx(1.02 * (*db.mass_matrix)(0, 0)).epsilon(1e-8));
+  CHECK((*back.mass_matrix)(0, 0) == Approx(1.02 * (*db.mass_matrix)(0, 0)).epsilon(kWriterTenDigitsRel));
 
   // hydro info --json: mass from the .mmx, external damping from the .frc.
   std::string out, err;
@@ -161,7 +167,7 @@ TEST_CASE(".mmx round trip and precedence over the .frc", "[wamit][mmx]") {
   const auto j = nlohmann::json::parse(out);
   CHECK(j["files"]["mmx"] == true);
   CHECK(j["files"]["frc"] == true);
-  CHECK(j["mass_kg"].get<double>() == Approx(1.02 * (*db.mass_matrix)(0, 0)).epsilon(1e-8));
+  CHECK(j["mass_kg"].get<double>() == Approx(1.02 * (*db.mass_matrix)(0, 0)).epsilon(kWriterTenDigitsRel));
   CHECK(j["external_damping"][0][0].get<double>() == Approx((*db.external_damping)(0, 0)));
   fs::remove_all(dir);
 }
