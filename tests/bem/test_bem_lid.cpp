@@ -29,6 +29,26 @@ namespace {
 const double kRho = units::rho_seawater_kg_m3;
 const double kG = units::gravity_m_s2;
 
+// Measured values below: build/test_bem_lid -s on 2026-12-18.
+// Lid waterplane vs the HAMS lid (same polygonal waterline, measured 0.25 %) and vs pi R^2 (inscribed
+// 48-gon, measured 0.14 %). No derivation of 0.5 % and 1 %.
+constexpr double kLidVersusHamsLidAreaRelTol = 0.005;
+constexpr double kLidPolygonAreaRelTol = 0.01;
+// Long periods, lid vs no lid, the section's claim: heave < 0.5 % (measured <= 0.05 %), surge and
+// pitch < 1.5 % (measured 1.0 % B11, 0.55 % A11; |X| 0.18 %): a discretisation difference of the
+// coarse hull near the waterline (see the comment in the section).
+constexpr double kLidHeaveChangeRelTol = 0.005;
+constexpr double kLidSurgePitchChangeRelTol = 0.015;
+// Near the irregular frequency with the lid: energy identity measured 4.05 % (x1.2 inside 5 %),
+// Haskind vs pressure 1.03 %, A33 vs HAMS 2.9 %; without the lid both identities are off by
+// 76 % and 89 %, so "fails" means > 50 %. No derivation of the bounds.
+constexpr double kLidEnergyIdentityRelTol = 0.05;
+constexpr double kLidHaskindVsPressureRelTol = 0.03;
+constexpr double kNoLidFailureMin = 0.5;
+constexpr double kLidA33VersusHamsAtIrregularRelTol = 0.035;
+// 1.3-1.6 s, A33 vs HAMS with the lid: the section's "within 3 %" (measured 2.6 %).
+constexpr double kLidA33VersusHamsRelTol = 0.03;
+
 
 double waterplane_area(const Mesh& m) {
   double a = 0.0;
@@ -45,7 +65,7 @@ TEST_CASE("lid mesh generator: waterplane of a hull, full and y-symmetric half",
   const Mesh lid = make_lid_mesh(hull);
   CHECK_FALSE(lid.symmetric_y);
   // The polygonal waterline of the hull encloses the same area as the HAMS lid (3.1298 m^2).
-  CHECK(waterplane_area(lid) == Approx(waterplane_area(hams_lid)).epsilon(0.005));
+  CHECK(waterplane_area(lid) == Approx(waterplane_area(hams_lid)).epsilon(kLidVersusHamsLidAreaRelTol));
   for (const auto& p : lid.panels) {
     CHECK(p.normal.z() == Approx(1.0));
     for (const auto& v : p.vertices) CHECK(v.z() == 0.0);
@@ -53,7 +73,7 @@ TEST_CASE("lid mesh generator: waterplane of a hull, full and y-symmetric half",
   const Mesh half = test::truncated_cylinder_mesh(1.0, 0.5, 48, 12, 12, true);
   const Mesh half_lid = make_lid_mesh(half);
   CHECK(half_lid.symmetric_y);
-  CHECK(waterplane_area(half_lid) == Approx(units::pi).epsilon(0.01));  // inscribed polygon, R = 1
+  CHECK(waterplane_area(half_lid) == Approx(units::pi).epsilon(kLidPolygonAreaRelTol));  // R = 1
   for (const auto& p : half_lid.panels) CHECK(p.centroid.y() <= 0.0);
   CHECK_THROWS_AS(make_lid_mesh(Mesh{}), ModelError);
 }
@@ -84,7 +104,7 @@ TEST_CASE("HAMS cylinder with the lid: irregular frequency removed, long periods
       for (int i : {0, 2, 4}) {
         INFO("nu " << nu << " mode " << i + 1 << " A " << r0.added_mass(i, i) << " " << r1.added_mass(i, i) << " B "
                    << r0.damping(i, i) << " " << r1.damping(i, i));
-        const double tol = i == 2 ? 0.005 : 0.015;
+        const double tol = i == 2 ? kLidHeaveChangeRelTol : kLidSurgePitchChangeRelTol;
         CHECK(r1.added_mass(i, i) == Approx(r0.added_mass(i, i)).epsilon(tol));
         CHECK(r1.damping(i, i) == Approx(r0.damping(i, i)).epsilon(tol));
         std::printf("nu %.1f mode %d A %.5g %.5g B %.5g %.5g\n", nu, i + 1, r0.added_mass(i, i), r1.added_mass(i, i),
@@ -93,7 +113,7 @@ TEST_CASE("HAMS cylinder with the lid: irregular frequency removed, long periods
       for (int i : {0, 2}) {
         const double x0 = std::abs(r0.excitation_diffraction[0][i]), x1 = std::abs(r1.excitation_diffraction[0][i]);
         INFO("nu " << nu << " |X" << i + 1 << "| " << x0 << " " << x1);
-        CHECK(x1 == Approx(x0).epsilon(i == 2 ? 0.005 : 0.015));
+        CHECK(x1 == Approx(x0).epsilon(i == 2 ? kLidHeaveChangeRelTol : kLidSurgePitchChangeRelTol));
         std::printf("nu %.1f |X%d| %.5g %.5g\n", nu, i + 1, x0, x1);
       }
     }
@@ -119,13 +139,13 @@ TEST_CASE("HAMS cylinder with the lid: irregular frequency removed, long periods
                         << " A33/rho " << r0.added_mass(2, 2) / kRho);
     INFO("lid:    B33 " << r1.damping(2, 2) << " energy " << e1 << " |X3| pressure " << xd1 << " Haskind " << xh1
                         << " A33/rho " << r1.added_mass(2, 2) / kRho);
-    CHECK(e1 == Approx(r1.damping(2, 2)).epsilon(0.05));
-    CHECK(xh1 == Approx(xd1).epsilon(0.03));
-    CHECK(std::abs(e0 / r0.damping(2, 2) - 1.0) > 0.5);  // the plain source method fails here
-    CHECK(std::abs(xh0 / xd0 - 1.0) > 0.5);
+    CHECK(e1 == Approx(r1.damping(2, 2)).epsilon(kLidEnergyIdentityRelTol));
+    CHECK(xh1 == Approx(xd1).epsilon(kLidHaskindVsPressureRelTol));
+    CHECK(std::abs(e0 / r0.damping(2, 2) - 1.0) > kNoLidFailureMin);  // the plain source method fails here
+    CHECK(std::abs(xh0 / xd0 - 1.0) > kNoLidFailureMin);
     // A33 with the lid stays on the smooth curve (HAMS 1.6498); without it, 2.67 (+62 %).
     const double a_ref = ab.at({period_key(2 * units::pi / omega), 33}).first;
-    CHECK(r1.added_mass(2, 2) / kRho == Approx(a_ref).epsilon(0.035));
+    CHECK(r1.added_mass(2, 2) / kRho == Approx(a_ref).epsilon(kLidA33VersusHamsAtIrregularRelTol));
   }
 
   SECTION("1.3-1.6 s vs HAMS: A33 within 3 %") {
@@ -143,7 +163,7 @@ TEST_CASE("HAMS cylinder with the lid: irregular frequency removed, long periods
       std::printf("lid T %.4f A33 %.4f (HAMS %.4f) B33 %.4f (%.4f) |X3| %.4f (%.4f)\n", 2 * units::pi / omega, a,
                   a_ref, b, b_ref, xm, x_ref);
       INFO("T " << 2 * units::pi / omega << " A33 " << a << " HAMS " << a_ref);
-      CHECK(a == Approx(a_ref).epsilon(0.03));
+      CHECK(a == Approx(a_ref).epsilon(kLidA33VersusHamsRelTol));
     }
   }
 }
