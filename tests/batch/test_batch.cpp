@@ -43,6 +43,25 @@ const batch::BatchSession& session() {
 
 double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
+// Measured values below: build/test_batch -s on 2026-12-18.
+// Means: the same static equilibrium on both paths, round-off only (measured 0). No derivation.
+constexpr double kSameStaticsMeanRelTol = 1e-9;
+// Batch vs response grids, both converged to ~1e-3 (docs/batch.md): measured 6.7e-4 (std and
+// 3-h max); the bound is the docs' level x2.
+constexpr double kGridConvergenceRelTol = 2e-3;
+// Same grid: the single-precision alpha table (float eps 6e-8) and the summation order differ;
+// measured 3e-9. No derivation of 1e-6.
+constexpr double kSinglePrecisionTableRelTol = 1e-6;
+// Fast drift vs Newman full path: "the measured worst rounded up" (docs/batch.md); measured again
+// 2.1e-3 (means), 7.2e-3 (std, 3-h max), 6.5e-3 (LF sigma).
+constexpr double kDriftMeanRelTol = 3e-3;
+constexpr double kDriftStdRelTol = 1e-2;
+constexpr double kDriftMaxRelTol = 1e-2;
+constexpr double kDriftLowFrequencyRelTol = 1e-2;
+// The LF sigma is compared only where it is at least 5 % of the combined sigma (below, the
+// difference of two variances is noise): a selection threshold, no derivation.
+constexpr double kLowFrequencyComparedAbove = 0.05;
+
 }  // namespace
 
 TEST_CASE("bad rows are kept as failed cases with their row number; the batch does not stop") {
@@ -82,7 +101,7 @@ TEST_CASE("fast path equals response::analyse without drift for the same case") 
     REQUIRE(r.quantities.size() == fast.size());
     for (std::size_t q = 0; q < fast.size(); ++q) {
       CHECK(r.quantities[q].quantity.name == m.quantities[q].name);
-      CHECK(fast[q].mean == Approx(r.quantities[q].quantity.mean).epsilon(1e-9));
+      CHECK(fast[q].mean == Approx(r.quantities[q].quantity.mean).epsilon(kSameStaticsMeanRelTol));
       const auto& ref = r.quantities[q].wave_frequency;
       if (ref.std == 0) continue;
       worst_std = std::max(worst_std, rel(fast[q].std, ref.std));
@@ -91,8 +110,8 @@ TEST_CASE("fast path equals response::analyse without drift for the same case") 
     }
   }
   INFO("worst relative difference: std " << worst_std << ", 3-h max " << worst_max);
-  CHECK(worst_std < 2e-3);
-  CHECK(worst_max < 2e-3);
+  CHECK(worst_std < kGridConvergenceRelTol);
+  CHECK(worst_max < kGridConvergenceRelTol);
   WARN("batch vs response (no drift): worst relative std " << worst_std << ", 3-h max " << worst_max);
 }
 
@@ -113,7 +132,7 @@ TEST_CASE("fast path algebra equals the library's spectra on the batch's own gri
     if (mo.m0 == 0) continue;
     worst = std::max({worst, rel(fast[q].moments.m0, mo.m0), rel(fast[q].moments.m2, mo.m2), rel(fast[q].moments.m4, mo.m4)});
   }
-  CHECK(worst < 1e-6);
+  CHECK(worst < kSinglePrecisionTableRelTol);
 }
 
 TEST_CASE("results do not depend on the thread count; shards merge to the serial file byte for byte") {
@@ -223,7 +242,7 @@ TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the s
       w.mean = std::max(w.mean, force ? rel(fast[q].mean, ref.quantity.mean) : std::abs(fast[q].mean - ref.quantity.mean) / ref.combined.std);
       w.std = std::max(w.std, rel(fast[q].std, ref.combined.std));
       w.max = std::max(w.max, rel(fast[q].max_duration, ref.combined.max_duration));
-      if (ref.low_frequency.std > 0.05 * ref.combined.std) {
+      if (ref.low_frequency.std > kLowFrequencyComparedAbove * ref.combined.std) {
         const double lf_fast = std::sqrt(std::max(0.0, fast[q].std * fast[q].std - fast_wave[q].std * fast_wave[q].std));
         w.lf = std::max(w.lf, rel(lf_fast, ref.low_frequency.std));
       }
@@ -233,8 +252,8 @@ TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the s
        << regular.std << ", 3-h max " << regular.max << ", LF sigma " << regular.lf << "; edge condition: mean " << edge.mean << ", std "
        << edge.std << ", 3-h max " << edge.max << ", LF sigma " << edge.lf);
   CHECK(regular.lf > 0);  // the LF part was compared at all
-  CHECK(regular.mean < 3e-3);  // measured 2.1e-3
-  CHECK(regular.std < 1e-2);  // measured 7.2e-3
-  CHECK(regular.max < 1e-2);  // measured 7.2e-3
-  CHECK(regular.lf < 1e-2);  // measured 6.5e-3
+  CHECK(regular.mean < kDriftMeanRelTol);
+  CHECK(regular.std < kDriftStdRelTol);
+  CHECK(regular.max < kDriftMaxRelTol);
+  CHECK(regular.lf < kDriftLowFrequencyRelTol);
 }
