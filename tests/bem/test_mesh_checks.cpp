@@ -11,6 +11,16 @@ using namespace moorspec;
 using namespace moorspec::bem;
 
 namespace {
+// The MSS tanker's warp stays below MeshCheckOptions::warp_ratio_warning = 0.05 (mesh_checks.hpp);
+// measured 0.047 (-s on 2026-12-18), 5 % inside.
+constexpr double kTankerWarpRatioMax = 0.05;
+// Closed-form warp ratios and wavelengths: round-off only (dispersion Newton stops at 4 eps);
+// measured 0 to 10 decimals. No derivation of 1e-9 and 1e-12.
+constexpr double kWarpRatioRoundOffRelTol = 1e-9;
+constexpr double kWavelengthRoundOffRelTol = 1e-12;
+// Deep-water wavelength at 5 s, g T^2 / (2 pi) = 39.03 m, rounded down: finite depth must shorten it
+// (measured 38.6 m at 16 m).
+constexpr double kDeepWaterWavelengthAt5s_m = 39.0;
 const MeshIssue* find_issue(const MeshCheckReport& r, const std::string& code) {
   for (const MeshIssue& i : r.issues)
     if (i.code == code) return &i;
@@ -48,7 +58,7 @@ TEST_CASE("good meshes pass: box, cylinder, hemisphere, the HAMS cylinder, the M
   const MeshIssue* sliver = find_issue(r, "sliver_gap");
   REQUIRE(sliver);
   CHECK(sliver->severity == MeshIssueSeverity::warning);
-  CHECK(r.max_warp_ratio < 0.05);
+  CHECK(r.max_warp_ratio < kTankerWarpRatioMax);
 }
 
 TEST_CASE("inward normals: all panels reversed") {
@@ -126,13 +136,13 @@ TEST_CASE("degenerate panels: zero area, collapsed vertices; warped quads") {
   REQUIRE(w);
   CHECK(w->severity == MeshIssueSeverity::error);
   CHECK(w->panel_index == 0u);
-  CHECK(rw.max_warp_ratio == Approx(1.0 / std::sqrt(8.0)).epsilon(1e-9));
+  CHECK(rw.max_warp_ratio == Approx(1.0 / std::sqrt(8.0)).epsilon(kWarpRatioRoundOffRelTol));
   // A mild warp (0.2 m: ratio 0.071) is only a warning.
   const MeshCheckReport rm = check_mesh(warp_first_panel(0.2));
   const MeshIssue* wm = find_issue(rm, "warped_panel");
   REQUIRE(wm);
   CHECK(wm->severity == MeshIssueSeverity::warning);
-  CHECK(rm.max_warp_ratio == Approx(0.2 / std::sqrt(8.0)).epsilon(1e-9));
+  CHECK(rm.max_warp_ratio == Approx(0.2 / std::sqrt(8.0)).epsilon(kWarpRatioRoundOffRelTol));
 }
 
 TEST_CASE("draft deeper than the water") {
@@ -156,7 +166,8 @@ TEST_CASE("coarse panels for the shortest wave: warning with panels per waveleng
   o.min_wave_period_s = 5.0;
   const MeshCheckReport r = check_mesh(coarse, o);
   REQUIRE(r.shortest_wavelength_m);
-  CHECK(*r.shortest_wavelength_m == Approx(units::gravity_m_s2 * 25.0 / (2 * units::pi)).epsilon(1e-12));
+  const double deep_wavelength_m = units::gravity_m_s2 * 25.0 / (2 * units::pi);
+  CHECK(*r.shortest_wavelength_m == Approx(deep_wavelength_m).epsilon(kWavelengthRoundOffRelTol));
   const MeshIssue* i = find_issue(r, "coarse_panels");
   REQUIRE(i);
   CHECK(i->severity == MeshIssueSeverity::warning);
@@ -166,8 +177,8 @@ TEST_CASE("coarse panels for the shortest wave: warning with panels per waveleng
   o.water_depth_m = 16.0;
   const double lambda = wavelength_m(5.0, 16.0);
   const double k = 2 * units::pi / lambda, omega = 2 * units::pi / 5.0;
-  CHECK(units::gravity_m_s2 * k * std::tanh(k * 16.0) == Approx(omega * omega).epsilon(1e-12));
-  CHECK(lambda < 39.0);
+  CHECK(units::gravity_m_s2 * k * std::tanh(k * 16.0) == Approx(omega * omega).epsilon(kWavelengthRoundOffRelTol));
+  CHECK(lambda < kDeepWaterWavelengthAt5s_m);
   // Fine enough: 2 m panels.
   o.water_depth_m.reset();
   CHECK(find_issue(check_mesh(make_box_mesh(100, 20, 10, 50, 10, 5, true), o), "coarse_panels") == nullptr);

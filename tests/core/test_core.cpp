@@ -5,6 +5,14 @@
 
 using namespace moorspec;
 
+namespace {
+// Central differences with h = 1e-6 rad on O(1) entries: truncation h^2/6 ~ 2e-13, round-off
+// eps/h ~ 2e-10 (measured <= 1e-10, -s on 2026-12-18): x50 over the round-off estimate.
+constexpr double kRotationFiniteDifferenceAbs = 1e-8;
+// R^T R - I of a product of three rotations: round-off, 1e-14 = 45 eps (-s prints 0 to 10 decimals).
+constexpr double kOrthogonalityRoundOffAbs = 1e-14;
+}  // namespace
+
 TEST_CASE("rotation derivatives match central differences", "[core]") {
   const double r = 0.03, p = -0.02, y = 0.05, h = 1e-6;
   Mat3 dr, dp, dy;
@@ -12,11 +20,11 @@ TEST_CASE("rotation derivatives match central differences", "[core]") {
   const Mat3 fr = (rotation_matrix(r + h, p, y) - rotation_matrix(r - h, p, y)) / (2 * h);
   const Mat3 fp = (rotation_matrix(r, p + h, y) - rotation_matrix(r, p - h, y)) / (2 * h);
   const Mat3 fy = (rotation_matrix(r, p, y + h) - rotation_matrix(r, p, y - h)) / (2 * h);
-  CHECK((dr - fr).norm() < 1e-8);
-  CHECK((dp - fp).norm() < 1e-8);
-  CHECK((dy - fy).norm() < 1e-8);
+  CHECK((dr - fr).norm() < kRotationFiniteDifferenceAbs);
+  CHECK((dp - fp).norm() < kRotationFiniteDifferenceAbs);
+  CHECK((dy - fy).norm() < kRotationFiniteDifferenceAbs);
   const Mat3 R = rotation_matrix(r, p, y);
-  CHECK((R.transpose() * R - Mat3::Identity()).norm() < 1e-14);
+  CHECK((R.transpose() * R - Mat3::Identity()).norm() < kOrthogonalityRoundOffAbs);
 }
 
 TEST_CASE("tonne-force conversion", "[core]") {
