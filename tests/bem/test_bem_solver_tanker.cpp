@@ -23,6 +23,18 @@ using namespace moorspec;
 using namespace moorspec::bem;
 
 namespace {
+// Measured values below: build/test_bem_solver_tanker -s on 2026-12-18.
+// Against HAMS and Capytaine on the same 2375-panel hull (the test's "within 5 %"): measured
+// 2.4 % (A), 0.74 % (B), 1.0 % (|X| pressure) and 1.05 % (|X| Haskind). No derivation of 5 %.
+constexpr double kVersusHamsCapytaineRelTol = 0.05;
+// The WAMIT file's 12.64 s row, found by omega: measured 0 to 10 decimals; no derivation of 1e-6.
+constexpr double kWamitRowMatchAbs_rad_s = 1e-6;
+// Far-field sway drift vs WAMIT .9 near-field (notes/finite-depth-bem.md sec. 7: the methods agree
+// in beam seas at 12.64 s, Capytaine 19.0 vs WAMIT 19.4 = 2 %): measured 1.5 %; no derivation of 5 %.
+constexpr double kFarVersusNearFieldDriftRelTol = 0.05;
+// Optical theorem with a 360-point periodic trapezoid (spectral): measured 5.0e-6.
+constexpr double kOpticalTheoremRelTol = 2e-3;
+
 long period_key(double per) { return std::lround(per * 100); }
 
 struct Reference {
@@ -75,8 +87,9 @@ TEST_CASE("MSS tanker in 16 m at 12.64 s: A, B, X within 5 % of HAMS and Capytai
       const auto [a_ref, b_ref] = ref->ab.at({key, ij});
       const double a = r.added_mass(i, i) / rho, b = r.damping(i, i) / (rho * omega);
       INFO(name << " A" << ij << " " << a << " ref " << a_ref << "; B " << b << " ref " << b_ref);
-      CHECK(a == Approx(a_ref).epsilon(0.05));
-      if (ij != 44) CHECK(b == Approx(b_ref).epsilon(0.05));  // roll wave damping is tiny at 12.6 s
+      CHECK(a == Approx(a_ref).epsilon(kVersusHamsCapytaineRelTol));
+      // Roll wave damping is tiny at 12.6 s.
+      if (ij != 44) CHECK(b == Approx(b_ref).epsilon(kVersusHamsCapytaineRelTol));
     }
     for (std::size_t b = 0; b < options.headings_rad.size(); ++b) {
       const long beta = std::lround(options.headings_rad[b] / units::deg);
@@ -86,8 +99,8 @@ TEST_CASE("MSS tanker in 16 m at 12.64 s: A, B, X within 5 % of HAMS and Capytai
         const double got = std::abs(r.excitation_diffraction[b][i - 1]) / (rho * g);
         const double haskind = std::abs(r.excitation_haskind[b][i - 1]) / (rho * g);
         INFO(name << " beta " << beta << " |X" << i << "| " << got << " Haskind " << haskind << " ref " << ref_mod);
-        CHECK(got == Approx(ref_mod).epsilon(0.05));
-        CHECK(haskind == Approx(ref_mod).epsilon(0.05));
+        CHECK(got == Approx(ref_mod).epsilon(kVersusHamsCapytaineRelTol));
+        CHECK(haskind == Approx(ref_mod).epsilon(kVersusHamsCapytaineRelTol));
       }
     }
   }
@@ -120,7 +133,7 @@ TEST_CASE("MSS tanker, deep water, 12.64 s beam seas: free-floating far-field sw
   std::size_t io = 0;
   for (std::size_t i = 0; i < db.omega_rad_s.size(); ++i)
     if (std::abs(db.omega_rad_s[i] - omega) < std::abs(db.omega_rad_s[io] - omega)) io = i;
-  REQUIRE(std::abs(db.omega_rad_s[io] - omega) < 1e-6);
+  REQUIRE(std::abs(db.omega_rad_s[io] - omega) < kWamitRowMatchAbs_rad_s);
   const FrequencyResult r = solver.solve(DeepWaterGreenFunction(omega));
   db.added_mass[io] = r.added_mass;
   db.radiation_damping[io] = r.damping;
@@ -128,7 +141,7 @@ TEST_CASE("MSS tanker, deep water, 12.64 s beam seas: free-floating far-field sw
   const MeanDrift free = mean_drift_far_field(solver, r, 0, &xi);
   const MeanDrift fixed = mean_drift_far_field(solver, r, 0);
   INFO("sway drift free " << free.sway_N_m2 / (rho * g) << " fixed " << fixed.sway_N_m2 / (rho * g) << " rho g A^2; WAMIT .9 19.426");
-  CHECK(free.sway_N_m2 / (rho * g) == Approx(19.426).epsilon(0.05));
+  CHECK(free.sway_N_m2 / (rho * g) == Approx(19.426).epsilon(kFarVersusNearFieldDriftRelTol));
   CHECK(fixed.sway_N_m2 > free.sway_N_m2);  // a fixed hull reflects more than one moving with the wave
   // Energy conservation of the fixed-body scattering (optical theorem) on the real hull.
   double integral = 0.0;
@@ -136,6 +149,6 @@ TEST_CASE("MSS tanker, deep water, 12.64 s beam seas: free-floating far-field sw
   for (int t = 0; t < n; ++t) integral += std::norm(solver.far_field_elevation(r, 6, 2 * units::pi * t / n));
   integral *= 2 * units::pi / n;
   const Complex forward = solver.far_field_elevation(r, 6, options.headings_rad[0]);
-  CHECK(integral ==
-        Approx(-2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real()).epsilon(2e-3));
+  const double optical = -2 * std::sqrt(2 * units::pi) * (std::conj(forward) * std::polar(1.0, units::pi / 4)).real();
+  CHECK(integral == Approx(optical).epsilon(kOpticalTheoremRelTol));
 }
