@@ -15,6 +15,30 @@
 using namespace moorspec;
 using namespace moorspec::timedomain;
 
+namespace {
+// Measured values below: build/test_simulation -s on 2026-12-18.
+// Seed and sample means: 3 standard errors (99.7 % two-sided for a Gaussian mean).
+constexpr double kStandardErrorsCovered = 3.0;
+// The sampled retardation kernel's A, B may differ from the database's by 6 % (test_cummins single
+// sine, test_retardation); measured worst TD-FD difference 0.31 of the whole bound.
+constexpr double kSampledKernelRelTol = 0.06;
+// Synthetic narrow-band record, sigma 1 by construction: mean (measured 9e-5 off), std (0.035 %),
+// Tz (0.25 %), Welch m0 vs variance (0.15 %). No derivation of 0.02, 3 %, 3 % and 2 %.
+constexpr double kRecordMeanAbs = 0.02;
+constexpr double kRecordStdRelTol = 0.03;
+constexpr double kRecordTzRelTol = 0.03;
+constexpr double kWelchVarianceRelTol = 0.02;
+// The record's components lie in 0.5..0.7 rad/s: the Welch peak must too (measured 0.62 rad/s).
+constexpr double kRecordBandLow_rad_s = 0.5;
+constexpr double kRecordBandHigh_rad_s = 0.7;
+// Each interval's maximum is taken about the interval average, the mean of 1200 N(0, 1) samples:
+// std 1/sqrt(1200) = 0.029.
+constexpr double kIntervalAverageShift = 0.03;
+// Relative standard error of a std from 200 samples ~ 1/sqrt(2 x 199) = 5 % (Gaussian; maxima are
+// skewed): 20 % is about 4 of them (measured 4.7 % off).
+constexpr double kMaximaStdRelTol = 0.2;
+}  // namespace
+
 TEST_CASE("simulation: linearised system in irregular waves has the frequency-domain std over seeds", "[timedomain]") {
   Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
   set_lengths_from_pretension(design);
@@ -53,7 +77,7 @@ TEST_CASE("simulation: linearised system in irregular waves has the frequency-do
     INFO(names[q] << ": TD std " << mean << " +- " << standard_error << ", FD " << fd[q] << " (" << 100 * (mean / fd[q] - 1) << " %)");
     // 3 standard errors of the seed mean, plus the 6 % by which the sampled kernel's A, B may
     // differ from the database's (test_cummins single sine, test_retardation)
-    CHECK(std::abs(mean - fd[q]) < 3 * standard_error + 0.06 * fd[q]);
+    CHECK(std::abs(mean - fd[q]) < kStandardErrorsCovered * standard_error + kSampledKernelRelTol * fd[q]);
     ++checked;
   }
   CHECK(checked >= 30);
@@ -80,10 +104,10 @@ TEST_CASE("series statistics: interval maxima of a Gaussian record follow eq. 6.
   }
   const SeriesStatistics s = series_statistics(y, dt);
   CHECK(s.intervals == 100);
-  CHECK(s.mean == Approx(3.0).margin(0.02));
-  CHECK(s.std == Approx(1.0).epsilon(0.03));
+  CHECK(s.mean == Approx(3.0).margin(kRecordMeanAbs));
+  CHECK(s.std == Approx(1.0).epsilon(kRecordStdRelTol));
   const double tz = 2 * units::pi / 0.6;
-  CHECK(s.tz_s == Approx(tz).epsilon(0.03));
+  CHECK(s.tz_s == Approx(tz).epsilon(kRecordTzRelTol));
   CHECK(s.narrow_band);
   double mean_max = 0, std_max = 0;
   response::maxima_moments(1.0, 600.0 / s.tz_s, mean_max, std_max);
@@ -96,11 +120,11 @@ TEST_CASE("series statistics: interval maxima of a Gaussian record follow eq. 6.
   const WelchSpectrum wz = welch_spectrum(y, dt, 1200);
   double m0 = 0;
   for (Eigen::Index k = 1; k < wz.omega_rad_s.size(); ++k) m0 += 0.5 * (wz.density[k] + wz.density[k - 1]) * (wz.omega_rad_s[k] - wz.omega_rad_s[k - 1]);
-  CHECK(m0 == Approx(s.std * s.std).epsilon(0.02));
+  CHECK(m0 == Approx(s.std * s.std).epsilon(kWelchVarianceRelTol));
   Eigen::Index peak = 0;
   wz.density.maxCoeff(&peak);
-  CHECK(wz.omega_rad_s[peak] > 0.5);
-  CHECK(wz.omega_rad_s[peak] < 0.7);
+  CHECK(wz.omega_rad_s[peak] > kRecordBandLow_rad_s);
+  CHECK(wz.omega_rad_s[peak] < kRecordBandHigh_rad_s);
 }
 
 TEST_CASE("series statistics: interval maxima of independent samples equal the exact largest-of-n", "[timedomain]") {
@@ -123,9 +147,9 @@ TEST_CASE("series statistics: interval maxima of independent samples equal the e
   const double sd = std::sqrt(e2 - e * e);
   INFO("mean of interval maxima " << s.mean_max_interval << " exact " << e << "; std " << s.std_max_interval << " exact " << sd);
   // 3 standard errors of a mean of 200 maxima
-  CHECK(std::abs(s.mean_max_interval - e) < 3 * sd / std::sqrt(200.0) + 0.03);
-  CHECK(std::abs(s.mean_min_interval - e) < 3 * sd / std::sqrt(200.0) + 0.03);
-  CHECK(s.std_max_interval == Approx(sd).epsilon(0.2));
+  CHECK(std::abs(s.mean_max_interval - e) < kStandardErrorsCovered * sd / std::sqrt(200.0) + kIntervalAverageShift);
+  CHECK(std::abs(s.mean_min_interval - e) < kStandardErrorsCovered * sd / std::sqrt(200.0) + kIntervalAverageShift);
+  CHECK(s.std_max_interval == Approx(sd).epsilon(kMaximaStdRelTol));
 }
 
 TEST_CASE("series statistics: bad records are errors", "[timedomain]") {
