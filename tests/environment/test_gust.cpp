@@ -11,6 +11,14 @@ using namespace moorspec::environment;
 
 namespace {
 
+// Quadrature below vs closed form: the f^-5/3 tail beyond 1e6 Hz holds ~1e-5 of the variance;
+// measured 1.07e-5 (-s on 2026-12-18), x3 margin.
+constexpr double kTruncatedTailRelTol = 3e-5;
+// Per rad/s vs per Hz: the same sum after the change of variables, round-off only (measured 0).
+constexpr double kChangeOfVariableRoundOffRelTol = 1e-9;
+// sigma/U = 0.1156 printed to 4 decimals (half a unit = 4.3e-4 relative); measured 3.2e-4.
+constexpr double kPrintedFourDecimalsRelTol = 1e-3;
+
 // int_0^inf S(f) df by the trapezoidal rule in log f on [1e-7, 1e6] Hz (independent of variance()).
 double quadrature_variance(const GustSpectrum& g, bool per_rad) {
   const int n = 300000;
@@ -33,9 +41,9 @@ TEST_CASE("gust spectra integrate to their closed-form variances", "[environment
     g.mean_speed_10m_m_s = 11.6;
     const double q = quadrature_variance(g, false);
     // The f^-5/3 tail beyond 1e6 Hz holds ~1e-5 of the variance (it is 3e-4 beyond 1e3 Hz).
-    CHECK(q == Approx(g.variance()).epsilon(3e-5));
+    CHECK(q == Approx(g.variance()).epsilon(kTruncatedTailRelTol));
     // Per rad/s: the same variance.
-    CHECK(quadrature_variance(g, true) == Approx(q).epsilon(1e-9));
+    CHECK(quadrature_variance(g, true) == Approx(q).epsilon(kChangeOfVariableRoundOffRelTol));
   }
 }
 
@@ -49,7 +57,7 @@ TEST_CASE("API turbulence intensity at 10 m and the report's ordering of the spe
   harris.kind = GustSpectrumKind::harris_dnv;
   harris.mean_speed_10m_m_s = 11.6;
   // Harris-DNV: sigma^2 = 4 kappa U^2 * 1.6694 (kappa 0.002): sigma/U = 0.1156.
-  CHECK(std::sqrt(harris.variance()) / 11.6 == Approx(0.1156).epsilon(1e-3));
+  CHECK(std::sqrt(harris.variance()) / 11.6 == Approx(0.1156).epsilon(kPrintedFourDecimalsRelTol));
   // Report 7.2: the API spectrum has the stronger gusts (in variance and at the moored periods,
   // 60-200 s).
   CHECK(api.variance() > harris.variance());
