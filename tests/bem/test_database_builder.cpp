@@ -430,9 +430,10 @@ TEST_CASE("default database hydro/: spec, sidecar, symmetry, energy identity, ya
     for (int j : {0, 1, 2, 4, 5}) {
       const double e = energy_integral(full, w, j);
       INFO("lid band: T " << period << " mode " << j + 1 << " B " << db.radiation_damping[w](j, j) << " energy " << e);
-      const double floor = kHullEnergyIdentityFloorRel * db.radiation_damping[w].diagonal().cwiseAbs().maxCoeff();
+      const double largest_damping = db.radiation_damping[w].diagonal().cwiseAbs().maxCoeff();
+      const double damping_floor = kHullEnergyIdentityFloorRel * largest_damping;
       CHECK(std::abs(e - db.radiation_damping[w](j, j)) <
-            kHullEnergyIdentityLidBandRelTol * std::max(db.radiation_damping[w](j, j), floor));
+            kHullEnergyIdentityLidBandRelTol * std::max(db.radiation_damping[w](j, j), damping_floor));
     }
   }
 
