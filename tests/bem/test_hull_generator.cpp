@@ -31,7 +31,7 @@ constexpr double kReportTwoDecimalsAbs_m = 0.01;
 // V_x and V_z of a closed mesh agree up to round-off (measured 1.2e-8 relative); no derivation of 1e-6.
 constexpr double kClosedMeshVolumeRelTol = 1e-6;
 // Appendix E displacements from the 9.5 m fit: documented bound 1 % (measured -0.16 % ballast,
-// +0.71 % laden; the comment at the check quotes the earlier -0.13 % / +0.74 %).
+// +0.71 % laden on 18 Dec 2026).
 constexpr double kAppendixEDisplacementRelTol = 0.01;
 // fit_hull stops at HullFitOptions::volume_tolerance = waterplane_tolerance = 1e-6 and
 // lcb_tolerance_m = 1e-4 m: the bounds are x10 (C_WP, C_B: measured 0 and 2.9e-10), x100 (full
@@ -90,7 +90,7 @@ TEST_CASE("Northwest hull: NWSandp condition (T 9.5 m) and the Appendix E drafts
   CHECK(fine.volume_x_m3 == Approx(fine.volume_z_m3).epsilon(kClosedMeshVolumeRelTol));  // closed (watertight) mesh
 
   // Appendix E: ballast 9.00 m / 76,636 t, laden 10.95 m / 93,240 t. The shape fitted at 9.5 m gives
-  // -0.13 % and +0.74 % (the report's numbers imply a waterplane of 8,240 m^2 between 9.5 and
+  // -0.16 % and +0.71 % (the report's numbers imply a waterplane of 8,240 m^2 between 9.5 and
   // 10.95 m, less than at 9.5 m; this wall-sided family keeps 8,707 m^2): documented, bound 1 %.
   const double ballast_t = kRhoTonnePerM3 * mesh_hydrostatics_at(fit.hull, 9.0, 120, 40).volume_m3;
   const double laden_t = kRhoTonnePerM3 * mesh_hydrostatics_at(fit.hull, 10.95, 120, 40).volume_m3;

@@ -18,7 +18,8 @@
 // Far from the panel the integrals are replaced by quadrature (2x2 Gauss on a quadrilateral, 3-point
 // rule on a triangle; exact through the quadrupole moment) and, further out, by the one-point
 // monopole A/|x - c|. Measured worst relative errors (value and gradient, tests/test_panel_integrals):
-// 2.5e-4 for quadrature at R = 3 D (~ (D/R)^4/40) and 1.2e-3 for the monopole at R = 8 D (D diameter).
+// 2.5e-4 for quadrature at R = 3 D (~ (D/R)^4/40) and 1.6e-3 for the monopole at R = 8 D on the
+// quadrilateral (D diameter; 18 Dec 2026, the test bounds it by 2e-3).
 #pragma once
 
 #include <string>
