@@ -9,7 +9,8 @@
 //   cmake --build build --target study_linearisation_equivalent
 //   nice -n 10 build/study_linearisation_equivalent [laden|ballast] [DURATION_S] [HS,HS,...] [MODELS] > out.jsonl
 //
-// MODELS: comma-separated of fd (both frequency-domain linearisations, seconds), td_no_friction,
+// MODELS: comma-separated of fd (tangent and equivalent linearisation, each with Gaussian-force
+// and element-law maxima: fd_tangent, fd_equivalent, fd_tangent_law, fd_equivalent_law; seconds), td_no_friction,
 // td_full (the time domain, minutes per 3-hour record); default all.
 //   scripts/summarise-linearisation-equivalent out.jsonl
 #include <chrono>
@@ -19,7 +20,7 @@
 #include <sstream>
 #include <string>
 
-#include "moorspec/timedomain/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
 #include "source_dir.hpp"
 
@@ -72,7 +73,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string root = moorspec::configured_source_dir();
-  BerthCase bc = load_berth_case(root + "/designs/withnell-bay/design.json", root + "/hydro", 0.0, sc->loading_pct);
+  response::CaseRequest request;
+  request.design_path = root + "/designs/withnell-bay/design.json";
+  request.hydro = root + "/hydro";
+  request.water_level_m = 0.0;
+  request.loading_pct = sc->loading_pct;
+  request.require_database = true;
+  const response::BerthCase bc = response::prepare_case(request);
   const double sigma = units::to_rad(sc->spreading_deg);
   std::ostringstream spreading;
   spreading << "cos2s:" << 2.0 / (sigma * sigma) - 1.0 << ":9";
@@ -89,16 +96,26 @@ int main(int argc, char** argv) {
     auto is_element = [](const response::Quantity& q) {
       return q.kind == response::QuantityKind::line || q.kind == response::QuantityKind::fender;
     };
-    // Frequency domain, tangent and equivalent.
-    for (const auto method : {response::MooringLinearisation::tangent, response::MooringLinearisation::equivalent}) {
+    // Frequency domain: tangent and equivalent linearisation, each with the Gaussian-force and the
+    // element-law maxima (docs/linearisation.md §8).
+    struct FdVariant {
+      const char* key;
+      response::MooringLinearisation method;
+      response::ElementMaxima maxima;
+    };
+    for (const FdVariant v : {FdVariant{"fd_tangent", response::MooringLinearisation::tangent, response::ElementMaxima::gaussian_force},
+                              FdVariant{"fd_equivalent", response::MooringLinearisation::equivalent, response::ElementMaxima::gaussian_force},
+                              FdVariant{"fd_tangent_law", response::MooringLinearisation::tangent, response::ElementMaxima::element_law},
+                              FdVariant{"fd_equivalent_law", response::MooringLinearisation::equivalent, response::ElementMaxima::element_law}}) {
       if (!wanted("fd")) break;
       response::ResponseOptions ro;
-      ro.linearisation.method = method;
+      ro.linearisation.method = v.method;
+      ro.linearisation.maxima = v.maxima;
       const auto t0 = std::chrono::steady_clock::now();
-      const response::ResponseResult r = response::analyse(bc.design, bc.condition, bc.database.database, sea, ro);
-      const std::string m = method == response::MooringLinearisation::tangent ? "fd_tangent" : "fd_equivalent";
+      const response::ResponseResult r = response::analyse(bc.design, bc.condition, bc.database->database, sea, ro);
+      const std::string m = v.key;
       out[m + "_wall_s"] = seconds_since(t0);
-      if (method == response::MooringLinearisation::equivalent)
+      if (v.method == response::MooringLinearisation::equivalent)
         out["equivalent"] = {{"iterations", r.linearisation.iterations},
                              {"converged", r.linearisation.converged},
                              {"last_change", r.linearisation.last_change}};
@@ -113,7 +130,7 @@ int main(int argc, char** argv) {
       o.integration.transient_s = 600;
       o.waves.seed = 1;
       o.mooring.fender_friction = friction;
-      const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
+      const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database->database, sea, o);
       const std::string m = friction ? "td_full" : "td_no_friction";
       out[m + "_wall_s"] = r.time_domain_wall_s;
       for (const auto& c : r.quantities)

@@ -3,6 +3,7 @@
 // components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
+#include "moorspec/response/element_maxima.hpp"
 #include "moorspec/core/option_check.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -768,6 +769,11 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   r.equilibrium = solve_equilibrium(model);
   const bool equivalent = o.linearisation.method == MooringLinearisation::equivalent;
   r.linearisation.method = o.linearisation.method;
+  r.linearisation.maxima = o.linearisation.maxima;
+  // The element coordinates ride along as extra rows when either the equivalent linearisation
+  // (their stds) or the element-law maxima (their moments) need them.
+  const bool element_law = o.linearisation.maxima == ElementMaxima::element_law;
+  const bool element_rows = equivalent || element_law;
   for (const LineState& l : r.equilibrium.lines) r.linearisation.line_tangent_stiffness_N_m.push_back(l.axial_stiffness_N_m);
   for (const FenderState& f : r.equilibrium.fenders) r.linearisation.fender_tangent_stiffness_N_m.push_back(f.stiffness_N_m);
   const std::size_t n_lines = r.equilibrium.lines.size(), n_fenders = r.equilibrium.fenders.size();
@@ -811,9 +817,9 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     quantities = standard_quantities(design, r.equilibrium, points);
     // The element coordinates (line distances, fender deflections) ride along as extra rows: their
     // std drives the equivalent linearisation; they are dropped from the reported spectra below.
-    Eigen::MatrixXd rows(static_cast<Eigen::Index>(quantities.size() + (equivalent ? n_elements : 0)), 6);
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(quantities.size() + (element_rows ? n_elements : 0)), 6);
     rows.topRows(static_cast<Eigen::Index>(quantities.size())) = quantity_rows(quantities);
-    if (equivalent) {
+    if (element_rows) {
       Eigen::Index row = static_cast<Eigen::Index>(quantities.size());
       for (const LineState& l : r.equilibrium.lines) rows.row(row++) = l.distance_jacobian.transpose();
       for (const FenderState& f : r.equilibrium.fenders) rows.row(row++) = f.deflection_jacobian.transpose();
@@ -898,12 +904,23 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
                                      "unstable and its frequency-domain response is not meaningful; check with moorspec "
                                      "simulate" + (equivalent ? "" : " or use the equivalent linearisation"),
                                  r.equilibrium.min_stiffness_eigenvalue_N_m, 0.0, "N/m"));
-  if (equivalent) {
+  // Combined moments (wave + low frequency) of each element coordinate, before its rows are dropped.
+  std::vector<statistics::SpectralMoments> element_moments(element_rows ? n_elements : 0);
+  for (std::size_t e = 0; e < element_moments.size(); ++e) {
+    const Eigen::Index q = static_cast<Eigen::Index>(quantities.size() + e);
+    const auto mw = row_moments(r.omega_rad_s, r.wave_spectra, q);
+    statistics::SpectralMoments ml;
+    if (r.mu_rad_s.size() > 1) ml = row_moments(r.mu_rad_s, r.low_frequency_spectra, q);
+    element_moments[e] = {mw.m0 + ml.m0, mw.m1 + ml.m1, mw.m2 + ml.m2, mw.m4 + ml.m4};
+  }
+  if (element_rows) {
     // Drop the element rows from the reported spectra.
     const Eigen::Index nq = static_cast<Eigen::Index>(quantities.size());
     r.wave_spectra.conservativeResize(nq, Eigen::NoChange);
     if (r.low_frequency_spectra.rows() > nq) r.low_frequency_spectra.conservativeResize(nq, Eigen::NoChange);
     if (r.wind_spectra.rows() > nq) r.wind_spectra.conservativeResize(nq, Eigen::NoChange);
+  }
+  if (equivalent) {
     if (!r.linearisation.converged)
       r.warnings.push_back(warning("equivalent_linearisation_not_converged", "linearisation",
                                    "equivalent linearisation of the lines and fenders did not converge in " +
@@ -933,6 +950,25 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     const auto c2 = statistics::combine_lf_wf(mw, ml, o.statistics.duration_s, other);
     res.rss_extreme = o.combination == statistics::LfWfCombination::root_sum_square ? c1.extreme : c2.extreme;
     res.dnv_extreme = o.combination == statistics::LfWfCombination::root_sum_square ? c2.extreme : c1.extreme;
+    // Element-law maxima (response/element_maxima.hpp): eq. 6.3-6.5 on the Gaussian coordinate,
+    // mapped through the element's own (not the Gaussian-expected) law.
+    double fender_max_deflection_m = std::numeric_limits<double>::quiet_NaN();
+    if (element_law && (res.quantity.kind == QuantityKind::line || res.quantity.kind == QuantityKind::fender)) {
+      const bool line = res.quantity.kind == QuantityKind::line;
+      const std::size_t k = static_cast<std::size_t>(res.quantity.index);
+      const double x0 = line ? r.equilibrium.lines[k].distance_m : r.equilibrium.fenders[k].deflection_m;
+      const double slope = line ? r.equilibrium.lines[k].axial_stiffness_N_m : r.equilibrium.fenders[k].stiffness_N_m;
+      const QuantityStatistics xs = quantity_statistics(element_moments[line ? k : n_lines + k], x0, o.statistics);
+      const MooringLine* model_line = line ? &model.lines()[k] : nullptr;  // lengths as the statics set them
+      const Fender* fender = line ? nullptr : &design.jetty.fenders[k];
+      const auto law = [&](double x) { return model_line ? model_line->tension(x) : fender->reaction(x); };
+      const ElementLawMaxima m = element_law_maxima(law, x0, slope, xs, o.statistics);
+      res.combined.mean_max_interval = m.mean_max_interval_N - res.quantity.mean;
+      res.combined.std_max_interval = m.std_max_interval_N;
+      res.combined.max_duration = m.max_duration_N - res.quantity.mean;
+      res.combined.max_duration_exact = m.max_duration_exact_N - res.quantity.mean;
+      if (!line) fender_max_deflection_m = x0 + xs.max_duration;
+    }
     const double lower = res.quantity.mean - 3.0 * res.combined.std;
     if (res.quantity.kind == QuantityKind::line && res.combined.std > 0 && lower < 0.0)
       r.warnings.push_back(warning("line_slack_dynamic", res.quantity.name,
@@ -958,13 +994,15 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
                                    res.quantity.name + ": mean + expected 3-h maximum reaction " +
                                        num(upper / 1e3, 4) + " kN exceeds its rated " +
                                        num(res.quantity.limit_N / 1e3, 4) + " kN (" + res.quantity.limit_source +
-                                       "; linearised two-sided fender: the dynamic part is approximate)",
+                                       (element_law ? "; maxima through its reaction curve)" : "; linearised two-sided fender: the dynamic part is approximate)"),
                                    upper, res.quantity.limit_N, "N"));
     if (res.quantity.kind == QuantityKind::fender && res.quantity.stiffness_N_m > 0 &&
         res.quantity.rated_deflection_m > 0) {
       const std::size_t k = static_cast<std::size_t>(res.quantity.index);
-      const double deflection = r.equilibrium.fenders[k].deflection_m +
-                                res.combined.max_duration / res.quantity.stiffness_N_m;  // linearised
+      const double deflection = std::isfinite(fender_max_deflection_m)
+                                    ? fender_max_deflection_m  // the coordinate's own 3-h maximum
+                                    : r.equilibrium.fenders[k].deflection_m +
+                                          res.combined.max_duration / res.quantity.stiffness_N_m;  // linearised
       if (deflection > res.quantity.rated_deflection_m)
         r.warnings.push_back(warning("fender_over_rated_deflection", res.quantity.name,
                                      res.quantity.name + ": mean + expected 3-h maximum deflection " +
@@ -1041,6 +1079,8 @@ bool LinearisationOptions::is_valid(std::string* why) const {
   return OptionCheck("LinearisationOptions", why)
       .rule(method == MooringLinearisation::tangent || method == MooringLinearisation::equivalent, "method",
             std::to_string(static_cast<int>(method)), "must be tangent or equivalent")
+      .rule(maxima == ElementMaxima::gaussian_force || maxima == ElementMaxima::element_law, "maxima",
+            std::to_string(static_cast<int>(maxima)), "must be gaussian_force or element_law")
       .in_range("relaxation", relaxation, 1e-3, 1.0)
       .rule(relative_tolerance > 0.0 && relative_tolerance < 1.0, "relative_tolerance",
             format_option_value(relative_tolerance), "must be in (0, 1)")

@@ -378,6 +378,13 @@ enum class MooringLinearisation {
   equivalent,  ///< equivalent (Gaussian, statistical) linearisation, iterated to consistency
 };
 
+/// How the maxima of the line tensions and fender reactions are obtained (docs/linearisation.md §8).
+enum class ElementMaxima {
+  gaussian_force,  ///< eq. 6.3-6.5 applied to the linearised force, taken Gaussian
+  element_law,     ///< eq. 6.3-6.5 applied to the Gaussian element coordinate, mapped through the
+                   ///< element's law (response/element_maxima.hpp)
+};
+
 /// Equivalent linearisation (Roberts & Spanos 1990, ch. 5; mooring/gaussian_linearisation.hpp):
 /// each line's fairlead-hook distance and each fender's deflection is taken Gaussian with the
 /// static mean and the response's std (wave + low frequency); its stiffness becomes E[dF/dx]
@@ -389,6 +396,9 @@ enum class MooringLinearisation {
 /// iterate is used and a warning `equivalent_linearisation_not_converged` is given.
 struct LinearisationOptions {
   MooringLinearisation method = MooringLinearisation::tangent;
+  /// Maxima (mean and std of the interval maxima, duration maximum) of the line and fender forces
+  /// in the combined statistics, with either method; the stds and the motions do not change.
+  ElementMaxima maxima = ElementMaxima::gaussian_force;
   bool mean_offset_shift = true;       ///< equilibrium of E[F(x)] (equivalent only)
   double relaxation = 0.6;             ///< (0, 1] [-]
   double relative_tolerance = 0.005;   ///< (0, 1) [-]
@@ -402,6 +412,7 @@ struct LinearisationOptions {
 /// What the equivalent linearisation did (method tangent: iterations 0, converged true).
 struct LinearisationReport {
   MooringLinearisation method = MooringLinearisation::tangent;
+  ElementMaxima maxima = ElementMaxima::gaussian_force;
   int iterations = 0;        ///< response passes after the tangent one
   bool converged = true;
   double last_change = 0.0;  ///< max over the elements of |S - s| / (rel S + abs) at the end [-]

@@ -1,0 +1,50 @@
+// Maxima of a mooring element's force through its own law (docs/linearisation.md §8).
+//
+// The element coordinate x(t) (a line's fairlead-hook distance D, a fender's deflection) is a
+// linear function of the ship motions, so in the linear model it is exactly Gaussian, with the
+// static mean x0 and the spectral moments of its coordinate row. The force F(x) is not (a
+// tension-only line, a compression-only fender, a stiffening or buckling curve). For a
+// non-decreasing law the force's largest value in an interval is the law at the coordinate's
+// largest value, max_t F(x(t)) = F(max_t x(t)); the Rayleigh maxima of eq. 6.3 are those of x,
+// not of F. So the interval maxima of F are F(x0 + A), A the eq. 6.3 maximum of x - x0 over the
+// interval's N cycles, and the statistics of F(x0 + A) (mean, std; E[F(A)] != F(E[A]) for a curved
+// law) are integrals of F over the distribution of A.
+//
+// Non-monotone laws (a buckling fender's plateau and dip): as x sweeps [x0, x0 + A] the force
+// passes every value of F there, so the interval maximum is the running maximum
+// G(a) = max over 0 <= s <= a of F(x0 + s) (the part of the sweep below x0 is left out: it only
+// matters if F falls through x0, a mean on the falling branch, which the statics flag unstable).
+// Lines going slack: F = 0 below the slack threshold changes nothing above x0, so the maxima are
+// unaffected by slackness (the mean and std are; see the equivalent linearisation).
+#pragma once
+
+#include <functional>
+
+#include "moorspec/response/response.hpp"
+
+namespace moorspec::response {
+
+/// Statistics of the maxima of F(x(t)) [N] (absolute values, not deviations from a mean).
+struct ElementLawMaxima {
+  double mean_max_interval_N = 0;   ///< E[G(A)], A the eq. 6.3 maximum over one interval
+  double std_max_interval_N = 0;    ///< std of G(A) over the intervals
+  double max_duration_N = 0;        ///< expected maximum over the duration (see element_law_maxima)
+  double max_duration_exact_N = 0;  ///< E[G(A_T)], A_T the eq. 6.3 maximum over the whole duration
+};
+
+/// Maxima of the force `law(x)` [N] of an element coordinate x [m] that is Gaussian with mean
+/// `coordinate_mean_m` and the statistics `coordinate` (quantity_statistics of the coordinate's
+/// combined moments, with the same `options`). `slope_N_m` is the stiffness the linear model gives
+/// the force (tangent or equivalent): the integrals are taken as a control variate around it,
+///     E[G(A)] = F(x0) + k E[A] + E[G(A) - F(x0) - k A],
+/// with E[A], std A and the duration maximum of A from the Gaussian statistics (eq. 6.3-6.5, as
+/// quantity_statistics) and the remainder by composite 8-point Gauss-Legendre over the eq. 6.3
+/// density of A (panels <= 0.05 sigma, up to 1 - F(a) ~ e^-40). A law that is linear with slope k
+/// therefore reproduces the Gaussian maxima of the force k x to rounding. The duration maximum is
+/// F(x0) + k E[A_T](eq. 6.4 or 6.5 as chosen for x) + the remainder over the eq. 6.3 distribution
+/// with duration/interval x N cycles. sigma = 0: every field is F(x0). The running maximum G is
+/// taken over the quadrature nodes (spacing <= 0.007 sigma).
+ElementLawMaxima element_law_maxima(const std::function<double(double)>& law, double coordinate_mean_m, double slope_N_m,
+                                    const QuantityStatistics& coordinate, const StatisticsOptions& options = {});
+
+}  // namespace moorspec::response

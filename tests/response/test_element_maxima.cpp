@@ -1,0 +1,146 @@
+// Maxima of an element force through its law (response/element_maxima.hpp): a linear law gives
+// the Gaussian maxima of the force to round-off; a tension-only line slack below its mean gives
+// the same; a curved law against the exact eq. 6.3 moments and a Monte-Carlo sample of the
+// interval maxima; a non-monotone (buckling) law through its running maximum.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "moorspec/response/element_maxima.hpp"
+#include "moorspec/statistics/statistics.hpp"
+
+using namespace moorspec;
+using namespace moorspec::response;
+
+namespace {
+
+/// Two evaluations of the same algebra (k x Gaussian maxima of x, Gaussian maxima of k x).
+constexpr double kRoundOffRelTol = 1e-12;
+/// maxima_moments is a table of the exact eq. 6.3 moments with relative error < 1e-5 (response.hpp).
+constexpr double kTableRelTol = 2e-5;
+
+/// Moments of a coordinate with std sigma [m], zero-upcrossing period tz [s] and bandwidth eps.
+statistics::SpectralMoments moments(double sigma, double tz_s, double eps) {
+  statistics::SpectralMoments m;
+  m.m0 = sigma * sigma;
+  const double w = 2 * units::pi / tz_s;
+  m.m2 = m.m0 * w * w;
+  m.m1 = m.m0 * w;
+  m.m4 = m.m2 * m.m2 / (m.m0 * (1 - eps * eps));
+  return m;
+}
+
+statistics::SpectralMoments scaled(statistics::SpectralMoments m, double k2) {
+  return {m.m0 * k2, m.m1 * k2, m.m2 * k2, m.m4 * k2};
+}
+
+}  // namespace
+
+TEST_CASE("element-law maxima of a linear law are the Gaussian maxima of the force", "[element_maxima]") {
+  const double k = 2.3e6, x0 = 0.4, f0 = 5.0e5;  // N/m, m, N
+  for (double eps : {0.3, 0.9}) {                 // eq. 6.4 and eq. 6.5 forms
+    for (double tz : {9.0, 60.0, 400.0}) {        // N = 67, 10, and below 2 cycles (held at 2)
+      const auto mx = moments(0.12, tz, eps);
+      const QuantityStatistics xs = quantity_statistics(mx, x0);
+      const QuantityStatistics fs = quantity_statistics(scaled(mx, k * k), f0);
+      const auto law = [&](double x) { return f0 + k * (x - x0); };
+      const ElementLawMaxima m = element_law_maxima(law, x0, k, xs);
+      CHECK(m.mean_max_interval_N == Approx(f0 + fs.mean_max_interval).epsilon(kRoundOffRelTol));
+      CHECK(m.std_max_interval_N == Approx(fs.std_max_interval).epsilon(kRoundOffRelTol));
+      CHECK(m.max_duration_N == Approx(f0 + fs.max_duration).epsilon(kRoundOffRelTol));
+      CHECK(m.max_duration_exact_N == Approx(f0 + fs.max_duration_exact).epsilon(kRoundOffRelTol));
+    }
+  }
+}
+
+TEST_CASE("a line slack below its mean has the maxima of its linear part", "[element_maxima]") {
+  // F = k (x - g)^+ with g 3 sigma below the mean: slack in the troughs, linear above x0.
+  const double k = 1.5e6, sigma = 0.1, g = 1.0, x0 = g + 3 * sigma;
+  const QuantityStatistics xs = quantity_statistics(moments(sigma, 10.0, 0.4), x0);
+  const auto slack = [&](double x) { return k * std::max(0.0, x - g); };
+  const auto linear = [&](double x) { return k * (x - g); };
+  const ElementLawMaxima a = element_law_maxima(slack, x0, k, xs), b = element_law_maxima(linear, x0, k, xs);
+  CHECK(a.mean_max_interval_N == Approx(b.mean_max_interval_N).epsilon(kRoundOffRelTol));
+  CHECK(a.std_max_interval_N == Approx(b.std_max_interval_N).epsilon(kRoundOffRelTol));
+  CHECK(a.max_duration_N == Approx(b.max_duration_N).epsilon(kRoundOffRelTol));
+}
+
+TEST_CASE("element-law maxima of a curved law against eq. 6.3 moments and a sample", "[element_maxima]") {
+  const double sigma = 0.08, x0 = 0.5, c = 4.0e6;  // m, m, N/m^2
+  const QuantityStatistics xs = quantity_statistics(moments(sigma, 8.0, 0.4), x0);
+  const double n = xs.cycles_per_interval;  // 75 cycles per 10 minutes
+  const statistics::RayleighMaximaDistribution a(sigma, n);
+  SECTION("quadratic: E[c (x0 + A)^2] from the exact E[A], E[A^2] of eq. 6.3") {
+    const auto law = [&](double x) { return c * x * x; };
+    const ElementLawMaxima m = element_law_maxima(law, x0, 2 * c * x0, xs);  // slope: the tangent at x0
+    const double ea = a.mean_exact(), ea2 = a.rms_exact() * a.rms_exact();
+    CHECK(m.mean_max_interval_N == Approx(c * (x0 * x0 + 2 * x0 * ea + ea2)).epsilon(kTableRelTol));
+    // The control variate does not depend on the slope given (only its rounding does).
+    const ElementLawMaxima m0 = element_law_maxima(law, x0, 0.0, xs);
+    CHECK(m0.mean_max_interval_N == Approx(m.mean_max_interval_N).epsilon(kTableRelTol));
+    CHECK(m0.std_max_interval_N == Approx(m.std_max_interval_N).epsilon(kTableRelTol));
+  }
+  SECTION("stiffening tension-only law: mean and std against 200000 sampled interval maxima") {
+    const double k = 2.0e6, g = 0.35;
+    const auto law = [&](double x) { return x > g ? k * (x - g) * (1 + 6 * (x - g)) : 0.0; };
+    const ElementLawMaxima m = element_law_maxima(law, x0, k * (1 + 12 * (x0 - g)), xs);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(std::exp(-n) + 1e-12, 1.0 - 1e-12);
+    const int samples = 200000;
+    double s1 = 0, s2 = 0;
+    for (int i = 0; i < samples; ++i) {
+      const double f = law(x0 + a.quantile(u(rng)));
+      s1 += f;
+      s2 += f * f;
+    }
+    const double mean = s1 / samples, std = std::sqrt(s2 / samples - mean * mean);
+    // Sampling errors: std / sqrt(n) on the mean, ~std / sqrt(2 n) (x a kurtosis factor) on the std.
+    CHECK(std::abs(m.mean_max_interval_N - mean) < 4 * std / std::sqrt(samples));
+    CHECK(std::abs(m.std_max_interval_N - std) < 8 * std / std::sqrt(2.0 * samples));
+    // And the curvature matters: E[F(x0 + A)] > F(x0 + E[A]) for a convex law (Jensen).
+    CHECK(m.mean_max_interval_N > law(x0 + xs.mean_max_interval));
+  }
+}
+
+TEST_CASE("a buckling law is mapped through its running maximum", "[element_maxima]") {
+  // Reaction rising to a peak at 0.3 m, falling 30 % to 0.5 m, rising again (cone-fender shape).
+  const auto law = [](double x) {
+    if (x <= 0) return 0.0;
+    if (x <= 0.3) return 1e6 * std::sin(0.5 * units::pi * x / 0.3);
+    if (x <= 0.5) return 1e6 * (1.0 - 0.3 * std::sin(0.5 * units::pi * (x - 0.3) / 0.2));
+    return 0.7e6 + 4e6 * (x - 0.5);
+  };
+  const double x0 = 0.25, sigma = 0.1;  // maxima reach the dip and the rise beyond it
+  const QuantityStatistics xs = quantity_statistics(moments(sigma, 10.0, 0.4), x0);
+  const ElementLawMaxima m = element_law_maxima(law, x0, 0.0, xs);
+  // Independent: sample A from eq. 6.3 and take the maximum of the law over [x0, x0 + A] on a fine grid.
+  const statistics::RayleighMaximaDistribution a(sigma, xs.cycles_per_interval);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(std::exp(-xs.cycles_per_interval) + 1e-12, 1.0 - 1e-12);
+  const int samples = 40000;
+  double s1 = 0, s2 = 0, raw = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double amp = a.quantile(u(rng));
+    double g = law(x0);
+    for (int j = 1; j <= 400; ++j) g = std::max(g, law(x0 + amp * j / 400.0));
+    s1 += g;
+    s2 += g * g;
+    raw += law(x0 + amp);
+  }
+  const double mean = s1 / samples, std = std::sqrt(s2 / samples - mean * mean);
+  CHECK(std::abs(m.mean_max_interval_N - mean) < 4 * std / std::sqrt(samples) + 1e-4 * mean);
+  CHECK(m.std_max_interval_N == Approx(std).epsilon(0.05));
+  CHECK(m.mean_max_interval_N > raw / samples * 1.01);  // the raw law at x0 + A would be lower (the dip)
+}
+
+TEST_CASE("element-law maxima: no motion, bad input", "[element_maxima]") {
+  const auto law = [](double x) { return 3e5 * x; };
+  const ElementLawMaxima m = element_law_maxima(law, 0.2, 3e5, QuantityStatistics{});
+  CHECK(m.mean_max_interval_N == 6e4);
+  CHECK(m.std_max_interval_N == 0.0);
+  CHECK(m.max_duration_N == 6e4);
+  CHECK_THROWS_AS(element_law_maxima(law, std::nan(""), 3e5, QuantityStatistics{}), ModelError);
+  CHECK_THROWS_AS(element_law_maxima(law, 0.2, HUGE_VAL, QuantityStatistics{}), ModelError);
+}
