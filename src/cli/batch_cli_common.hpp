@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "case_args.hpp"
 #include "moorspec/batch/session.hpp"
 #include "source_dir.hpp"
 
@@ -16,6 +17,7 @@ struct RunArgs {
   int threads = 1;
   bool full = false, quiet = false, progress = false, no_drift = false;
   double omega_step_rad_s = 0.01;
+  std::string linearisation, maxima;  ///< full path only (case_args.hpp); empty: the path's default
 };
 
 inline void add_run_options(CLI::App* sub, const std::shared_ptr<RunArgs>& a) {
@@ -25,6 +27,11 @@ inline void add_run_options(CLI::App* sub, const std::shared_ptr<RunArgs>& a) {
   sub->add_option("--omega-step", a->omega_step_rad_s, "fast path: uniform frequency step [rad/s] (default 0.01)");
   sub->add_flag("--full", a->full, "run the full response per case (slow drift included; about 1000x slower)");
   sub->add_flag("--no-drift", a->no_drift, "fast path: wave-frequency response only (no mean or slow drift)");
+  sub->add_option("--linearisation", a->linearisation,
+                  "with --full: tangent | equivalent stiffness of the lines and fenders (docs/linearisation.md)");
+  sub->add_option("--maxima", a->maxima,
+                  "with --full: gaussian-force | element-law (default, as `response`) maxima of the line and fender "
+                  "forces; the fast path has Gaussian-force maxima");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
 }
@@ -40,6 +47,16 @@ inline batch::BatchJob make_job(const RunArgs& a, const std::string& cases_file)
   job.options.full_response = a.full;
   job.options.slow_drift = !a.no_drift;
   job.options.omega_step_rad_s = a.omega_step_rad_s;
+  // The fast path reuses one linear system per condition: the sea-dependent equivalent
+  // stiffness and the element-law maxima are options of the full path only.
+  CaseArgs lin;  // defaults: those of `response`
+  if (!a.linearisation.empty()) lin.linearisation = a.linearisation;
+  if (!a.maxima.empty()) lin.maxima = a.maxima;
+  check_linearisation_options(lin);
+  if (!a.full && (!a.linearisation.empty() || !a.maxima.empty()))
+    throw InputError("<command line>", !a.linearisation.empty() ? "--linearisation" : "--maxima",
+                     "needs --full (the fast path uses the tangent linearisation and Gaussian-force maxima)");
+  set_linearisation_options(lin, job.options.response.linearisation);
   return job;
 }
 

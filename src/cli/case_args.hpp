@@ -54,7 +54,35 @@ struct CaseArgs {
   std::string slow_drift = "auto";
   double lf_damping_pct = 0.0;
   bool no_drift = false, json = false, force_hydro = false;
+  std::string linearisation = "tangent";  ///< tangent | equivalent (LinearisationOptions::method)
+  std::string maxima = "element-law";     ///< gaussian-force | element-law (LinearisationOptions::maxima)
 };
+
+/// --linearisation and --maxima (docs/linearisation.md §7, §8); kept apart from the other case options.
+inline void add_linearisation_options(CLI::App* sub, CaseArgs& a, bool time_domain) {
+  const std::string fd = time_domain ? " (frequency domain only)" : "";
+  sub->add_option("--linearisation", a.linearisation,
+                  "tangent | equivalent: stiffness of the lines and fenders, the tangent at the static mean or the "
+                  "equivalent (Gaussian) one iterated with the response" + fd);
+  sub->add_option("--maxima", a.maxima,
+                  "gaussian-force | element-law: maxima of the line and fender forces from the Gaussian force, or "
+                  "from the element coordinate mapped through its law (default)" + fd);
+}
+
+/// Checks --linearisation and --maxima (InputError naming the option and the choices).
+inline void check_linearisation_options(const CaseArgs& a) {
+  if (a.linearisation != "tangent" && a.linearisation != "equivalent")
+    throw InputError("<command line>", "--linearisation", "expected tangent or equivalent, got \"" + a.linearisation + "\"");
+  if (a.maxima != "gaussian-force" && a.maxima != "element-law")
+    throw InputError("<command line>", "--maxima", "expected gaussian-force or element-law, got \"" + a.maxima + "\"");
+}
+
+/// The linearisation options of checked arguments.
+inline void set_linearisation_options(const CaseArgs& a, response::LinearisationOptions& o) {
+  o.method = a.linearisation == "equivalent" ? response::MooringLinearisation::equivalent
+                                             : response::MooringLinearisation::tangent;
+  o.maxima = a.maxima == "element-law" ? response::ElementMaxima::element_law : response::ElementMaxima::gaussian_force;
+}
 
 /// Which command: the time domain's help says where an option acts on the frequency domain only.
 enum class CaseCommand { response, time_domain };
@@ -74,6 +102,7 @@ inline void add_case_condition_options(CLI::App* sub, CaseArgs& a, CaseCommand c
                      : "extra low-frequency damping in surge, sway, yaw [% critical]");
   map_option_to_field(sub, "--lf-damping-pct", "DriftOptions::extra_damping_ratio");
   sub->add_flag("--no-drift", a.no_drift, "omit the second-order slow drift");
+  add_linearisation_options(sub, a, td);
   sub->add_option("--slow-drift", a.slow_drift,
                   td ? "auto | newman | qtf: slow-drift force spectrum of the frequency domain (the time domain uses Newman)"
                      : "auto | newman | qtf: slow-drift force spectrum (auto: full difference QTF when the database "
@@ -95,6 +124,7 @@ inline waves::DirectionalSeaState case_sea_state(const CaseArgs& a, const CLI::A
     throw InputError("<command line>", "--hydrostatics", "expected design or database, got \"" + a.hydrostatics + "\"");
   if (a.slow_drift != "auto" && a.slow_drift != "newman" && a.slow_drift != "qtf")
     throw InputError("<command line>", "--slow-drift", "expected auto, newman or qtf, got \"" + a.slow_drift + "\"");
+  check_linearisation_options(a);
   return sea_state(a.sea, parametric);
 }
 
@@ -107,6 +137,7 @@ inline response::ResponseOptions case_response_options(const CaseArgs& a) {
   o.drift.slow_drift_method = a.slow_drift == "newman" ? response::SlowDriftMethod::newman
                               : a.slow_drift == "qtf"  ? response::SlowDriftMethod::full_qtf
                                                        : response::SlowDriftMethod::automatic;
+  set_linearisation_options(a, o.linearisation);
   return o;
 }
 

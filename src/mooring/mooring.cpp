@@ -1,5 +1,5 @@
 #include "moorspec/mooring/mooring.hpp"
-#include "moorspec/mooring/gaussian_linearisation_piecewise.hpp"
+#include "moorspec/mooring/gaussian_linearisation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -175,7 +175,7 @@ GaussianLinearisation MooringLine::expected_tension(double mean_distance_m, doub
     for (double t : s.type->strain_of_tension.x())
       if (t > 0 && n < 62) knots[n++] = stretched_length(t);
   std::sort(knots, knots + n);
-  return gaussian_linearisation_piecewise([this](double d, double* k) { return tension(d, k); }, mean_distance_m, distance_std_m,
+  return gaussian_linearisation([this](double d, double* k) { return tension(d, k); }, mean_distance_m, distance_std_m,
                                 unstretched_length_m(), knots, n);
 }
 
@@ -224,7 +224,7 @@ namespace moorspec {
 
 GaussianLinearisation Fender::expected_reaction(double mean_deflection_m, double deflection_std_m) const {
   const std::vector<double>& knots = type->reaction_of_deflection.x();  // ascending, from 0
-  return gaussian_linearisation_piecewise([this](double d, double* k) { return reaction(d, k); }, mean_deflection_m,
+  return gaussian_linearisation([this](double d, double* k) { return reaction(d, k); }, mean_deflection_m,
                                 deflection_std_m, 0.0, knots.data(), knots.size());
 }
 

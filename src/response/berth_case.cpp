@@ -434,6 +434,13 @@ nlohmann::json environment_json(const EnvironmentSetup& e) {
 
 }  // namespace
 
+nlohmann::json linearisation_json(const LinearisationReport& l) {
+  return {{"method", l.method == MooringLinearisation::equivalent ? "equivalent" : "tangent"},
+          {"maxima", l.maxima == ElementMaxima::element_law ? "element_law" : "gaussian_force"},
+          {"iterations", l.iterations},
+          {"converged", l.converged}};
+}
+
 nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea, const ResponseResult& r,
                        bool spectra) {
   nlohmann::json out = case_json(c);
@@ -446,6 +453,7 @@ nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea
       {"max_3h", "eq. 6.4 (narrow band, bandwidth eps <= 0.6) or eq. 6.5 (Gumbel) as stated per quantity"},
       {"combination", "WF and LF spectra summed (root-sum-square of sigma, combined Tz); "
                       "mpm_3h_dnv = max(MPM_wf + 2 sigma_lf, 2 sigma_wf + MPM_lf) also given"}};
+  out["linearisation"] = linearisation_json(r.linearisation);
   nlohmann::json motions, points, lines = nlohmann::json::array(), fenders = nlohmann::json::array();
   for (const auto& q : r.quantities) {
     switch (q.quantity.kind) {
@@ -500,6 +508,14 @@ nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea
 std::string full_report(const BerthCase& c, const ResponseResult& r) {
   std::ostringstream o;
   o << "Response at " << c.condition_summary() << "; hydrostatics from the " << r.system.hydrostatics_source << "\n";
+  const nlohmann::json lin = linearisation_json(r.linearisation);
+  o << "lines and fenders: " << lin["method"].get<std::string>() << " linearisation"
+    << (r.linearisation.method == MooringLinearisation::equivalent
+            ? " (" + std::to_string(r.linearisation.iterations) + " passes, " +
+                  (r.linearisation.converged ? "converged" : "NOT converged") + ")"
+            : std::string())
+    << ", maxima " << (r.linearisation.maxima == ElementMaxima::element_law ? "through the element laws" : "of the Gaussian forces")
+    << "\n";
   o << "motions (CoG)      mean        std(WF)     std(LF)   signif.    mean max 10min   E max 3h\n";
   for (const auto& q : r.quantities) {
     if (q.quantity.kind != QuantityKind::motion && q.quantity.kind != QuantityKind::point) continue;

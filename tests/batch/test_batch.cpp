@@ -209,6 +209,7 @@ TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the s
     REQUIRE(m.drift.enabled);
     response::ResponseOptions o;
     o.drift.slow_drift_method = response::SlowDriftMethod::newman;
+    o.linearisation.maxima = response::ElementMaxima::gaussian_force;  // the fast path's maxima
     BerthCondition bc;
     bc.water_level_m = c.water_level_m;
     bc.loading_pct = c.loading_pct;

@@ -153,6 +153,14 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"response " + d + " --hs 1 --tp 12 --lf-damping-pct -1", {"--lf-damping-pct", "must be in [0, 1]"}},
       {"response " + d + " --hs 1 --tp 12 --slow-drift maybe", {"--slow-drift"}},
       {"response " + d + " --hs 1 --tp 12 --hydrostatics wamit", {"--hydrostatics"}},
+      // --linearisation and --maxima (docs/linearisation.md §7, §8): the choices are named.
+      {"response " + d + " --hs 1 --tp 12 --linearisation gaussian", {"--linearisation", "tangent or equivalent"}},
+      {"response " + d + " --hs 1 --tp 12 --linearisation ''", {"--linearisation"}},
+      {"response " + d + " --hs 1 --tp 12 --maxima rayleigh", {"--maxima", "gaussian-force or element-law"}},
+      {"simulate " + d + " --hs 1 --tp 12 --duration 1200 --linearisation Equivalent", {"--linearisation"}},
+      {"report --design " + d + " --hs 1 --tp 12 --maxima element_law --out " + out + "/never_report", {"--maxima"}},
+      {"batch " + d + " --cases " + write_file("lin_cases.json", R"({"cases": []})") + " --linearisation equivalent --out " + out +
+           "/never.json", {"--linearisation", "needs --full"}},
       {"response " + d + " --hs 1", {"--tp"}},
       {"response " + d, {"--sea"}},
       // Water level at or below the sea bed (-16.5 m) used to crash rao and response.

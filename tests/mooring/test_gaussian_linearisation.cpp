@@ -55,6 +55,35 @@ TEST_CASE("gaussian linearisation: a linear spring with a gap has k P(x > gap)",
   CHECK(gaussian_linearisation(law, 0.0, 0.0, gap).equivalent_stiffness == 0.0);
 }
 
+TEST_CASE("gaussian linearisation: a kink passed as a breakpoint integrates to the closed form", "[mooring][linearisation]") {
+  // Bilinear tension-only law, k1 from the gap g, k1 + dk from the knee b: the sum of two gapped
+  // springs, E[F] and E[F'] in closed form. The knee as a breakpoint makes every panel smooth.
+  const double k1 = 1.0e6, dk = 3.0e6, g = 0.0, b = 0.13;
+  auto law = [&](double x, double* slope) {
+    const double f = (x > g ? k1 * (x - g) : 0.0) + (x > b ? dk * (x - b) : 0.0);
+    if (slope) *slope = (x > g ? k1 : 0.0) + (x > b ? dk : 0.0);
+    return f;
+  };
+  auto gapped = [](double k, double gap, double mu, double sigma) {
+    const double a = (mu - gap) / sigma;
+    return GaussianLinearisation{k * ((mu - gap) * normal_cdf(a) + sigma * normal_pdf(a)), k * normal_cdf(a)};
+  };
+  const double breakpoints[1] = {b};
+  for (double mu : {0.05, 0.1, 0.2})
+    for (double sigma : {0.03, 0.1}) {
+      const GaussianLinearisation exact{gapped(k1, g, mu, sigma).expected_force + gapped(dk, b, mu, sigma).expected_force,
+                                        gapped(k1, g, mu, sigma).equivalent_stiffness +
+                                            gapped(dk, b, mu, sigma).equivalent_stiffness};
+      const GaussianLinearisation split = gaussian_linearisation(law, mu, sigma, g, breakpoints, 1);
+      INFO("mu " << mu << " sigma " << sigma);
+      CHECK(split.expected_force == Approx(exact.expected_force).epsilon(1e-12).margin(1e-12 * k1 * sigma));
+      CHECK(split.equivalent_stiffness == Approx(exact.equivalent_stiffness).epsilon(1e-12).margin(1e-12 * k1));
+      // Without the breakpoint the kink sits inside a panel: still close, but not to round-off.
+      const GaussianLinearisation plain = gaussian_linearisation(law, mu, sigma, g);
+      CHECK(plain.expected_force == Approx(exact.expected_force).epsilon(1e-3));
+    }
+}
+
 TEST_CASE("gaussian linearisation: fender and line laws satisfy Stein's lemma and dE[F]/dmu = E[F']",
           "[mooring][linearisation]") {
   Design design = design_from_json(test::small_design_json(), "small.json");

@@ -32,6 +32,7 @@ TEST_CASE("equivalent linearisation: fender and line stds against the non-linear
   const SimulationResult td = simulate_case(design, condition, db, sea, o);
   response::ResponseOptions eo = o.response;
   eo.linearisation.method = response::MooringLinearisation::equivalent;
+  eo.linearisation.maxima = response::ElementMaxima::gaussian_force;  // the stds do not depend on it
   const response::ResponseResult eq = response::analyse(design, condition, db, sea, eo);
   REQUIRE(eq.linearisation.converged);
   double err_tan = 0, err_eq = 0, worst_eq = 0;
@@ -61,4 +62,46 @@ TEST_CASE("equivalent linearisation: fender and line stds against the non-linear
   CHECK(worst_eq < 0.15);  // measured 8.2 % (fender G)
   WARN("element std errors vs TD: tangent " << 100 * err_tan << " %, equivalent " << 100 * err_eq << " %, worst eq "
                                             << 100 * worst_eq << " %");
+
+  // Maxima through the element laws (docs/linearisation.md §8), on the same record: the line mean
+  // 10-minute maxima (mean + mean of the interval maxima, eq. 6.1) of the equivalent linearisation
+  // with element-law maxima against the Gaussian-force ones. Requirement fixed before the first
+  // run: element-law nearer the time domain on the mean |error| over the lines, and within 15 %;
+  // the fender maxima not low on average by more than 10 % (the swell study found them high).
+  // Only 2 intervals per element: each mean maximum scatters by ~5-8 %, the mean over 16 lines less.
+  response::ResponseOptions lo = eo;
+  lo.linearisation.maxima = response::ElementMaxima::element_law;
+  const response::ResponseResult law = response::analyse(design, condition, db, sea, lo);
+  double line_err_gauss = 0, line_err_law = 0, fender_signed_law = 0;
+  int lines = 0, fenders = 0;
+  for (const auto& c : td.quantities) {
+    const bool line = c.quantity.kind == response::QuantityKind::line;
+    if (!line && c.quantity.kind != response::QuantityKind::fender) continue;
+    const double m_td = c.time_domain.mean + c.time_domain.mean_max_interval;
+    double m_gauss = 0, m_law = 0;
+    for (const auto& q : eq.quantities)
+      if (q.quantity.name == c.quantity.name) m_gauss = q.quantity.mean + q.combined.mean_max_interval;
+    for (const auto& q : law.quantities)
+      if (q.quantity.name == c.quantity.name) m_law = q.quantity.mean + q.combined.mean_max_interval;
+    INFO(c.quantity.name << " mean 10-min max: TD " << m_td << " N, gaussian " << 100 * (m_gauss / m_td - 1)
+                         << " %, element law " << 100 * (m_law / m_td - 1) << " %");
+    if (line) {
+      line_err_gauss += std::abs(m_gauss / m_td - 1);
+      line_err_law += std::abs(m_law / m_td - 1);
+      ++lines;
+    } else {
+      fender_signed_law += m_law / m_td - 1;
+      ++fenders;
+    }
+  }
+  line_err_gauss /= lines;
+  line_err_law /= lines;
+  fender_signed_law /= fenders;
+  INFO("line mean-max |error|: gaussian " << 100 * line_err_gauss << " %, element law " << 100 * line_err_law
+                                          << " %; fender mean signed error, element law " << 100 * fender_signed_law << " %");
+  CHECK(line_err_law < line_err_gauss);
+  CHECK(line_err_law < 0.15);
+  CHECK(fender_signed_law > -0.10);
+  WARN("line mean-max |error| vs TD: gaussian " << 100 * line_err_gauss << " %, element law " << 100 * line_err_law
+                                                << " %; fenders element law " << 100 * fender_signed_law << " % (signed)");
 }

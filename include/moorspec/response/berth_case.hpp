@@ -142,6 +142,9 @@ Diagnostics response_case_warnings(const BerthCase& c, const ResponseResult& r);
 /// The `response --json` object; `spectra` adds the response spectra.
 nlohmann::json to_json(const BerthCase& c, const waves::DirectionalSeaState& sea, const ResponseResult& r,
                        bool spectra = false);
+/// The linearisation used: {"method": tangent|equivalent, "maxima": gaussian_force|element_law,
+/// "iterations", "converged"} (the `linearisation` key of the response JSON).
+nlohmann::json linearisation_json(const LinearisationReport& l);
 /// The `response` text report.
 std::string full_report(const BerthCase& c, const ResponseResult& r);
 
