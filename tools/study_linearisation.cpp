@@ -21,21 +21,12 @@
 
 #include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
-#include "source_dir.hpp"
+#include "withnell_swell.hpp"
 
 using namespace moorspec;
 using namespace moorspec::timedomain;
 
 namespace {
-
-struct SwellCase {
-  const char* name;
-  double loading_pct, tp_s, direction_deg, spreading_deg;
-};
-
-// Table 6.2: July 22 (laden, T_m 14.0 s, 189 deg, 30 deg spreading) and July 21 (ballast, 15.7 s,
-// 183 deg, 33 deg). The table gives T_m; it is used as the JONSWAP peak period (gamma 3.3) here.
-const SwellCase kCases[] = {{"laden", 100.0, 14.0, 189.0, 30.0}, {"ballast", 0.0, 15.7, 183.0, 33.0}};
 
 std::map<std::string, double> group_mean_max(const std::vector<QuantityComparison>& q, const Design& d, bool time_domain) {
   std::map<std::string, double> sum;
@@ -65,21 +56,14 @@ int main(int argc, char** argv) {
     std::string item;
     while (std::getline(ss, item, ',')) heights.push_back(std::stod(item));
   }
-  const SwellCase* sc = nullptr;
-  for (const auto& c : kCases)
+  const tools::SwellCase* sc = nullptr;
+  for (const auto& c : tools::kSwellCases)
     if (which == c.name) sc = &c;
   if (!sc) {
     std::cerr << "case must be laden or ballast\n";
     return 2;
   }
-  const std::string root = moorspec::configured_source_dir();
-  response::CaseRequest request;
-  request.design_path = root + "/designs/withnell-bay/design.json";
-  request.hydro = root + "/hydro";
-  request.water_level_m = 0.0;
-  request.loading_pct = sc->loading_pct;
-  request.require_database = true;
-  const response::BerthCase bc = response::prepare_case(request);
+  const response::BerthCase bc = tools::withnell_bay_case(*sc);
   // cos-2s with s from the spreading's std sigma: s = 2/sigma^2 - 1 (sigma in rad), 9 headings
   const double sigma = units::to_rad(sc->spreading_deg);
   const double s_param = 2.0 / (sigma * sigma) - 1.0;

@@ -22,18 +22,12 @@
 
 #include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
-#include "source_dir.hpp"
+#include "withnell_swell.hpp"
 
 using namespace moorspec;
 using namespace moorspec::timedomain;
 
 namespace {
-
-struct SwellCase {
-  const char* name;
-  double loading_pct, tp_s, direction_deg, spreading_deg;
-};
-const SwellCase kCases[] = {{"laden", 100.0, 14.0, 189.0, 30.0}, {"ballast", 0.0, 15.7, 183.0, 33.0}};
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -65,21 +59,14 @@ int main(int argc, char** argv) {
   }
   const std::string models = argc > 4 ? argv[4] : "fd,td_no_friction,td_full";
   auto wanted = [&](const std::string& m) { return ("," + models + ",").find("," + m + ",") != std::string::npos; };
-  const SwellCase* sc = nullptr;
-  for (const auto& c : kCases)
+  const tools::SwellCase* sc = nullptr;
+  for (const auto& c : tools::kSwellCases)
     if (which == c.name) sc = &c;
   if (!sc) {
     std::cerr << "case must be laden or ballast\n";
     return 2;
   }
-  const std::string root = moorspec::configured_source_dir();
-  response::CaseRequest request;
-  request.design_path = root + "/designs/withnell-bay/design.json";
-  request.hydro = root + "/hydro";
-  request.water_level_m = 0.0;
-  request.loading_pct = sc->loading_pct;
-  request.require_database = true;
-  const response::BerthCase bc = response::prepare_case(request);
+  const response::BerthCase bc = tools::withnell_bay_case(*sc);
   const double sigma = units::to_rad(sc->spreading_deg);
   std::ostringstream spreading;
   spreading << "cos2s:" << 2.0 / (sigma * sigma) - 1.0 << ":9";

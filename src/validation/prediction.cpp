@@ -346,7 +346,11 @@ PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustmen
   BerthCondition condition;
   condition.water_level_m = period.water_level_m + a.water_level_offset_m;
   condition.loading_pct = loading;
-  out.result = response::analyse(*design, condition, out.database->database, out.sea, options_.response);
+  // The line predictions here are Gaussian by construction (predict() recomputes them from the
+  // spectra; the sampling correction simulates Gaussian records): Gaussian-force maxima throughout.
+  response::ResponseOptions ro = options_.response;
+  ro.linearisation.maxima = response::ElementMaxima::gaussian_force;
+  out.result = response::analyse(*design, condition, out.database->database, out.sea, ro);
   return out;
 }
 

@@ -56,7 +56,8 @@ TEST_CASE("optimise lowers the worst breast-line maximum, meets every constraint
 
   // The written design is an ordinary design: response (full chain) reproduces the breast maximum.
   std::string rout;
-  REQUIRE(test::run_cli("response /tmp/moorspec_test_optimised_ok.json --hs 0.5 --tp 18 --direction 200 --json", &rout) == 0);
+  // The optimiser evaluates Gaussian-force maxima (optimise/spectral_evaluator.hpp): compare like with like.
+  REQUIRE(test::run_cli("response /tmp/moorspec_test_optimised_ok.json --hs 0.5 --tp 18 --direction 200 --maxima gaussian-force --json", &rout) == 0);
   const auto r = nlohmann::json::parse(rout);
   double breast = 0;
   for (std::size_t i = 0; i < r["lines"].size(); ++i) {

@@ -398,9 +398,10 @@ struct LinearisationOptions {
   MooringLinearisation method = MooringLinearisation::tangent;
   /// Maxima (mean and std of the interval maxima, duration maximum) of the line and fender forces
   /// in the combined statistics, with either method; the stds and the motions do not change.
-  /// Default element_law: against the non-linear time domain (Withnell Bay swell, 3-hour records,
-  /// docs/linearisation.md §8) the line mean maxima went from 25-44 % low to within 13 %; the
-  /// fender maxima become high (conservative), most with the tangent linearisation.
+  /// Default element_law: against the non-linear time domain (Withnell Bay swell, Hs 0.25-2 m,
+  /// 3-hour records, docs/linearisation.md §8) the mean |error| of the line-group mean maxima went
+  /// from 6-49 % (low) to 2-9.4 %; the fender maxima become high (conservative), most with the
+  /// tangent linearisation.
   ElementMaxima maxima = ElementMaxima::element_law;
   bool mean_offset_shift = true;       ///< equilibrium of E[F(x)] (equivalent only)
   double relaxation = 0.6;             ///< (0, 1] [-]
