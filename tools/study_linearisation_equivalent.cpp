@@ -9,7 +9,8 @@
 //   cmake --build build --target study_linearisation_equivalent
 //   nice -n 10 build/study_linearisation_equivalent [laden|ballast] [DURATION_S] [HS,HS,...] [MODELS] > out.jsonl
 //
-// MODELS: comma-separated of fd (both frequency-domain linearisations, seconds), td_no_friction,
+// MODELS: comma-separated of fd (tangent and equivalent linearisation, each with Gaussian-force
+// and element-law maxima: fd_tangent, fd_equivalent, fd_tangent_law, fd_equivalent_law; seconds), td_no_friction,
 // td_full (the time domain, minutes per 3-hour record); default all.
 //   scripts/summarise-linearisation-equivalent out.jsonl
 #include <chrono>
@@ -19,20 +20,14 @@
 #include <sstream>
 #include <string>
 
-#include "moorspec/timedomain/berth_case.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/timedomain/simulation.hpp"
-#include "source_dir.hpp"
+#include "withnell_swell.hpp"
 
 using namespace moorspec;
 using namespace moorspec::timedomain;
 
 namespace {
-
-struct SwellCase {
-  const char* name;
-  double loading_pct, tp_s, direction_deg, spreading_deg;
-};
-const SwellCase kCases[] = {{"laden", 100.0, 14.0, 189.0, 30.0}, {"ballast", 0.0, 15.7, 183.0, 33.0}};
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -64,15 +59,14 @@ int main(int argc, char** argv) {
   }
   const std::string models = argc > 4 ? argv[4] : "fd,td_no_friction,td_full";
   auto wanted = [&](const std::string& m) { return ("," + models + ",").find("," + m + ",") != std::string::npos; };
-  const SwellCase* sc = nullptr;
-  for (const auto& c : kCases)
+  const tools::SwellCase* sc = nullptr;
+  for (const auto& c : tools::kSwellCases)
     if (which == c.name) sc = &c;
   if (!sc) {
     std::cerr << "case must be laden or ballast\n";
     return 2;
   }
-  const std::string root = moorspec::configured_source_dir();
-  BerthCase bc = load_berth_case(root + "/designs/withnell-bay/design.json", root + "/hydro", 0.0, sc->loading_pct);
+  const response::BerthCase bc = tools::withnell_bay_case(*sc);
   const double sigma = units::to_rad(sc->spreading_deg);
   std::ostringstream spreading;
   spreading << "cos2s:" << 2.0 / (sigma * sigma) - 1.0 << ":9";
@@ -89,16 +83,26 @@ int main(int argc, char** argv) {
     auto is_element = [](const response::Quantity& q) {
       return q.kind == response::QuantityKind::line || q.kind == response::QuantityKind::fender;
     };
-    // Frequency domain, tangent and equivalent.
-    for (const auto method : {response::MooringLinearisation::tangent, response::MooringLinearisation::equivalent}) {
+    // Frequency domain: tangent and equivalent linearisation, each with the Gaussian-force and the
+    // element-law maxima (docs/linearisation.md §8).
+    struct FdVariant {
+      const char* key;
+      response::MooringLinearisation method;
+      response::ElementMaxima maxima;
+    };
+    for (const FdVariant v : {FdVariant{"fd_tangent", response::MooringLinearisation::tangent, response::ElementMaxima::gaussian_force},
+                              FdVariant{"fd_equivalent", response::MooringLinearisation::equivalent, response::ElementMaxima::gaussian_force},
+                              FdVariant{"fd_tangent_law", response::MooringLinearisation::tangent, response::ElementMaxima::element_law},
+                              FdVariant{"fd_equivalent_law", response::MooringLinearisation::equivalent, response::ElementMaxima::element_law}}) {
       if (!wanted("fd")) break;
       response::ResponseOptions ro;
-      ro.linearisation.method = method;
+      ro.linearisation.method = v.method;
+      ro.linearisation.maxima = v.maxima;
       const auto t0 = std::chrono::steady_clock::now();
-      const response::ResponseResult r = response::analyse(bc.design, bc.condition, bc.database.database, sea, ro);
-      const std::string m = method == response::MooringLinearisation::tangent ? "fd_tangent" : "fd_equivalent";
+      const response::ResponseResult r = response::analyse(bc.design, bc.condition, bc.database->database, sea, ro);
+      const std::string m = v.key;
       out[m + "_wall_s"] = seconds_since(t0);
-      if (method == response::MooringLinearisation::equivalent)
+      if (v.method == response::MooringLinearisation::equivalent)
         out["equivalent"] = {{"iterations", r.linearisation.iterations},
                              {"converged", r.linearisation.converged},
                              {"last_change", r.linearisation.last_change}};
@@ -113,7 +117,7 @@ int main(int argc, char** argv) {
       o.integration.transient_s = 600;
       o.waves.seed = 1;
       o.mooring.fender_friction = friction;
-      const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database.database, sea, o);
+      const SimulationResult r = simulate_case(bc.design, bc.condition, bc.database->database, sea, o);
       const std::string m = friction ? "td_full" : "td_no_friction";
       out[m + "_wall_s"] = r.time_domain_wall_s;
       for (const auto& c : r.quantities)

@@ -351,7 +351,10 @@ PeriodResponse CampaignModel::respond(const Period& period, const ModelAdjustmen
   BerthCondition condition;
   condition.water_level_m = period.water_level_m + a.water_level_offset_m;
   condition.loading_pct = loading;
+  // The line predictions here are Gaussian by construction (predict() recomputes them from the
+  // spectra; the sampling correction simulates Gaussian records): Gaussian-force maxima throughout.
   response::ResponseOptions ro = options_.response;
+  ro.linearisation.maxima = response::ElementMaxima::gaussian_force;
   if (options_.model_wind_and_current) {
     // Directions as the report's input (6.2): where wind and current go TO, relative to the ship.
     if (period.wind && period.wind->speed_m_s * a.wind_speed_factor > 0) {
