@@ -140,3 +140,22 @@ endforeach()
 if(MOORSPEC_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The CI tier of the sanitized suite (scripts/sanitize --quick): one target for the tests listed
+# in tests/sanitize/quick.txt, so that make builds them in parallel (CMake's top-level Makefile
+# builds several --target goals one after another).
+if(MOORSPEC_SANITIZE OR MOORSPEC_FUZZ)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/tests/sanitize/quick.txt MOORSPEC_QUICK_LINES)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/sanitize/quick.txt)
+  add_custom_target(sanitize_quick)
+  add_dependencies(sanitize_quick moorspec)
+  foreach(line ${MOORSPEC_QUICK_LINES})
+    string(STRIP "${line}" name)
+    if(name MATCHES "^test_[A-Za-z0-9_]+$")
+      if(NOT TARGET ${name})
+        message(FATAL_ERROR "tests/sanitize/quick.txt names ${name}, which is not a test target")
+      endif()
+      add_dependencies(sanitize_quick ${name})
+    endif()
+  endforeach()
+endif()
