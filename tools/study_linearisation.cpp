@@ -56,9 +56,7 @@ int main(int argc, char** argv) {
     std::string item;
     while (std::getline(ss, item, ',')) heights.push_back(std::stod(item));
   }
-  const tools::SwellCase* sc = nullptr;
-  for (const auto& c : tools::kSwellCases)
-    if (which == c.name) sc = &c;
+  const tools::SwellCase* sc = tools::find_swell_case(which);
   if (!sc) {
     std::cerr << "case must be laden or ballast\n";
     return 2;

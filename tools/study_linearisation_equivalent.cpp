@@ -59,9 +59,7 @@ int main(int argc, char** argv) {
   }
   const std::string models = argc > 4 ? argv[4] : "fd,td_no_friction,td_full";
   auto wanted = [&](const std::string& m) { return ("," + models + ",").find("," + m + ",") != std::string::npos; };
-  const tools::SwellCase* sc = nullptr;
-  for (const auto& c : tools::kSwellCases)
-    if (which == c.name) sc = &c;
+  const tools::SwellCase* sc = tools::find_swell_case(which);
   if (!sc) {
     std::cerr << "case must be laden or ballast\n";
     return 2;

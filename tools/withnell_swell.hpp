@@ -30,4 +30,11 @@ inline response::BerthCase withnell_bay_case(const SwellCase& sc) {
   return response::prepare_case(request);
 }
 
+/// The case named `name` ("laden" or "ballast"), or nullptr.
+inline const SwellCase* find_swell_case(const std::string& name) {
+  for (const auto& c : kSwellCases)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
 }  // namespace moorspec::tools
