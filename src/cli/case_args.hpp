@@ -108,6 +108,7 @@ inline void add_case_condition_options(CLI::App* sub, CaseArgs& a, CaseCommand c
   add_sea_options(sub, a.sea);
   sub->add_option("--water-level", a.water_level_m, "water level relative to chart datum [m]");
   sub->add_option("--loading", a.loading_pct, "loading condition [%]: 0 ballast .. 100 laden");
+  add_tending_option(sub);
   sub->add_option("--hydrostatics", a.hydrostatics, "design | database (default design)");
   sub->add_option("--lf-damping-pct", a.lf_damping_pct,
                   td ? "extra low-frequency damping in surge, sway, yaw [% critical] (frequency domain only)"

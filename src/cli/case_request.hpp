@@ -22,10 +22,25 @@ inline response::CaseRequest case_request(const CLI::App& sub, const std::string
   r.design_path = design;
   if (given("--water-level")) r.water_level_m = water_level_m;
   if (given("--loading")) r.loading_pct = loading_pct;
+  // --tending, where the command has it (add_tending_option).
+  if (const CLI::Option* o = sub.get_option_no_throw("--tending"); o != nullptr && o->count() > 0) {
+    const std::string v = o->as<std::string>();
+    if (v == "held") r.tending = response::LineTending::held;
+    else if (v == "retensioned") r.tending = response::LineTending::retensioned;
+    else throw InputError("<command line>", "--tending", "expected held or retensioned, got \"" + v + "\"");
+  }
   r.hydro = hydro;
   r.match.force = force_hydro;
   r.require_database = require_database;
   return r;
+}
+
+/// --tending held|retensioned (response::LineTending), read by case_request.
+inline void add_tending_option(CLI::App* sub) {
+  sub->add_option("--tending",
+                  "held | retensioned: the lines keep the lengths set at the design's pretension_reference "
+                  "(default; tide and loading change the tensions) or are re-tensioned to their pretensions at "
+                  "this condition");
 }
 
 /// Help text of --hydro (the search path), shared by the commands.

@@ -30,6 +30,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--hydro", a->hydro, kHydroHelp);
   sub->add_option("--water-level", a->water_level_m, "water level relative to chart datum [m]");
   sub->add_option("--loading", a->loading_pct, "loading condition [%]");
+  add_tending_option(sub);
   sub->add_option("--heading", a->headings_deg, "wave direction(s) relative to the ship [deg] (default: the database's)");
   sub->add_option("--hydrostatics", a->hydrostatics, "design | database");
   sub->add_flag("--json", a->json, "print one JSON object");

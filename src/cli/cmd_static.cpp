@@ -24,6 +24,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("design", args->design, "berth design file (JSON)")->required();
   sub->add_option("--water-level", args->water_level_m, "water level relative to chart datum [m]");
   sub->add_option("--loading", args->loading_pct, "loading condition [%]: 0 ballast .. 100 laden");
+  add_tending_option(sub);
   sub->add_option("--external-force", args->force, "constant external load Fx,Fy,Fz,Mx,My,Mz [N, N m] (earth axes, about the CoG)");
   sub->add_option("--hydro", args->hydro, kHydroHelp);
   sub->add_flag("--json", args->json, "print one JSON object (SI units)");

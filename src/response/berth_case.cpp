@@ -108,11 +108,19 @@ Diagnostics check_database_matches_ship(const DatabaseChoice& choice, const std:
   return out;
 }
 
+const char* to_string(LineTending tending) { return tending == LineTending::held ? "held" : "retensioned"; }
+
 std::string BerthCase::condition_summary() const {
+  const std::string lines =
+      tending == LineTending::retensioned
+          ? "lines re-tensioned to their pretensions at this condition"
+          : "lines held at their lengths of the pretension reference (loading " +
+                fixed(design.pretension_reference.loading_pct, 0) + " %, water level " +
+                fixed(design.pretension_reference.water_level_m, 2) + " m)";
   return "loading " + fixed(condition.loading_pct, 0) + " % (draft " + fixed(loading.draft_m, 2) +
          " m, displacement " + fixed(loading.displacement_kg / 1000.0, 0) + " t), water level " +
-         fixed(condition.water_level_m, 2) + " m above chart datum, depth " + fixed(water_depth_m, 2) +
-         " m; added mass: " + added_mass_source;
+         fixed(condition.water_level_m, 2) + " m above chart datum, depth " + fixed(water_depth_m, 2) + " m; " + lines +
+         "; added mass: " + added_mass_source;
 }
 
 PretensionResult set_lengths_from_pretension_checked(Design& design) {
@@ -130,9 +138,6 @@ BerthCase prepare_case(const CaseRequest& request) {
   BerthCase c;
   c.design_json = request.design_json ? *request.design_json : parse_json_file(request.design_path);
   c.design = design_from_json(c.design_json, request.design_path);
-  c.pretension = request.check_reach_at_converged_lengths_only ? set_lengths_from_pretension_checked(c.design)
-                                                               : set_lengths_from_pretension(c.design);
-  append(c.warnings, c.pretension.warnings, "pretension: ");
   c.condition.water_level_m = request.water_level_m.value_or(c.design.pretension_reference.water_level_m);
   if (request.water_depth_m) {
     if (request.water_level_m)
@@ -141,6 +146,16 @@ BerthCase prepare_case(const CaseRequest& request) {
   }
   c.condition.loading_pct = request.loading_pct.value_or(c.design.pretension_reference.loading_pct);
   c.condition.external_force = request.external_force;
+  // Re-tensioned lines: the pretension targets hold at this condition, so it is the reference of
+  // the inverse problem (its reach checks and messages then name this condition).
+  c.tending = request.tending;
+  if (c.tending == LineTending::retensioned) {
+    c.design.pretension_reference.water_level_m = c.condition.water_level_m;
+    c.design.pretension_reference.loading_pct = c.condition.loading_pct;
+  }
+  c.pretension = request.check_reach_at_converged_lengths_only ? set_lengths_from_pretension_checked(c.design)
+                                                               : set_lengths_from_pretension(c.design);
+  append(c.warnings, c.pretension.warnings, "pretension: ");
   c.loading = c.design.ship.at_loading(c.condition.loading_pct);
   c.water_depth_m = c.condition.water_level_m - c.design.jetty.bottom_level_m;
   c.added_mass_source = "design estimate (added_mass_factors)";
@@ -225,6 +240,9 @@ nlohmann::json case_json(const BerthCase& c) {
   out["draft_m"] = c.loading.draft_m;
   out["water_depth_m"] = c.water_depth_m;
   out["displacement_t"] = c.loading.displacement_kg / 1000.0;
+  out["line_tending"] = to_string(c.tending);
+  out["pretension_reference"] = {{"water_level_m", c.design.pretension_reference.water_level_m},
+                                 {"loading_pct", c.design.pretension_reference.loading_pct}};
   out["hydro"] = c.database ? nlohmann::json(c.database->description) : nlohmann::json(nullptr);
   out["hydro_found_by"] = c.hydro_found_by;
   out["added_mass_source"] = c.added_mass_source;

@@ -191,6 +191,13 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"static " + d + " --loading 101", {"loading"}},
       {"static " + d + " --loading -1", {"loading"}},
       {"static " + d + " --external-force 1,2,3", {"--external-force"}},
+      // --tending (issue 15): held | retensioned on every command that sets up a berth condition.
+      {"static " + d + " --tending sometimes", {"--tending", "held or retensioned"}},
+      {"rao " + d + " --tending Held", {"--tending", "held or retensioned"}},
+      {"response " + d + " --hs 1 --tp 12 --tending retension", {"--tending", "held or retensioned"}},
+      {"simulate " + d + " --hs 1 --tp 12 --duration 1200 --tending 1", {"--tending", "held or retensioned"}},
+      // Re-tensioned at a level where a line cannot reach its hook: the reach check names this condition.
+      {"static " + d + " --water-level 30 --tending retensioned", {"hook", "30"}},
       {"rao " + d + " --heading 1e300", {"--heading", "720"}},
       // CSV outputs (rao --csv, response --csv-spectra): an unwritable path names the option and file.
       {"rao " + d + " --heading 190 --csv " + out + "/no-such-dir/raos.csv", {"--csv", "no-such-dir/raos.csv", "cannot write"}},

@@ -2,6 +2,8 @@
 // hydro search path, the condition defaults and statements, one shape per key.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -87,6 +89,42 @@ TEST_CASE("conditions default to the design's pretension reference and every out
     CHECK(out.find(part) != std::string::npos);
   REQUIRE(run_cli("response " + design + " --hs 0.3 --tp 14 --direction 189", &out, &err) == 0);
   for (const char* part : {"loading 50 %", "water level 0.00 m", "depth 16.50 m"}) CHECK(out.find(part) != std::string::npos);
+}
+
+TEST_CASE("lines held at the reference lengths or re-tensioned at the condition (--tending)", "[cli][case]") {
+  // Withnell Bay: pretension targets at AHD 0 m, 50 %. At +1.5 m, laden, held lines carry other
+  // tensions; re-tensioned lines carry their targets again (the inverse problem converges to 1 N).
+  constexpr double kPretensionSolverTol_t = 2.0e-4;  // 1 N of the inverse problem, twice, in t
+  const std::string design = source_path("designs/withnell-bay/design.json");
+  const nlohmann::json d = nlohmann::json::parse(std::ifstream(design));
+  std::string out, err;
+  REQUIRE(run_cli("static " + design + " --water-level 1.5 --loading 100 --json", &out, &err) == 0);
+  const auto held = nlohmann::json::parse(out);
+  REQUIRE(run_cli("static " + design + " --water-level 1.5 --loading 100 --tending retensioned --json", &out, &err) == 0);
+  const auto retensioned = nlohmann::json::parse(out);
+  CHECK(held["line_tending"] == "held");
+  CHECK(held["pretension_reference"]["water_level_m"].get<double>() == Approx(0.0));
+  CHECK(retensioned["line_tending"] == "retensioned");
+  CHECK(retensioned["pretension_reference"]["water_level_m"].get<double>() == Approx(1.5));
+  CHECK(retensioned["pretension_reference"]["loading_pct"].get<double>() == Approx(100.0));
+  REQUIRE(held["lines"].size() == d["lines"].size());
+  double worst_held = 0, worst_retensioned = 0;
+  for (std::size_t i = 0; i < d["lines"].size(); ++i) {
+    const double target = d["lines"][i]["pretension_t"].get<double>();
+    worst_held = std::max(worst_held, std::abs(held["lines"][i]["tension_t"].get<double>() - target));
+    worst_retensioned = std::max(worst_retensioned, std::abs(retensioned["lines"][i]["tension_t"].get<double>() - target));
+  }
+  CHECK(worst_retensioned < kPretensionSolverTol_t);
+  CHECK(worst_held > 1.0);  // the tide and the draft change move the tensions by tonnes
+  // The text output says which.
+  REQUIRE(run_cli("static " + design + " --water-level 1.5 --tending retensioned", &out, &err) == 0);
+  CHECK(out.find("lines re-tensioned to their pretensions at this condition") != std::string::npos);
+  REQUIRE(run_cli("response " + design + " --hs 0.3 --tp 14 --direction 189 --water-level 1.5", &out, &err) == 0);
+  CHECK(out.find("lines held at their lengths of the pretension reference (loading 50 %, water level 0.00 m)") !=
+        std::string::npos);
+  // A bad value names the option.
+  REQUIRE(run_cli("static " + design + " --tending sometimes", &out, &err) == 2);
+  CHECK(err.find("--tending") != std::string::npos);
 }
 
 TEST_CASE("without any database found, static falls back to the estimate and response refuses", "[cli][hydro]") {

@@ -43,6 +43,20 @@ struct DatabaseMatchOptions {
   bool force = false;  ///< accept a database beyond refuse_fraction (warned)
 };
 
+/// How the lines meet a condition other than their pretension reference (issue 15).
+enum class LineTending {
+  /// The lengths set at the design's pretension_reference are kept: tide and loading change the
+  /// tensions (the Table B.1 check; what happens between two tending rounds). The default.
+  held,
+  /// The crew re-tensions: the free segment lengths follow from the pretension targets at the
+  /// case's own water level and loading (the tensions are the targets there, up to the reach
+  /// limits).
+  retensioned,
+};
+
+/// "held" or "retensioned".
+const char* to_string(LineTending tending);
+
 /// What a case needs to be set up.
 struct CaseRequest {
   /// The design file; with `design_json` it only names the design in messages and anchors the
@@ -64,14 +78,19 @@ struct CaseRequest {
   /// lengths (set_lengths_from_pretension_checked; optimisation variants with stiff lines), false at
   /// every Gauss-Newton iterate (set_lengths_from_pretension's default).
   bool check_reach_at_converged_lengths_only = false;
+  /// Lines held at the reference lengths (default) or re-tensioned at the case's condition.
+  LineTending tending = LineTending::held;
   DatabaseMatchOptions match;
 };
 
 /// A case ready to run.
 struct BerthCase {
   nlohmann::json design_json;    ///< the design document as read (optimisation writes variants of it)
-  Design design;                 ///< line lengths set from the pretension targets
+  /// Line lengths set from the pretension targets at the design's pretension_reference (held)
+  /// or at `condition` (retensioned; design.pretension_reference is then the condition).
+  Design design;
   PretensionResult pretension;
+  LineTending tending = LineTending::held;
   BerthCondition condition;
   LoadingCondition loading;      ///< at condition.loading_pct
   double water_depth_m = 0.0;    ///< water level - bottom level [m]
