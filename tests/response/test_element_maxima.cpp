@@ -8,8 +8,10 @@
 #include <cmath>
 #include <random>
 
+#include "moorspec/mooring/statics.hpp"
 #include "moorspec/response/element_maxima.hpp"
 #include "moorspec/statistics/statistics.hpp"
+#include "test_paths.hpp"
 
 using namespace moorspec;
 using namespace moorspec::response;
@@ -163,7 +165,8 @@ TEST_CASE("a non-decreasing law: the coarser panels give the fine-panel maxima",
       const double x0 = 0.5;
       const QuantityStatistics xs = quantity_statistics(moments(sigma, tz, 0.3), x0);
       const ElementLawMaxima fine = element_law_maxima(law, x0, k * (1 + 12 * (x0 - g)), xs, {}, false);
-      const ElementLawMaxima coarse = element_law_maxima(law, x0, k * (1 + 12 * (x0 - g)), xs, {}, true);
+      const ElementLawMaxima coarse =
+          element_law_maxima(law, x0, k * (1 + 12 * (x0 - g)), xs, {}, true, MaximaQuadrature::composite_legendre);
       auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
       worst = std::max({worst, rel(coarse.mean_max_interval_N, fine.mean_max_interval_N), rel(coarse.std_max_interval_N, fine.std_max_interval_N),
                         rel(coarse.max_duration_N, fine.max_duration_N), rel(coarse.max_duration_exact_N, fine.max_duration_exact_N)});
@@ -172,3 +175,76 @@ TEST_CASE("a non-decreasing law: the coarser panels give the fine-panel maxima",
   CHECK(worst < kPanelConvergenceRelTol);
 }
 
+
+TEST_CASE("a non-decreasing law: the Gumbel rule gives the composite maxima", "[element_maxima]") {
+  // With 30 or more cycles per interval a law that never falls goes through the 24-point Gauss
+  // rule in the Gumbel variable (statistics/maximum_quadrature.hpp) instead of ~300 composite
+  // nodes. The same stiffening law with a knot as above, N = 75, 40 and 30 cycles, against the
+  // composite rule on 0.05-sigma panels. Requirement fixed before the run: 1e-6 of every maximum
+  // (the panel requirement above), the measured difference printed.
+  constexpr double kGumbelVsCompositeRelTol = 1e-6;
+  const double k = 2.0e6, g = 0.35, knot = 0.62;
+  const auto law = [&](double x) {
+    if (x <= g) return 0.0;
+    const double s = x - g, above = std::max(0.0, x - knot);
+    return k * s * (1 + 6 * s) + 4.0e6 * above * above * (1 + 3 * above);
+  };
+  double worst = 0;
+  for (double sigma : {0.02, 0.08, 0.2})
+    for (double tz : {8.0, 15.0, 20.0}) {
+      const double x0 = 0.5, slope = k * (1 + 12 * (x0 - g));
+      const QuantityStatistics xs = quantity_statistics(moments(sigma, tz, 0.3), x0);
+      REQUIRE(xs.cycles_per_interval >= 30.0);
+      const ElementLawMaxima ref = element_law_maxima(law, x0, slope, xs, {}, false, MaximaQuadrature::composite_legendre);
+      const ElementLawMaxima gumbel = element_law_maxima(law, x0, slope, xs, {}, true, MaximaQuadrature::gumbel_rule);
+      auto rel = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+      worst = std::max({worst, rel(gumbel.mean_max_interval_N, ref.mean_max_interval_N),
+                        rel(gumbel.std_max_interval_N, ref.std_max_interval_N), rel(gumbel.max_duration_N, ref.max_duration_N),
+                        rel(gumbel.max_duration_exact_N, ref.max_duration_exact_N)});
+    }
+  WARN("Gumbel rule against composite 0.05-sigma panels: worst relative difference " << worst);
+  CHECK(worst < kGumbelVsCompositeRelTol);
+  // A linear law has no remainder: the Gumbel path gives the Gaussian maxima exactly as well.
+  const QuantityStatistics xs = quantity_statistics(moments(0.1, 9.0, 0.3), 0.4);
+  const ElementLawMaxima lin =
+      element_law_maxima([](double x) { return 1e6 * x; }, 0.4, 1e6, xs, {}, true, MaximaQuadrature::gumbel_rule);
+  CHECK(lin.mean_max_interval_N == Approx(4e5 + 1e6 * xs.mean_max_interval).epsilon(kRoundOffRelTol));
+}
+
+TEST_CASE("Gumbel rule on the Withnell Bay lines: the residual of a knotted rope law", "[element_maxima]") {
+  // Wire with nylon tails: load-elongation tables with knots every 10 % MBL, i.e. curvature jumps
+  // of the tension law inside the distribution of the maxima, where the Gauss rule converges only
+  // algebraically. The batch fast path uses it anyway (1/8 of the composite cost); requirement
+  // fixed from its use: every maximum statistic within 10 % of the fast path's grid tolerance
+  // (2e-3, tests/batch/test_batch.cpp), for coordinate sigmas up to 0.2 m (a 10-minute mean
+  // maximum of 60 t on a 16 t pretension), Tz 9-60 s (N = 67 to 10; below 30 cycles the interval
+  // goes on 0.5-sigma composite panels, the duration on the Gumbel rule). The tabulated laws
+  // (LineLawTable) against Newton's are part of what the batch does, so they are used here too.
+  constexpr double kGumbelOnRopeLawsRelTol = 0.1 * 2e-3;
+  Design d = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(d);
+  const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{}));
+  double worst_mean = 0, worst_std = 0, worst_3h = 0;
+  for (std::size_t i = 0; i < d.lines.size(); ++i) {
+    const LineLawTable table(d.lines[i]);
+    const double x0 = eq.lines[i].distance_m, k = eq.lines[i].axial_stiffness_N_m;
+    for (double sigma : {0.02, 0.05, 0.1, 0.2})
+      for (double tz : {9.0, 18.0, 30.0, 60.0}) {  // N = 67, 33, 20, 10 (the last two: panels, below)
+        const QuantityStatistics xs = quantity_statistics(moments(sigma, tz, 0.3), x0);
+        const ElementLawMaxima ref = element_law_maxima([&](double x) { return d.lines[i].tension(x); }, x0, k, xs, {}, true,
+                                                        MaximaQuadrature::composite_legendre);
+        const ElementLawMaxima g =
+            element_law_maxima([&](double x) { return table.tension(x); }, x0, k, xs, {}, true, MaximaQuadrature::gumbel_rule);
+        worst_mean = std::max(worst_mean, std::abs(g.mean_max_interval_N / ref.mean_max_interval_N - 1));
+        worst_std = std::max(worst_std, std::abs(g.std_max_interval_N / ref.std_max_interval_N - 1));
+        worst_3h = std::max({worst_3h, std::abs(g.max_duration_N / ref.max_duration_N - 1),
+                             std::abs(g.max_duration_exact_N / ref.max_duration_exact_N - 1)});
+      }
+  }
+  WARN("Gumbel rule + tabulated laws against composite + Newton, 16 Withnell Bay lines: worst relative difference "
+       "10-min mean max " << worst_mean << ", std " << worst_std << ", 3-h " << worst_3h);
+  CHECK(worst_mean < kGumbelOnRopeLawsRelTol);
+  CHECK(worst_std < kGumbelOnRopeLawsRelTol);
+  CHECK(worst_3h < kGumbelOnRopeLawsRelTol);
+  CHECK(worst_std > 1e-7);  // the residual is real: this is not the composite rule twice
+}

@@ -22,6 +22,7 @@
 #include <functional>
 #include <vector>
 
+#include "moorspec/mooring/line_law_table.hpp"
 #include "moorspec/mooring/mooring.hpp"
 #include "moorspec/mooring/statics.hpp"
 #include "moorspec/response/response.hpp"
@@ -34,6 +35,24 @@ struct ElementLawMaxima {
   double std_max_interval_N = 0;    ///< std of G(A) over the intervals
   double max_duration_N = 0;        ///< expected maximum over the duration (see element_law_maxima)
   double max_duration_exact_N = 0;  ///< E[G(A_T)], A_T the eq. 6.3 maximum over the whole duration
+};
+
+/// The quadrature of element_law_maxima's remainder integrals.
+enum class MaximaQuadrature {
+  /// Composite 8-point Gauss-Legendre panels in the maximum A (the reference; every command's
+  /// default): converged to < 1e-6 relative on the Withnell Bay laws.
+  composite_legendre,
+  /// The 32-point Gauss rule in the Gumbel variable (statistics/maximum_quadrature.hpp: no
+  /// exponentials, <= 32 law evaluations per cycle count instead of ~300) for a non-decreasing law
+  /// with at least 30 cycles per interval, the composite rule otherwise. Exact to ~1e-9 for smooth
+  /// laws, but a law with curvature jumps (the knots of a rope's load-elongation table) inside the
+  /// distribution's bulk converges only algebraically: on the 16 Withnell Bay lines (wire with
+  /// nylon tails, knots every 10 % MBL), coordinate sigma 0.02-0.2 m, N = 33 and 67, the 10-minute
+  /// mean maximum moves by <= 2.6e-5, its std by <= 1.7e-4 and the 3-hour maximum by <= 1.3e-5
+  /// against the composite rule (tests/response/test_element_maxima.cpp "Gumbel rule on the
+  /// Withnell Bay lines"; 24 points gave 2.3e-4 on the std). For screening many sea states where
+  /// the grid error is ~1e-3: the batch fast path's default.
+  gumbel_rule,
 };
 
 /// Maxima of the force `law(x)` [N] of an element coordinate x [m] that is Gaussian with mean
@@ -54,7 +73,16 @@ struct ElementLawMaxima {
 /// lines and fenders in `response`).
 ElementLawMaxima element_law_maxima(const std::function<double(double)>& law, double coordinate_mean_m, double slope_N_m,
                                     const QuantityStatistics& coordinate, const StatisticsOptions& options = {},
-                                    bool non_decreasing = false);
+                                    bool non_decreasing = false,
+                                    MaximaQuadrature quadrature = MaximaQuadrature::composite_legendre);
+
+/// How apply_element_law_maxima evaluates, for callers that run many sea states of one mooring.
+struct ElementLawEvaluation {
+  /// One per line in the order of `lines`: the lines' laws tabulated (LineLawTable, within 1e-10
+  /// MBL of the Newton solution) instead of a Newton iteration per evaluation; nullptr: Newton.
+  const std::vector<LineLawTable>* line_laws = nullptr;
+  MaximaQuadrature quadrature = MaximaQuadrature::composite_legendre;
+};
 
 // --- the elements of one equilibrium: their coordinate rows and laws ---------------------------------
 // Every command that reports line or fender maxima (response::analyse, the optimiser's evaluator,
@@ -81,11 +109,13 @@ Eigen::MatrixXd element_coordinate_rows(const Equilibrium& equilibrium);
 /// those of the linearisation. Returns the coordinate's statistics (its max_duration is the 3-hour
 /// maximum of the deflection above its mean). Lines, and fenders whose reaction table never falls,
 /// are non-decreasing laws (element_law_maxima's coarser panels); a buckling fender keeps the
-/// running maximum. ModelError for an element index out of range.
+/// running maximum. `evaluation`: how the integrals are evaluated (defaults: the Newton law, the
+/// composite rule). ModelError for an element index out of range.
 QuantityStatistics apply_element_law_maxima(const std::vector<MooringLine>& lines, const std::vector<Fender>& fenders,
                                             const Equilibrium& equilibrium, std::size_t element,
                                             const statistics::SpectralMoments& coordinate_moments,
                                             const StatisticsOptions& options, QuantityStatistics& force,
-                                            double coordinate_mean_shift_m = 0.0);
+                                            double coordinate_mean_shift_m = 0.0,
+                                            const ElementLawEvaluation& evaluation = {});
 
 }  // namespace moorspec::response
