@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   double c0 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
   for (const auto& c : sub) ok += serial.runner().run_case(c, ws).ok;
   const double t1 = seconds_since(t0), c1 = cpu_seconds(CLOCK_THREAD_CPUTIME_ID) - c0;
-  std::printf("  1 thread (element-law maxima, the default):  %d cases, wall %.3f s = %.4f ms per sea state, thread CPU %.4f ms per sea state (%zu ok)\n", n1,
+  std::printf("  1 thread (element-law maxima by the Gumbel rule, the default):  %d cases, wall %.3f s = %.4f ms per sea state, thread CPU %.4f ms per sea state (%zu ok)\n", n1,
               t1, 1e3 * t1 / n1, 1e3 * c1 / n1, ok);
   // Variants on the same subset, same run: a session of their own, the per-case time on this thread.
   auto time_variant = [&](const batch::BatchJob& variant, const char* label) {
@@ -79,6 +79,9 @@ int main(int argc, char** argv) {
     std::printf("  1 thread, %s: wall %.4f ms, thread CPU %.4f ms per sea state (%zu ok)\n", label, 1e3 * tv1 / n1,
                 1e3 * cv1 / n1, ok_variant);
   };
+  batch::BatchJob composite_job = job;  // the element-law integrals by response's composite rule
+  composite_job.options.element_maxima_quadrature = response::MaximaQuadrature::composite_legendre;
+  time_variant(composite_job, "element-law maxima by the composite rule of `response`");
   batch::BatchJob wave_job = job;  // without the slow drift (the fast path before fast_drift.hpp)
   wave_job.options.slow_drift = false;
   time_variant(wave_job, "no slow drift (--no-drift)");

@@ -71,6 +71,8 @@ BatchRunner::BatchRunner(const Design& design, BatchOptions options, const crite
   if (!options_.full_response && options_.response.linearisation.method != response::MooringLinearisation::tangent)
     throw InputError("<batch options>", "response.linearisation.method",
                      "the fast path keeps one tangent system per condition: the equivalent linearisation needs full_response");
+  if (!options_.full_response && element_law_maxima())
+    for (const MooringLine& line : design_.lines) line_laws_.emplace_back(line);
 }
 
 bool BatchRunner::element_law_maxima() const {
@@ -125,20 +127,23 @@ void BatchRunner::build_condition(ConditionModel& m) const {
     if (n_elements > 0) rows.bottomRows(n_elements) = response::element_coordinate_rows(m.equilibrium);
     m.row_count = static_cast<std::size_t>(rows.rows());
     response::TransferTable t = response::compute_transfer(*m.database, m.system, omega, rows);
-    const Eigen::Index nf = omega.size(), nq = t.output.rows();
+    const Eigen::Index nf = omega.size();
     const Eigen::Index nh = static_cast<Eigen::Index>(t.heading_count());
-    m.products.assign(static_cast<std::size_t>(nf * nh * 2 * nq), 0.0f);
+    m.pair_products.assign(static_cast<std::size_t>(nf * nh * 2 * kMotionPairs), 0.0);
     for (Eigen::Index f = 0; f < nf; ++f)
       for (Eigen::Index h = 0; h < nh; ++h) {
         const Eigen::Index next = h + 1 < nh ? h + 1 : (t.periodic ? 0 : -1);
-        const Complex* a = t.output.col(f * nh + h).data();
-        const Complex* b = next >= 0 ? t.output.col(f * nh + next).data() : nullptr;
-        float* p = m.products.data() + (f * nh + h) * 2 * nq;
-        for (Eigen::Index q = 0; q < nq; ++q) {
-          p[q] = static_cast<float>(std::norm(a[q]));
-          p[nq + q] = b ? static_cast<float>((a[q] * std::conj(b[q])).real()) : 0.0f;
-        }
+        const Vec6c& a = t.motion[static_cast<std::size_t>(f * nh + h)];
+        double* p = m.pair_products.data() + (f * nh + h) * 2 * kMotionPairs;
+        motion_pair_products(a, a, p);
+        if (next >= 0) motion_pair_products(a, t.motion[static_cast<std::size_t>(f * nh + next)], p + kMotionPairs);
       }
+    m.pair_coefficients.assign(m.row_count * kMotionPairs, 0.0);
+    for (Eigen::Index q = 0; q < rows.rows(); ++q) {
+      const Eigen::RowVectorXd r = rows.row(q);
+      const auto c = motion_pair_coefficients(r);
+      std::copy(c.begin(), c.end(), m.pair_coefficients.begin() + q * kMotionPairs);
+    }
     m.trapezoid_weight = Eigen::VectorXd::Zero(nf);
     for (Eigen::Index f = 0; f + 1 < nf; ++f) {
       const double h = 0.5 * (omega[f + 1] - omega[f]);
@@ -205,12 +210,13 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
   ws.density.resize(nf);
   ws.heading_a.assign(nh, 0.0);
   ws.heading_b.assign(nh, 0.0);
-  ws.y.resize(nq);
   ws.m0.assign(nq, 0.0);
   ws.m1.assign(nq, 0.0);
   ws.m2.assign(nq, 0.0);
   ws.m4.assign(nq, 0.0);
   ws.mean_shift.assign(nq, 0.0);
+  // The moments m0, m1, m2, m4 of the 21 motion pairs (wave frequency, then slow drift).
+  double pair_moments[4][kMotionPairs] = {};
 
   // The spectrum on the grid (no quadrature: alpha from the table) and its energy in range.
   const double alpha = scale_.alpha(c.gamma);
@@ -247,33 +253,43 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
   for (std::size_t h = 0; h < nh; ++h)
     if (ws.heading_a[h] != 0.0 || ws.heading_b[h] != 0.0) ws.active_headings.push_back(static_cast<int>(h));
 
-  // S_q(w) = S(w) sum_h (a_h P + b_h C), summed straight into the trapezoidal moments.
-  double* __restrict y = ws.y.data();
-  const float* table = m.products.data();
+  // S(w) sum_h (a_h P + b_h C) of each motion pair, summed straight into the trapezoidal moments.
+  const double* table = m.pair_products.data();
   for (std::size_t f = 0; f < nf; ++f) {
     const double s = ws.density[f];
     if (s == 0.0) continue;
-    std::fill(ws.y.begin(), ws.y.end(), 0.0);
+    double y[kMotionPairs] = {};
     for (int h : ws.active_headings) {
       const double a = ws.heading_a[static_cast<std::size_t>(h)], b = ws.heading_b[static_cast<std::size_t>(h)];
-      const float* __restrict p = table + (f * nh + static_cast<std::size_t>(h)) * 2 * nq;
-      const float* __restrict x = p + nq;
-      for (std::size_t q = 0; q < nq; ++q) y[q] += a * p[q] + b * x[q];
+      const double* __restrict p = table + (f * nh + static_cast<std::size_t>(h)) * 2 * kMotionPairs;
+      const double* __restrict x = p + kMotionPairs;
+      for (int e = 0; e < kMotionPairs; ++e) y[e] += a * p[e] + b * x[e];
     }
     const double w = omega[static_cast<Eigen::Index>(f)], w2 = w * w;
     const double k0 = m.trapezoid_weight[static_cast<Eigen::Index>(f)] * s, k1 = k0 * w, k2 = k0 * w2, k4 = k2 * w2;
-    for (std::size_t q = 0; q < nq; ++q) {
-      ws.m0[q] += k0 * y[q];
-      ws.m1[q] += k1 * y[q];
-      ws.m2[q] += k2 * y[q];
-      ws.m4[q] += k4 * y[q];
+    for (int e = 0; e < kMotionPairs; ++e) {
+      pair_moments[0][e] += k0 * y[e];
+      pair_moments[1][e] += k1 * y[e];
+      pair_moments[2][e] += k2 * y[e];
+      pair_moments[3][e] += k4 * y[e];
     }
   }
   // Slow drift (Newman) and the linearised mean drift (fast_drift.hpp).
   if (m.drift.enabled)
     add_slow_drift(m.drift, m.headings, c.hs_m, c.tp_s, c.gamma, alpha, mean, spreading_.offsets(c.spreading),
-                   c.spreading.rfind("two-direction", 0) == 0, ws.drift, ws.m0.data(), ws.m1.data(), ws.m2.data(),
-                   ws.m4.data(), ws.mean_shift.data());
+                   c.spreading.rfind("two-direction", 0) == 0, ws.drift, pair_moments[0], pair_moments[1],
+                   pair_moments[2], pair_moments[3], ws.mean_shift.data());
+  // Each row's moments: the quadratic form of its row in the pair moments (>= 0 but for round-off).
+  for (std::size_t q = 0; q < nq; ++q) {
+    const double* c = m.pair_coefficients.data() + q * kMotionPairs;
+    double mk[4] = {0, 0, 0, 0};
+    for (int e = 0; e < kMotionPairs; ++e)
+      for (int k = 0; k < 4; ++k) mk[k] += c[e] * pair_moments[k][e];
+    ws.m0[q] = std::max(0.0, mk[0]);
+    ws.m1[q] = std::max(0.0, mk[1]);
+    ws.m2[q] = std::max(0.0, mk[2]);
+    ws.m4[q] = std::max(0.0, mk[3]);
+  }
   const std::size_t n_reported = m.quantities.size(), n_lines = m.equilibrium.lines.size();
   const bool element_law = nq > n_reported;
   auto moments_of = [&ws](std::size_t row) { return statistics::SpectralMoments{ws.m0[row], ws.m1[row], ws.m2[row], ws.m4[row]}; };
@@ -287,7 +303,8 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
       // drift shift), mapped through the law.
       const std::size_t row = n_reported + static_cast<std::size_t>(quantity.index) + (line ? 0 : n_lines);
       response::apply_element_law_maxima(design_.lines, design_.jetty.fenders, m.equilibrium, row - n_reported, moments_of(row),
-                                         options_.statistics, ws.statistics[q], ws.mean_shift[row]);
+                                         options_.statistics, ws.statistics[q], ws.mean_shift[row],
+                                         {&line_laws_, options_.element_maxima_quadrature});
     }
   }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "moorspec/batch/fast_sea_state.hpp"
+#include "moorspec/batch/motion_pairs.hpp"
 
 namespace moorspec::batch {
 
@@ -47,7 +48,7 @@ FastDrift build_fast_drift(const HydroDatabase& db, const response::MotionSystem
   out.omega0 = lo;
   out.nh = headings.heading_count();
   out.nq = static_cast<std::size_t>(rows.rows());
-  const std::size_t nj = 2 * out.n - 1, nh = out.nh, nq = out.nq;
+  const std::size_t nj = 2 * out.n - 1, nh = out.nh, nq = out.nq, np = kMotionPairs;
   out.trapezoid.assign(out.n, out.step);
   out.trapezoid.front() = out.trapezoid.back() = 0.5 * out.step;
 
@@ -90,21 +91,38 @@ FastDrift build_fast_drift(const HydroDatabase& db, const response::MotionSystem
   if (!(wn_max > 0)) throw ModelError("fast slow drift: no finite horizontal natural period");
   const double mu_top = 2.0 * wn_max;
   out.n_mu = static_cast<std::size_t>(std::ceil(mu_top / out.step)) + 2;
+  // The kernels are of the 21 motion pairs (motion_pairs.hpp), not of the rows: the LF solve runs
+  // for the rows e_i and e_i + e_j, whose spectra give G_ii and G_ij = (S_i+j - G_ii - G_jj) / 2.
+  Eigen::MatrixXd pair_rows = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(np), 6);
+  for (int e = 0; e < kMotionPairs; ++e) {
+    pair_rows(e, kMotionPair.i[e]) = 1.0;
+    pair_rows(e, kMotionPair.j[e]) = 1.0;
+  }
   Eigen::VectorXd mu;
   std::vector<Eigen::MatrixXd> g(6);
   for (int e = 0; e < 3; ++e) {
     Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
     s(e, e) = 1.0;
-    g[e] = lf_spectra(db, system, modes, rows, s, out.step, out.n_mu, mu_top, o.drift, &mu);
+    g[e] = lf_spectra(db, system, modes, pair_rows, s, out.step, out.n_mu, mu_top, o.drift, &mu);
   }
   for (int e = 3; e < 6; ++e) {
     // |H_p + H_r|^2 (never clipped at 0) minus the two diagonal terms: 2 Re(H_p conj H_r).
     Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
     const int p = kEntryP[e], r = kEntryR[e];
     s(p, p) = s(r, r) = s(p, r) = s(r, p) = 1.0;
-    g[e] = lf_spectra(db, system, modes, rows, s, out.step, out.n_mu, mu_top, o.drift, nullptr) - g[p] - g[r];
+    g[e] = lf_spectra(db, system, modes, pair_rows, s, out.step, out.n_mu, mu_top, o.drift, nullptr) - g[p] - g[r];
   }
-  out.kernel.assign(4 * out.n_mu * 6 * nq, 0.0);
+  int diagonal[6] = {};
+  for (int e = 0; e < kMotionPairs; ++e)
+    if (kMotionPair.i[e] == kMotionPair.j[e]) diagonal[kMotionPair.i[e]] = e;
+  for (auto& ge : g) {
+    const Eigen::MatrixXd spectra = ge;
+    for (int e = 0; e < kMotionPairs; ++e) {
+      const int i = kMotionPair.i[e], j = kMotionPair.j[e];
+      if (i != j) ge.row(e) = 0.5 * (spectra.row(e) - spectra.row(diagonal[i]) - spectra.row(diagonal[j]));
+    }
+  }
+  out.kernel.assign(4 * out.n_mu * 6 * np, 0.0);
   for (Eigen::Index j = 0; j < mu.size(); ++j) {
     // trapezoidal weight of node j (the moments of the full path: response::row_moments)
     const double wj = 0.5 * ((j + 1 < mu.size() ? mu[j + 1] - mu[j] : 0.0) + (j > 0 ? mu[j] - mu[j - 1] : 0.0));
@@ -116,9 +134,9 @@ FastDrift build_fast_drift(const HydroDatabase& db, const response::MotionSystem
       for (const auto& [mm, phi] : {std::pair<std::size_t, double>{m, 1.0 - t}, std::pair<std::size_t, double>{m + 1, t}}) {
         if (mm >= out.n_mu || phi == 0.0) continue;
         for (int e = 0; e < 6; ++e) {
-          double* kk = out.kernel.data() + ((static_cast<std::size_t>(k) * out.n_mu + mm) * 6 + static_cast<std::size_t>(e)) * nq;
+          double* kk = out.kernel.data() + ((static_cast<std::size_t>(k) * out.n_mu + mm) * 6 + static_cast<std::size_t>(e)) * np;
           const double c = wj * powers[k] * phi;
-          for (std::size_t q = 0; q < nq; ++q) kk[q] += c * g[static_cast<std::size_t>(e)](static_cast<Eigen::Index>(q), j);
+          for (std::size_t q = 0; q < np; ++q) kk[q] += c * g[static_cast<std::size_t>(e)](static_cast<Eigen::Index>(q), j);
         }
       }
   }
@@ -134,7 +152,7 @@ void add_slow_drift(const FastDrift& dr, const response::TransferTable& headings
                     bool independent_directions, FastDriftWorkspace& ws, double* m0, double* m1, double* m2, double* m4,
                     double* mean_shift, Eigen::Vector3d* mean_drift) {
   if (!dr.enabled) return;
-  const std::size_t n = dr.n, nh = dr.nh, nq = dr.nq, n_mu = dr.n_mu;
+  const std::size_t n = dr.n, nh = dr.nh, nq = dr.nq, n_mu = dr.n_mu, np = kMotionPairs;
   ws.density.resize(n);
   ws.coeff_mean.assign(nh, 0.0);
   ws.coeff_a.assign(nh, 0.0);
@@ -228,8 +246,8 @@ void add_slow_drift(const FastDrift& dr, const response::TransferTable& headings
       for (std::size_t e = 0; e < 6; ++e) {
         const double s = ws.force[m * 6 + e];
         if (s == 0.0) continue;
-        const double* __restrict kk = dr.kernel.data() + ((k * n_mu + m) * 6 + e) * nq;
-        for (std::size_t q = 0; q < nq; ++q) out[q] += s * kk[q];
+        const double* __restrict kk = dr.kernel.data() + ((k * n_mu + m) * 6 + e) * np;
+        for (std::size_t q = 0; q < np; ++q) out[q] += s * kk[q];
       }
   }
 }

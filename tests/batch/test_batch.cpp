@@ -52,9 +52,10 @@ constexpr double kGridConvergenceRelTol = 2e-3;
 // Element-law maxima follow sigma through the laws with an elasticity of at most 2 (measured 1.6
 // in tests/optimise/test_spectral_evaluator for the same berth): the grid bound x 2.
 constexpr double kGridElementMaximaRelTol = 2 * kGridConvergenceRelTol;
-// Same grid: the single-precision alpha table (float eps 6e-8) and the summation order differ;
-// measured 3e-9. No derivation of 1e-6.
-constexpr double kSinglePrecisionTableRelTol = 1e-6;
+// Same grid: the summation order differs (double tables of the 21 motion pairs since
+// 2026-12-25; measured 1.8e-15 for the case used, gamma 2 on a node of the alpha table; with
+// the former single-precision row tables it was 3e-9). 1e-12: round-off of sums of ~1e4 terms.
+constexpr double kSameGridAlgebraRelTol = 1e-12;
 // Fast drift vs Newman full path: "the measured worst rounded up" (docs/batch.md); measured again
 // 2.1e-3 (means), 7.2e-3 (std, 3-h max), 6.5e-3 (LF sigma).
 constexpr double kDriftMeanRelTol = 3e-3;
@@ -139,8 +140,9 @@ TEST_CASE("fast path equals response::analyse without drift for the same case") 
 }
 
 TEST_CASE("fast path algebra equals the library's spectra on the batch's own grid") {
-  // Same grid, same transfer functions: only the P/C heading algebra, the tabulated alpha, the
-  // single-precision table and the moment summation differ from response_spectra + row_moments.
+  // Same grid, same transfer functions: only the P/C heading algebra (of the 21 motion pairs,
+  // each row's moments their quadratic form), the tabulated alpha and the summation order differ
+  // from response_spectra + row_moments.
   const auto& s = session();
   batch::CaseWorkspace ws;
   const batch::SeaCase& c = s.cases()[1];
@@ -155,7 +157,8 @@ TEST_CASE("fast path algebra equals the library's spectra on the batch's own gri
     if (mo.m0 == 0) continue;
     worst = std::max({worst, rel(fast[q].moments.m0, mo.m0), rel(fast[q].moments.m2, mo.m2), rel(fast[q].moments.m4, mo.m4)});
   }
-  CHECK(worst < kSinglePrecisionTableRelTol);
+  WARN("fast path algebra against response_spectra on the same grid: worst relative moment " << worst);
+  CHECK(worst < kSameGridAlgebraRelTol);
 }
 
 TEST_CASE("results do not depend on the thread count; shards merge to the serial file byte for byte") {

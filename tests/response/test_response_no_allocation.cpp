@@ -2,8 +2,9 @@
 // the C allocation functions (Eigen's dynamic matrices allocate with std::malloc, not new; glibc's
 // __libc_* entry points do the work) and counts every heap allocation while a flag is set. The
 // per-sea-state hot loop of a batch (response spectra into a caller-owned SpectrumWorkspace,
-// spectral moments per quantity, eq. 6.3-6.5 statistics; response/response.hpp) must add zero
-// allocations after one warm-up call.
+// spectral moments per quantity, eq. 6.3-6.5 statistics; response/response.hpp) and the batch fast
+// path's statistics of a case (batch/batch.hpp, with slow drift and element-law maxima) must add
+// zero allocations after one warm-up call.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -71,7 +72,9 @@ void operator delete[](void* p, std::align_val_t) noexcept { free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { free(p); }
 
+#include "moorspec/batch/session.hpp"
 #include "moorspec/response/response.hpp"
+#include "test_paths.hpp"
 
 using namespace moorspec;
 using namespace moorspec::response;
@@ -122,6 +125,42 @@ TEST_CASE("the per-sea-state loop (spectra, moments, statistics) allocates nothi
   REQUIRE(ws.spectra.cols() == 200);
   const long n = allocations_in([&] {
     for (int i = 0; i < 1000; ++i) one_sea_state();
+  });
+  CHECK(n == 0);
+  CHECK(std::isfinite(checksum));
+  CHECK(checksum > 0);
+}
+
+TEST_CASE("the batch fast path's statistics of a sea state allocate nothing after warm-up", "[batch][alloc]") {
+  // BatchRunner::statistics: JONSWAP on the condition's grid, spreading weights, the moments of
+  // every quantity and element coordinate, Newman slow drift and the linearised mean drift, the
+  // eq. 6.3-6.5 statistics and the element-law maxima (tabulated line laws, the Gumbel rule) into
+  // the caller's CaseWorkspace (docs/batch.md). The outcome (measures, criteria: strings) is
+  // output and allocates; the statistics must not.
+  std::vector<batch::SeaCase> cases;
+  for (int i = 0; i < 6; ++i) {
+    batch::SeaCase c;
+    c.row = i + 1;
+    c.id = std::to_string(i + 1);
+    c.hs_m = 0.4 + 0.3 * i;
+    c.tp_s = 11.0 + 1.5 * i;
+    c.direction_deg = 170.0 + 8.0 * i;
+    c.spreading = i % 2 ? "cos2s:15:9" : "none";
+    cases.push_back(c);
+  }
+  batch::BatchJob job;
+  job.design_file = test::source_path("designs/withnell-bay/design.json");
+  job.options.hydro = test::source_path("hydro");
+  const batch::BatchSession session(job, cases);
+  batch::CaseWorkspace ws;
+  double checksum = 0.0;
+  auto all_cases = [&] {
+    for (const auto& c : cases)
+      for (const auto& q : session.runner().statistics(c, ws)) checksum += q.max_duration;
+  };
+  all_cases();  // warm-up: sizes the workspace, the maxima table and the Gumbel rule once
+  const long n = allocations_in([&] {
+    for (int i = 0; i < 20; ++i) all_cases();
   });
   CHECK(n == 0);
   CHECK(std::isfinite(checksum));

@@ -6,12 +6,14 @@
 // natural modes, the transfer functions H_q(w, beta) of every output quantity on a fixed frequency
 // grid (uniform step over the database range, refined at the moored resonances as the response
 // solver does), and from them the real products
-//     P_q(w, h) = |H_q(w, beta_h)|^2,   C_q(w, h) = Re(H_q(w, beta_h) conj H_q(w, beta_h+1)).
+//     P_q(w, h) = |H_q(w, beta_h)|^2,   C_q(w, h) = Re(H_q(w, beta_h) conj H_q(w, beta_h+1)),
+// kept as the 21 products of the six motions from which every row's follow (motion_pairs.hpp).
 // A sea component at heading beta between beta_h and beta_h+1 (weight t on h+1) has
 // |(1 - t) H_h + t H_h+1|^2 = (1 - t)^2 P_h + t^2 P_h+1 + 2 t (1 - t) C_h, so per case only the
 // spreading weights are folded into per-heading coefficients a_h, b_h and
 //     S_q(w) = S(w) sum_h (a_h P_q(w, h) + b_h C_q(w, h))
-// is summed into the spectral moments; the statistics are response::quantity_statistics
+// is summed into the spectral moments (of the 21 motion pairs; each row's moments are their
+// quadratic form at the end); the statistics are response::quantity_statistics
 // (eq. 6.3-6.5). The sea state costs no quadrature (fast_sea_state.hpp).
 //
 // Line and fender maxima as `moorspec response` (BatchOptions::response.linearisation.maxima,
@@ -36,7 +38,10 @@
 #include "moorspec/batch/cases.hpp"
 #include "moorspec/batch/fast_drift.hpp"
 #include "moorspec/batch/fast_sea_state.hpp"
+#include "moorspec/batch/motion_pairs.hpp"
 #include "moorspec/criteria/criteria.hpp"
+#include "moorspec/mooring/line_law_table.hpp"
+#include "moorspec/response/element_maxima.hpp"
 #include "moorspec/response/response.hpp"
 
 namespace moorspec::batch {
@@ -66,6 +71,11 @@ struct BatchOptions {
   /// Options of the full path; of the fast path only `linearisation.maxima` (the fast path is
   /// tangent: `linearisation.method` must stay tangent unless full_response).
   response::ResponseOptions response;
+  /// Fast path, element-law maxima: the quadrature of their integrals. The Gumbel rule
+  /// (response/element_maxima.hpp) costs ~1/8 of the composite reference `response` uses, with a
+  /// residual against it below 2e-4 on the knotted rope laws (10 % of the grid tolerance of
+  /// docs/batch.md; tests/response/test_element_maxima.cpp).
+  response::MaximaQuadrature element_maxima_quadrature = response::MaximaQuadrature::gumbel_rule;
   int threads = 1;                     ///< worker threads (>= 1)
 };
 
@@ -86,17 +96,20 @@ struct ConditionModel {
   std::size_t row_count = 0;
   response::TransferTable headings;            ///< grid and heading set (transfer values dropped)
   Eigen::VectorXd trapezoid_weight;            ///< node weights of the trapezoidal rule [rad/s]
-  /// products[((f * n_heading + h) * 2 + k) * n_q + q]: k = 0 P_q(w_f, h), k = 1 C_q(w_f, h) (h + 1
-  /// wraps if periodic). Single precision (relative 6e-8, far below the grid error): the per-case
-  /// sum is memory-bound, and float halves the bytes read per case.
-  std::vector<float> products;
+  /// pair_products[((f * n_heading + h) * 2 + k) * 21 + e]: the motion pairs of motion_pairs.hpp,
+  /// k = 0 P_e(w_f, h) = Re(xi_i conj xi_j) at heading h, k = 1 the symmetrised products of
+  /// headings h and h + 1 (wrapping if periodic; 0 past the last). Every row's P_q and C_q are
+  /// sum_e c_e(r_q) of these, so the per-case sum runs over 21 pairs, not over the rows.
+  std::vector<double> pair_products;
+  /// pair_coefficients[q * 21 + e] = c_e(r_q) of each row (quantities, then element coordinates).
+  std::vector<double> pair_coefficients;
   /// Slow and mean drift tables (fast_drift.hpp); disabled without drift data or slow_drift.
   FastDrift drift;
 };
 
 /// Per-thread buffers of the fast path (sized on first use; nothing allocates per case after).
 struct CaseWorkspace {
-  std::vector<double> density, heading_a, heading_b, y, m0, m1, m2, m4;
+  std::vector<double> density, heading_a, heading_b, m0, m1, m2, m4;
   std::vector<int> active_headings;
   std::vector<criteria::QuantityExtreme> extremes;
   std::vector<response::QuantityStatistics> statistics;
@@ -165,6 +178,9 @@ class BatchRunner {
   std::map<std::pair<double, double>, std::unique_ptr<ConditionModel>> conditions_;
   JonswapScaleTable scale_;
   SpreadingTable spreading_;
+  /// The lines' tension laws tabulated once (fast path with element-law maxima): the line lengths
+  /// are held in every condition, so one table per line serves them all.
+  std::vector<LineLawTable> line_laws_;
 };
 
 /// The fixed frequency grid of a condition: uniform step over [omega_min, omega_max] plus the

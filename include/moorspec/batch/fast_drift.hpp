@@ -12,7 +12,8 @@
 //     solve and grid) driven by unit force cross-spectra gives G_q,pr(mu) = Re(H_qp conj H_qr)
 //     terms; folded with the linear interpolation of the force spectrum between its samples
 //     mu_m = m dw and the trapezoidal weights, K^k_m,pr,q = sum_j w_j mu_j^k phi_m(mu_j) G_q,pr(mu_j),
-//     so that the LF moments are m_k,q = sum_m sum_pr S_F,pr(mu_m) K^k_m,pr,q;
+//     so that the LF moments are m_k,q = sum_m sum_pr S_F,pr(mu_m) K^k_m,pr,q (the kernels are
+//     kept for the 21 motion pairs, motion_pairs.hpp, and each row's follow from them);
 //   - the mean offset per unit mean drift force: R = quantity_rows * (C + K)^-1 (surge, sway, yaw
 //     columns), the linearised effect of the mean drift in the statics on each quantity's mean.
 // Per case: the pair weights of the spreading (every pair of directions of a spread system at its
@@ -61,7 +62,9 @@ struct FastDrift {
   std::vector<double> trapezoid;  ///< n: trapezoidal weights of the wave-frequency grid [rad/s]
   std::vector<double> d;          ///< (i * nh + h) * 3 + p: D_h,p(w_i)
   std::vector<double> a, x;       ///< (j * nh + h) * 6 + e: A_h, X_h at w_0 + j dw / 2 (e: 00 11 22 01 02 12)
-  std::vector<double> kernel;     ///< ((k * n_mu + m) * 6 + e) * nq + q, k = 0, 1, 2, 4 -> 0..3
+  /// ((k * n_mu + m) * 6 + e) * 21 + pair, k = 0, 1, 2, 4 -> 0..3: kernels of the 21 motion pairs
+  /// (motion_pairs.hpp), from which every row's follow by its pair coefficients.
+  std::vector<double> kernel;
   std::vector<double> mean_per_force;  ///< q * 3 + p: R [unit / N or unit / (N m)]
 };
 
@@ -76,8 +79,9 @@ struct FastDriftWorkspace {
   std::vector<int> active;
 };
 
-/// Adds the slow drift of one case: the LF moments to m0, m1, m2, m4 and the linearised mean
-/// drift offset to mean_shift (each of size nq). `offsets` as SpreadingTable gives them;
+/// Adds the slow drift of one case: the LF moments of the 21 motion pairs to m0, m1, m2, m4 (size
+/// 21; a row's moments are sum_e c_e(r) m_k,e) and the linearised mean drift offset of each row to
+/// mean_shift (size nq). `offsets` as SpreadingTable gives them;
 /// `independent_directions` for a two-direction split. `mean_drift` receives F (surge, sway, yaw
 /// [N, N, N m]) when non-null.
 void add_slow_drift(const FastDrift& drift, const response::TransferTable& headings, double hs_m, double tp_s,
