@@ -26,6 +26,71 @@ namespace {
 
 constexpr double kRho = units::rho_seawater_kg_m3, kG = units::gravity_m_s2;
 
+// Measured values below: build/test_bem_mean_drift -s on 2026-12-25 (worst over each loop).
+// body_flow re-evaluates the solver's own influence integrals from its source strengths: round-off
+// and the dense solve's residual (measured 1.8e-15 of max |phi| and 3.5e-11 in normal velocity per
+// unit body velocity).
+constexpr double kBodyFlowPotentialRel = 1e-9;
+constexpr double kNeumannResidualAbs = 1e-9;
+// Fixed spheroid, 12 x 36 half mesh, near vs far field (docs/mean-drift.md sec. 3): the force gap
+// shrank from <= 5 % (8 x 24) to <= 3.5 % of |F| (measured 3.7 % here); yaw within 5 % of the
+// moment or 1 % of |F| a where the moment is small (measured at 0.65 of that bound). Discretisation
+// residuals; the bounds are the coarser mesh's level.
+constexpr double kFixedNearFarForceRel = 0.05;
+constexpr double kFixedNearFarYawRel = 0.05;
+constexpr double kFixedNearFarYawLeverRel = 0.01;
+// Zero by symmetric incidence (head/beam seas, body of revolution in head seas): round-off only
+// (measured 3.0e-14 of |F| a, 1e-14 of |F|).
+constexpr double kSymmetricIncidenceZeroRel = 1e-9;
+// Fixed body moved by d: the far and near fields obey M(origin) = M(body) + (d x F)_z and keep F.
+// Measured 2.5e-12 in F and 1.7e-12 of 4 |F| in M: round-off, far inside the 1e-6 quoted in
+// docs/mean-drift.md, which has no derivation.
+constexpr double kFixedTranslationIdentityRel = 1e-6;
+// Body of revolution (48-gon cylinder, 12 x 12): the drift is the same for every heading, along it
+// and without yaw. Measured 2.4e-13 in |F|, 1.6e-15 in direction and 1e-13 of |F| in yaw (the
+// polygon's departure from a circle does not show at headings 0 and 1 rad); no derivation of 1e-3.
+constexpr double kRevolutionHeadingInvarianceRel = 1e-3;
+constexpr double kRevolutionDirectionRel = 1e-3;
+constexpr double kRevolutionYawRel = 1e-3;
+// Waterline length after FlatPanel projection against the raw .gdf edges: projection moves warped
+// vertices by up to ~1 % of a panel (docs/mean-drift.md sec. 3), the length much less (measured
+// 1.6e-5). No derivation of 1e-3.
+constexpr double kWaterlineLengthRel = 1e-3;
+// Builder's free-floating far field, body moved by d (every matrix about the origin changes):
+// measured 5.4e-11 of |F| (docs/mean-drift.md quotes 1e-5, no derivation). The absolute floor only
+// matters where |F| vanishes (none of these entries: smallest |F| 55 N/m^2); origin not recorded.
+constexpr double kBuilderTranslationIdentityRel = 1e-5;
+constexpr double kSymmetryZeroFloor_N_m2 = 1e-9;
+// The motions must matter: free-floating sway drift differs from the fixed body's by more than
+// this (measured 99.5 %). No derivation of 5 %.
+constexpr double kFreeVersusFixedMinRel = 0.05;
+// xi = 0: the free near field adds exact zeros to the fixed one; round-off only (measured 0).
+constexpr double kZeroMotionRoundOffRel = 1e-12;
+// Free motions of the moved body against the rigid-body transformation of the centred body's:
+// two 6 x 6 solves with different conditioning (measured 2.8e-13).
+constexpr double kMotionTransformRel = 1e-6;
+// Free-floating near field, body moved by d: measured 1.1e-11 of |F| (docs/mean-drift.md quotes
+// 1e-5, no derivation).
+constexpr double kFreeNearTranslationIdentityRel = 1e-5;
+// Free-floating spheroid, near vs far field (docs/mean-drift.md sec. 3: worst over 15 cases
+// 2.7 % force and 2.4 % yaw on the 12 x 36 mesh, 1.0 % and 0.55 % after 1/n extrapolation;
+// measured here 2.74 %, 1.04 %, 2.36 %, 0.55 %). No derivation of the bounds beyond these.
+constexpr double kFreeFineMeshForceGapRel = 0.035;
+constexpr double kFreeExtrapolatedForceGapRel = 0.015;
+constexpr double kFreeFineMeshYawGapRel = 0.03;
+constexpr double kFreeExtrapolatedYawGapRel = 0.008;
+// "Converging (or already at the noise level)": the finer mesh may not be worse by more than 0.1 %
+// of |F_fixed| (measured: force always improved, yaw worse by at most 0.045 %). No derivation.
+constexpr double kConvergenceNoiseRel = 1e-3;
+// Yaw "well above the noise" (5 % of |F_fixed| a, docs/mean-drift.md): there the extrapolated near
+// field is within 10 % of the far field (measured 8.1 %; a wrong lever arm or phase misses by far
+// more: the terms are 5x the total).
+constexpr double kYawAboveNoiseLeverRel = 0.05;
+constexpr double kExtrapolatedYawRel = 0.1;
+// Pinkster's arrangement vs the total: hydrostatic discretisation (mesh divergence forms, waterline
+// sums at edge midpoints), measured 0.25 % in docs/mean-drift.md and 0.23 % (yaw) here.
+constexpr double kPinksterVersusTotalRel = 4e-3;
+
 // Half-immersed prolate spheroid x^2/a^2 + (y^2 + z^2)/b^2 = 1, z <= 0: the hemisphere mesh of
 // radius b stretched along x, shifted by `offset` (x, y). Smooth, ship-like (a/b = 4) and not
 // axisymmetric about z, so oblique seas give a yaw moment.
@@ -106,8 +171,8 @@ TEST_CASE("body flow reproduces the solver's potentials and the Neumann conditio
       worst_vn = std::max(worst_vn, std::abs(vn - gn[p][j]));
     }
     INFO("mode " << j + 1 << " potential " << worst_phi << " normal velocity " << worst_vn);
-    CHECK(worst_phi < 1e-9 * r.radiation_potential_m.col(j).cwiseAbs().maxCoeff());
-    CHECK(worst_vn < 1e-9 * (j < 3 ? 1.0 : 4.0));
+    CHECK(worst_phi < kBodyFlowPotentialRel * r.radiation_potential_m.col(j).cwiseAbs().maxCoeff());
+    CHECK(worst_vn < kNeumannResidualAbs * (j < 3 ? 1.0 : 4.0));
   }
 }
 
@@ -142,14 +207,14 @@ TEST_CASE("mean drift, fixed spheroid: far field equals near field in finite and
                   << ", " << far.sway_N_m2 / s << ", " << far.yaw_Nm_m2 / s << ") near (" << near.surge_N_m2 / s << ", "
                   << near.sway_N_m2 / s << ", " << near.yaw_Nm_m2 / s << ") rho g A^2 [m, m, m^2]");
         CHECK(f > 0.0);
-        CHECK(df < 0.05 * f);
+        CHECK(df < kFixedNearFarForceRel * f);
         // Yaw: the near-field moment sums lever-arm contributions of size |F| a; its discretisation
         // error is of order 1 % of |F| a (it moved by 0.2-0.8 % of |F| a between the two meshes,
         // towards the far field). Within 5 % of the moment, or 1 % of |F| a where it is small.
-        CHECK(std::abs(far.yaw_Nm_m2 - near.yaw_Nm_m2) < std::max(0.05 * std::abs(far.yaw_Nm_m2), 0.01 * f * a));
-        if (b == 0 || b == 2) CHECK(std::abs(far.yaw_Nm_m2) < 1e-9 * f * a);  // symmetric incidence
-        if (b == 0) CHECK(std::abs(far.sway_N_m2) < 1e-9 * f);
-        if (b == 2) CHECK(std::abs(far.surge_N_m2) < 1e-9 * f);
+        CHECK(std::abs(far.yaw_Nm_m2 - near.yaw_Nm_m2) < std::max(kFixedNearFarYawRel * std::abs(far.yaw_Nm_m2), kFixedNearFarYawLeverRel * f * a));
+        if (b == 0 || b == 2) CHECK(std::abs(far.yaw_Nm_m2) < kSymmetricIncidenceZeroRel * f * a);  // symmetric incidence
+        if (b == 0) CHECK(std::abs(far.sway_N_m2) < kSymmetricIncidenceZeroRel * f);
+        if (b == 2) CHECK(std::abs(far.surge_N_m2) < kSymmetricIncidenceZeroRel * f);
       }
     }
   }
@@ -172,13 +237,13 @@ TEST_CASE("mean drift yaw moment: translating the body adds d x F (far field and
   const double f = std::hypot(m0.surge_N_m2, m0.sway_N_m2);
   INFO("centred " << m0.surge_N_m2 << " " << m0.sway_N_m2 << " " << m0.yaw_Nm_m2 << " moved " << m1.surge_N_m2 << " "
                   << m1.sway_N_m2 << " " << m1.yaw_Nm_m2);
-  CHECK(m1.surge_N_m2 == Approx(m0.surge_N_m2).epsilon(1e-6));
-  CHECK(m1.sway_N_m2 == Approx(m0.sway_N_m2).epsilon(1e-6));
+  CHECK(m1.surge_N_m2 == Approx(m0.surge_N_m2).epsilon(kFixedTranslationIdentityRel));
+  CHECK(m1.sway_N_m2 == Approx(m0.sway_N_m2).epsilon(kFixedTranslationIdentityRel));
   const double expected = m0.yaw_Nm_m2 + d.x() * m0.sway_N_m2 - d.y() * m0.surge_N_m2;
-  CHECK(std::abs(m1.yaw_Nm_m2 - expected) < 1e-6 * f * 4.0);
+  CHECK(std::abs(m1.yaw_Nm_m2 - expected) < kFixedTranslationIdentityRel * f * 4.0);
   const MeanDrift n0 = mean_drift_near_field_fixed(centred, green, r0, 0);
   const MeanDrift n1 = mean_drift_near_field_fixed(moved, green, r1, 0);
-  CHECK(std::abs(n1.yaw_Nm_m2 - (n0.yaw_Nm_m2 + d.x() * n0.sway_N_m2 - d.y() * n0.surge_N_m2)) < 1e-6 * f * 4.0);
+  CHECK(std::abs(n1.yaw_Nm_m2 - (n0.yaw_Nm_m2 + d.x() * n0.sway_N_m2 - d.y() * n0.surge_N_m2)) < kFixedTranslationIdentityRel * f * 4.0);
 }
 
 TEST_CASE("mean drift of a body of revolution: same for every heading, along it, no yaw", "[bem][drift]") {
@@ -191,11 +256,11 @@ TEST_CASE("mean drift of a body of revolution: same for every heading, along it,
     const MeanDrift f0 = mean_drift_far_field(solver, r, 0), f1 = mean_drift_far_field(solver, r, 1);
     const double n0 = std::hypot(f0.surge_N_m2, f0.sway_N_m2), n1 = std::hypot(f1.surge_N_m2, f1.sway_N_m2);
     CHECK(f0.surge_N_m2 > 0.0);  // pushed along the wave direction
-    CHECK(std::abs(f0.sway_N_m2) < 1e-9 * n0);
-    CHECK(n1 == Approx(n0).epsilon(1e-3));
-    CHECK(std::atan2(f1.sway_N_m2, f1.surge_N_m2) == Approx(1.0).epsilon(1e-3));
-    CHECK(std::abs(f0.yaw_Nm_m2) < 1e-3 * n0);
-    CHECK(std::abs(f1.yaw_Nm_m2) < 1e-3 * n0);
+    CHECK(std::abs(f0.sway_N_m2) < kSymmetricIncidenceZeroRel * n0);
+    CHECK(n1 == Approx(n0).epsilon(kRevolutionHeadingInvarianceRel));
+    CHECK(std::atan2(f1.sway_N_m2, f1.surge_N_m2) == Approx(1.0).epsilon(kRevolutionDirectionRel));
+    CHECK(std::abs(f0.yaw_Nm_m2) < kRevolutionYawRel * n0);
+    CHECK(std::abs(f1.yaw_Nm_m2) < kRevolutionYawRel * n0);
   }
 }
 
@@ -234,7 +299,7 @@ TEST_CASE("waterline edges of a real (warped) mesh are all found", "[bem][drift]
   CHECK(static_cast<int>(edges.size()) == 2 * raw);
   double length = 0.0;
   for (const auto& e : edges) length += e.length_m;
-  CHECK(length == Approx(2 * raw_length).epsilon(1e-3));  // both sides of the hull
+  CHECK(length == Approx(2 * raw_length).epsilon(kWaterlineLengthRel));  // both sides of the hull
 }
 
 TEST_CASE("free-floating drift through the builder: translating the body adds d x F to the yaw moment", "[bem][drift]") {
@@ -262,9 +327,9 @@ TEST_CASE("free-floating drift through the builder: translating the body adds d 
     const double f = std::hypot(fx, fy);
     INFO("entry " << i << ": centred (" << fx << ", " << fy << ", " << mz << ") moved (" << tb.values[i][0].real() << ", "
                   << tb.values[i][1].real() << ", " << tb.values[i][5].real() << ")");
-    CHECK(std::abs(tb.values[i][0].real() - fx) < 1e-5 * f + 1e-9);
-    CHECK(std::abs(tb.values[i][1].real() - fy) < 1e-5 * f + 1e-9);
-    CHECK(std::abs(tb.values[i][5].real() - (mz + d.x() * fy - d.y() * fx)) < 1e-5 * f * 4.0 + 1e-9);
+    CHECK(std::abs(tb.values[i][0].real() - fx) < kBuilderTranslationIdentityRel * f + kSymmetryZeroFloor_N_m2);
+    CHECK(std::abs(tb.values[i][1].real() - fy) < kBuilderTranslationIdentityRel * f + kSymmetryZeroFloor_N_m2);
+    CHECK(std::abs(tb.values[i][5].real() - (mz + d.x() * fy - d.y() * fx)) < kBuilderTranslationIdentityRel * f * 4.0 + kSymmetryZeroFloor_N_m2);
   }
   // And the motions matter: free-floating drift differs from the fixed body's.
   PanelSolverOptions so;
@@ -275,7 +340,7 @@ TEST_CASE("free-floating drift through the builder: translating the body adds d 
   std::size_t i_omega = a.database.omega_rad_s[0] < a.database.omega_rad_s[1] ? 0 : 1;  // omega of k = 0.4
   const Vec6c free40 = ta.values[a.database.flat_index(i_omega, 1)];
   INFO("fixed sway " << fixed.sway_N_m2 << " free " << free40[1].real());
-  CHECK(std::abs(free40[1].real() - fixed.sway_N_m2) > 0.05 * std::abs(fixed.sway_N_m2));
+  CHECK(std::abs(free40[1].real() - fixed.sway_N_m2) > kFreeVersusFixedMinRel * std::abs(fixed.sway_N_m2));
 }
 
 TEST_CASE("free near field with no motion is the fixed near field", "[bem][drift]") {
@@ -290,13 +355,13 @@ TEST_CASE("free near field with no motion is the fixed near field", "[bem][drift
       const MeanDrift free = mean_drift_near_field_free(solver, *green, r, b, Vec6c::Zero(), Mat6::Identity(), &t);
       const MeanDrift fixed = mean_drift_near_field_fixed(solver, *green, r, b);
       const double f = std::hypot(fixed.surge_N_m2, fixed.sway_N_m2);
-      CHECK(std::abs(free.surge_N_m2 - fixed.surge_N_m2) < 1e-12 * f);
-      CHECK(std::abs(free.sway_N_m2 - fixed.sway_N_m2) < 1e-12 * f);
-      CHECK(std::abs(free.yaw_Nm_m2 - fixed.yaw_Nm_m2) < 1e-12 * f * 4.0);
+      CHECK(std::abs(free.surge_N_m2 - fixed.surge_N_m2) < kZeroMotionRoundOffRel * f);
+      CHECK(std::abs(free.sway_N_m2 - fixed.sway_N_m2) < kZeroMotionRoundOffRel * f);
+      CHECK(std::abs(free.yaw_Nm_m2 - fixed.yaw_Nm_m2) < kZeroMotionRoundOffRel * f * 4.0);
       CHECK(t.displacement.sway_N_m2 == 0.0);
       CHECK(t.rotation.yaw_Nm_m2 == 0.0);
       CHECK(t.waterline_motion.surge_N_m2 == 0.0);
-      CHECK(std::abs(t.pinkster.yaw_Nm_m2 - free.yaw_Nm_m2) < 1e-12 * f * 4.0);
+      CHECK(std::abs(t.pinkster.yaw_Nm_m2 - free.yaw_Nm_m2) < kZeroMotionRoundOffRel * f * 4.0);
     }
   }
   PanelSolverOptions off = options;
@@ -331,17 +396,17 @@ TEST_CASE("free-floating near field: translating the body adds d x F to the yaw 
       const Vec3c alpha = xi0.tail<3>();  // alpha x d written out: Eigen's complex cross() conjugates
       const Vec3c shift(alpha.y() * d.z() - alpha.z() * d.y(), alpha.z() * d.x() - alpha.x() * d.z(),
                         alpha.x() * d.y() - alpha.y() * d.x());
-      CHECK((xi1.head<3>() - phase * (xi0.head<3>() - shift)).norm() < 1e-6 * xi0.norm());
-      CHECK((xi1.tail<3>() - phase * xi0.tail<3>()).norm() < 1e-6 * xi0.norm());
+      CHECK((xi1.head<3>() - phase * (xi0.head<3>() - shift)).norm() < kMotionTransformRel * xi0.norm());
+      CHECK((xi1.tail<3>() - phase * xi0.tail<3>()).norm() < kMotionTransformRel * xi0.norm());
       const MeanDrift n0 = mean_drift_near_field_free(s0, *green, r0, b, xi0, b0.mass);
       const MeanDrift n1 = mean_drift_near_field_free(s1, *green, r1, b, xi1, b1.mass);
       const double f = std::hypot(n0.surge_N_m2, n0.sway_N_m2);
       INFO("h " << h << " beta " << options.headings_rad[b] / units::deg << ": centred (" << n0.surge_N_m2 << ", "
                 << n0.sway_N_m2 << ", " << n0.yaw_Nm_m2 << ") moved (" << n1.surge_N_m2 << ", " << n1.sway_N_m2 << ", "
                 << n1.yaw_Nm_m2 << ")");
-      CHECK(std::abs(n1.surge_N_m2 - n0.surge_N_m2) < 1e-5 * f);
-      CHECK(std::abs(n1.sway_N_m2 - n0.sway_N_m2) < 1e-5 * f);
-      CHECK(std::abs(n1.yaw_Nm_m2 - (n0.yaw_Nm_m2 + d.x() * n0.sway_N_m2 - d.y() * n0.surge_N_m2)) < 1e-5 * f * 4.0);
+      CHECK(std::abs(n1.surge_N_m2 - n0.surge_N_m2) < kFreeNearTranslationIdentityRel * f);
+      CHECK(std::abs(n1.sway_N_m2 - n0.sway_N_m2) < kFreeNearTranslationIdentityRel * f);
+      CHECK(std::abs(n1.yaw_Nm_m2 - (n0.yaw_Nm_m2 + d.x() * n0.sway_N_m2 - d.y() * n0.surge_N_m2)) < kFreeNearTranslationIdentityRel * f * 4.0);
     }
   }
 }
@@ -416,23 +481,23 @@ TEST_CASE("free-floating spheroid: near field equals far field (surge, sway, yaw
     for (int q = 0; q < 6; ++q) worst[q] = std::max(worst[q], g[q]);
     INFO("case " << i << ": force gap / |F_fixed| " << gap_c << " -> " << gap_f << " (extrapolated " << gap_x
                  << "), yaw gap / (|F_fixed| a) " << yaw_c << " -> " << yaw_f << " (extrapolated " << yaw_x << ")");
-    CHECK(gap_f < 0.035);
-    CHECK(gap_x < 0.015);
-    CHECK(yaw_f < 0.03);
-    CHECK(yaw_x < 0.008);
-    CHECK(gap_f < gap_c + 1e-3);  // converging (or already at the noise level)
-    CHECK(yaw_f < yaw_c + 1e-3);
+    CHECK(gap_f < kFreeFineMeshForceGapRel);
+    CHECK(gap_x < kFreeExtrapolatedForceGapRel);
+    CHECK(yaw_f < kFreeFineMeshYawGapRel);
+    CHECK(yaw_x < kFreeExtrapolatedYawGapRel);
+    CHECK(gap_f < gap_c + kConvergenceNoiseRel);  // converging (or already at the noise level)
+    CHECK(yaw_f < yaw_c + kConvergenceNoiseRel);
     // Where the free-floating yaw is well above that noise, near and far agree in sign and the
     // extrapolated near field is within 10 % of the far field (measured <= 8 %; a wrong lever
     // arm or phase would miss by far more: the terms are 5x the total).
-    if (std::abs(f.far.yaw_Nm_m2) > 0.05 * scale * a) {
+    if (std::abs(f.far.yaw_Nm_m2) > kYawAboveNoiseLeverRel * scale * a) {
       CHECK(f.near.yaw_Nm_m2 * f.far.yaw_Nm_m2 > 0.0);
-      CHECK(std::abs(extrapolate(c.near.yaw_Nm_m2, f.near.yaw_Nm_m2) - f.far.yaw_Nm_m2) < 0.1 * std::abs(f.far.yaw_Nm_m2));
+      CHECK(std::abs(extrapolate(c.near.yaw_Nm_m2, f.near.yaw_Nm_m2) - f.far.yaw_Nm_m2) < kExtrapolatedYawRel * std::abs(f.far.yaw_Nm_m2));
     }
     // Pinkster's arrangement (zeta_r, -omega^2 M xi) is the same load up to the hydrostatic
     // discretisation.
-    CHECK(std::abs(f.pinkster.yaw_Nm_m2 - f.near.yaw_Nm_m2) < 4e-3 * scale * a);
-    CHECK(std::abs(f.pinkster.sway_N_m2 - f.near.sway_N_m2) < 4e-3 * scale);
+    CHECK(std::abs(f.pinkster.yaw_Nm_m2 - f.near.yaw_Nm_m2) < kPinksterVersusTotalRel * scale * a);
+    CHECK(std::abs(f.pinkster.sway_N_m2 - f.near.sway_N_m2) < kPinksterVersusTotalRel * scale);
   }
   std::printf("free-drift worst: force gap/|F_fixed| %.4f -> %.4f (extrapolated %.4f); yaw gap/(|F_fixed| a) %.4f -> %.4f "
               "(extrapolated %.4f)\n", worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]);

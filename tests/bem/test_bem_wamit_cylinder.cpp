@@ -36,6 +36,33 @@ namespace {
 constexpr double kRadius = 0.35, kDraft = 0.63, kDepth = 3.0, kG = 9.81;  // GRAV of the WAMIT run
 const double kRho = units::rho_seawater_kg_m3;
 
+// Tolerances (origins in the header; measured values: build/test_bem_wamit_cylinder -s on
+// 2026-12-25, worst over each loop).
+// WAMIT's own discretisation error on its 1008 panels (header: the expansion is within 2.7 % of
+// WAMIT, 60 vs 120 modes 0.15 %): expansion and panel method vs WAMIT (measured 2.95 % and 2.5 %).
+constexpr double kVersusWamitRel = 0.035;
+// First-order Richardson (240/960 panels) vs the eigenfunction expansion (measured 0.85 %, B at
+// 1 rad/s).
+constexpr double kRichardsonVersusExpansionRel = 0.01;
+// X phase vs WAMIT (cyl.3 prints 7 digits): the "whole-degree class" bound of the header, a
+// discretisation allowance (measured 0.26 deg). No derivation of 1 deg.
+constexpr double kWamitPhaseAbs_deg = 1.0;
+// Heave at the irregular frequency with the lid (960 -> 3840 panels moves |X3| by 5.5 %, B33 by 7 %;
+// measured 9.5 %, Haskind vs pressure |X3|).
+constexpr double kLidIrregularFrequencyRel = 0.12;
+// Pitch with the lid, far from its own irregular frequency: 960-panel discretisation plus WAMIT's
+// (measured 2.7 %).
+constexpr double kLidPitchVersusWamitRel = 0.035;
+// Without the lid |X3| is 3.7 times WAMIT's at 8.2 rad/s (header; measured 3.74); the check asks
+// for 2.
+constexpr double kNoLidFailureFactorMin = 2.0;
+// README volume 0.24176 m^3 (5 digits, 2e-5) against our 48-gon mesh (measured 2.5e-6).
+constexpr double kReadmeVolumeRel = 2e-4;
+// omega_irr typed as 8.21 rad/s: one unit of the last digit (measured 1.4e-3 off).
+constexpr double kTypedTwoDecimalsAbs_rad_s = 0.01;
+// cyl.1 frequencies are found by value: its periods are printed to 7 digits, far inside 1e-4 rad/s.
+constexpr double kFrequencyLookupAbs_rad_s = 1e-4;
+
 const HydroDatabase& wamit_cylinder() {
   static const HydroDatabase db = [] {
     wamit::ReadOptions o;
@@ -48,7 +75,7 @@ const HydroDatabase& wamit_cylinder() {
 std::size_t wamit_index(double omega) {
   const auto& w = wamit_cylinder().omega_rad_s;
   for (std::size_t i = 0; i < w.size(); ++i)
-    if (std::abs(w[i] - omega) < 1e-4) return i;
+    if (std::abs(w[i] - omega) < kFrequencyLookupAbs_rad_s) return i;
   FAIL("omega " << omega << " not in cyl.1");
   return 0;
 }
@@ -82,7 +109,7 @@ double rel(double value, double reference) { return std::abs(value / reference -
 TEST_CASE("WAMIT cylinder: mesh and eigenfunction expansion reproduce WAMIT cyl.1 / cyl.3", "[bem][wamit]") {
   const Mesh hull = test::truncated_cylinder_mesh(kRadius, kDraft, 24, 12, 8, true);
   // The 48-gon waterline of WAMIT's mesh: same displaced volume (README 0.24176 m^3).
-  CHECK(test::mesh_volume_m3(hull) == Approx(0.24176).epsilon(2e-4));
+  CHECK(test::mesh_volume_m3(hull) == Approx(0.24176).epsilon(kReadmeVolumeRel));
   const HydroDatabase& db = wamit_cylinder();
   // Reference point on the waterline: surge-pitch coupling A15 < 0 (force below the origin).
   CHECK((*db.added_mass_infinite_frequency)(0, 4) < 0.0);
@@ -95,19 +122,19 @@ TEST_CASE("WAMIT cylinder: mesh and eigenfunction expansion reproduce WAMIT cyl.
       const double a = r.added_mass_over_rho(k, j) * kRho, b = r.damping_over_rho_omega(k, j) * kRho * omega;
       INFO("omega " << omega << " A" << k + 1 << j + 1 << " " << a << " WAMIT " << db.added_mass[i](k, j) << "; B " << b
                     << " WAMIT " << db.radiation_damping[i](k, j));
-      CHECK(rel(a, db.added_mass[i](k, j)) < 0.035);
-      CHECK(rel(b, db.radiation_damping[i](k, j)) < 0.035);
+      CHECK(rel(a, db.added_mass[i](k, j)) < kVersusWamitRel);
+      CHECK(rel(b, db.radiation_damping[i](k, j)) < kVersusWamitRel);
     }
     const Vec6c x = db.excitation_at(omega, 0.0);
     for (int k : {0, 2, 4}) {
       const double xh = haskind_modulus(r.damping_over_rho_omega(k, k) * kRho * omega, k, omega);
       INFO("omega " << omega << " |X" << k + 1 << "| Haskind(EEM) " << xh << " WAMIT " << std::abs(x[k]));
-      CHECK(rel(xh, std::abs(x[k])) < 0.035);
+      CHECK(rel(xh, std::abs(x[k])) < kVersusWamitRel);
     }
   }
   const test::EigenfunctionResult inf = eem.solve(std::numeric_limits<double>::infinity(), kG);
   for (int k : {0, 2, 4})
-    CHECK(rel(inf.added_mass_over_rho(k, k) * kRho, (*db.added_mass_infinite_frequency)(k, k)) < 0.035);
+    CHECK(rel(inf.added_mass_over_rho(k, k) * kRho, (*db.added_mass_infinite_frequency)(k, k)) < kVersusWamitRel);
 }
 
 TEST_CASE("WAMIT cylinder: rotational modes of the panel method agree with both references", "[bem][wamit]") {
@@ -131,19 +158,19 @@ TEST_CASE("WAMIT cylinder: rotational modes of the panel method agree with both 
                     << " -> " << a << " EEM " << a_eem << " WAMIT " << db.added_mass[i](k, j));
       INFO("B" << k + 1 << j + 1 << " " << rc.damping(k, j) << " " << rf.damping(k, j) << " -> " << b << " EEM "
                << b_eem << " WAMIT " << db.radiation_damping[i](k, j));
-      CHECK(rel(a, a_eem) < 0.01);
-      CHECK(rel(b, b_eem) < 0.01);
-      CHECK(rel(a, db.added_mass[i](k, j)) < 0.035);
-      CHECK(rel(b, db.radiation_damping[i](k, j)) < 0.035);
+      CHECK(rel(a, a_eem) < kRichardsonVersusExpansionRel);
+      CHECK(rel(b, b_eem) < kRichardsonVersusExpansionRel);
+      CHECK(rel(a, db.added_mass[i](k, j)) < kVersusWamitRel);
+      CHECK(rel(b, db.radiation_damping[i](k, j)) < kVersusWamitRel);
     }
     const Vec6c x_ref = db.excitation_at(omega, 0.0);
     for (int k : {0, 4}) {
       const double x = 2 * std::abs(rf.excitation_diffraction[0][k]) - std::abs(rc.excitation_diffraction[0][k]);
       const double x_eem = haskind_modulus(e.damping_over_rho_omega(k, k) * kRho * omega, k, omega);
       INFO("omega " << omega << " |X" << k + 1 << "| -> " << x << " EEM " << x_eem << " WAMIT " << std::abs(x_ref[k]));
-      CHECK(rel(x, x_eem) < 0.01);
-      CHECK(rel(x, std::abs(x_ref[k])) < 0.035);
-      CHECK(std::abs(std::arg(rf.excitation_diffraction[0][k] / x_ref[k])) * 180 / units::pi < 1.0);
+      CHECK(rel(x, x_eem) < kRichardsonVersusExpansionRel);
+      CHECK(rel(x, std::abs(x_ref[k])) < kVersusWamitRel);
+      CHECK(std::abs(std::arg(rf.excitation_diffraction[0][k] / x_ref[k])) * 180 / units::pi < kWamitPhaseAbs_deg);
     }
   }
 }
@@ -154,7 +181,7 @@ TEST_CASE("WAMIT cylinder: heave at and below the irregular frequency needs the 
   // |X3| ~ 0.4 % of C33), which makes them a sharp test of the short-wave solution.
   const double j01 = 2.404825557695773;
   const double omega_irr = std::sqrt(j01 / kRadius / std::tanh(j01 * kDraft / kRadius) * kG);
-  CHECK(omega_irr == Approx(8.21).margin(0.01));
+  CHECK(omega_irr == Approx(8.21).margin(kTypedTwoDecimalsAbs_rad_s));
   const Mesh hull = test::truncated_cylinder_mesh(kRadius, kDraft, 24, 12, 8, true);
   const PanelSolver plain(hull, solver_options(hull, false)), lidded(hull, solver_options(hull, true));
   const test::CylinderEigenfunctionSolution eem(kRadius, kDraft, kDepth, 60);
@@ -169,18 +196,18 @@ TEST_CASE("WAMIT cylinder: heave at and below the irregular frequency needs the 
     INFO("omega " << omega << " lid: B33 " << r.damping(2, 2) << " EEM " << b33_eem << " WAMIT "
                   << db.radiation_damping[i](2, 2) << "; |X3| " << x3 << " Haskind " << std::abs(r.excitation_haskind[0][2])
                   << " EEM " << x3_eem << " WAMIT " << x3_wamit);
-    CHECK(rel(r.damping(2, 2), db.radiation_damping[i](2, 2)) < 0.12);
-    CHECK(rel(r.damping(2, 2), b33_eem) < 0.12);
-    CHECK(rel(x3, x3_wamit) < 0.12);
-    CHECK(rel(x3, x3_eem) < 0.12);
-    CHECK(rel(std::abs(r.excitation_haskind[0][2]), x3) < 0.12);
+    CHECK(rel(r.damping(2, 2), db.radiation_damping[i](2, 2)) < kLidIrregularFrequencyRel);
+    CHECK(rel(r.damping(2, 2), b33_eem) < kLidIrregularFrequencyRel);
+    CHECK(rel(x3, x3_wamit) < kLidIrregularFrequencyRel);
+    CHECK(rel(x3, x3_eem) < kLidIrregularFrequencyRel);
+    CHECK(rel(std::abs(r.excitation_haskind[0][2]), x3) < kLidIrregularFrequencyRel);
     // Pitch, far from its own (m = 1) irregular frequency at 10.4 rad/s: 2 % on this mesh.
-    CHECK(rel(r.added_mass(4, 4), db.added_mass[i](4, 4)) < 0.035);
-    CHECK(rel(std::abs(r.excitation_diffraction[0][4]), std::abs(db.excitation_at(omega, 0.0)[4])) < 0.035);
+    CHECK(rel(r.added_mass(4, 4), db.added_mass[i](4, 4)) < kLidPitchVersusWamitRel);
+    CHECK(rel(std::abs(r.excitation_diffraction[0][4]), std::abs(db.excitation_at(omega, 0.0)[4])) < kLidPitchVersusWamitRel);
   }
   // Without the lid the same mesh is far off at the irregular frequency.
   const FrequencyResult r0 = solve(plain, 8.2);
   const double x3_wamit = std::abs(db.excitation_at(8.2, 0.0)[2]);
   INFO("no lid at 8.2 rad/s: |X3| " << std::abs(r0.excitation_diffraction[0][2]) << " WAMIT " << x3_wamit);
-  CHECK(std::abs(r0.excitation_diffraction[0][2]) > 2.0 * x3_wamit);
+  CHECK(std::abs(r0.excitation_diffraction[0][2]) > kNoLidFailureFactorMin * x3_wamit);
 }

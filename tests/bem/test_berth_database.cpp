@@ -18,6 +18,9 @@ namespace {
 
 const std::string kTankerDesign = "designs/product-tanker/design.json";
 const std::string kTankerHull = "designs/product-tanker/hull.json";
+// Depths are rounded to 0.1 m (berth_database.cpp): a step of at most 1.5 m may print 0.05 m
+// wider (half the rounding unit; measured spacing 1.2 m).
+constexpr double kDepthRoundingAbs_m = 0.05;
 
 }  // namespace
 
@@ -43,7 +46,7 @@ TEST_CASE("berth database spec takes drafts, mass models, roll damping and depth
   CHECK(s.water_depths_m.front() == Approx(13.3));
   CHECK(s.water_depths_m.back() == Approx(16.9));
   for (std::size_t i = 1; i < s.water_depths_m.size(); ++i)
-    CHECK(s.water_depths_m[i] - s.water_depths_m[i - 1] <= 1.5 + 0.05);
+    CHECK(s.water_depths_m[i] - s.water_depths_m[i - 1] <= 1.5 + kDepthRoundingAbs_m);
   // Shortest period: 6 panels of 4 m per wavelength at the shallowest depth.
   CHECK(s.periods_s.front() == bem::recommended_shortest_period_s(4.0, 13.3, 6.0));
   CHECK(s.periods_s.back() == 150.0);

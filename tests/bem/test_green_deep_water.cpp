@@ -18,6 +18,39 @@ using namespace moorspec::bem;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
+// Measured values below: build/test_green_deep_water -s on 2026-12-25 (worst over each loop; the
+// test's WARN lines print the worst of several).
+// Fast Bessel J0, J1, Y0, Y1 against std long double, relative to the envelope (measured 3.8e-15).
+constexpr double kFastBesselRel = 1e-14;
+// F against Struve/Neumann and direct quadrature: the universal table (rho >= 2) is good to ~3e-8
+// next to the series region (measured 3.0e-8).
+constexpr double kWaveFunctionTableRel = 5e-8;
+// F_X, F_Y against central differences with d = 1e-5 (measured 9.5e-7 in F_Y, close
+// to the bound, and 1.2e-10 in F_X); no derivation of 1e-6.
+constexpr double kWaveFunctionDifferenceRel = 1e-6;
+// Jumps of F and F_X between the evaluation methods at rho = 2 and 32 (measured 5.3e-8 and 8.5e-7).
+constexpr double kMethodJumpAbs = 1e-7;
+constexpr double kMethodJumpGradientAbs = 2e-6;
+// Free-surface condition by a one-sided second-order difference with d = 1e-3 m (measured 8.4e-7 of
+// the scale).
+constexpr double kFreeSurfaceDifferenceRel = 1e-5;
+// Table gradients (bicubic, O(h^3)) good to ~1e-6 relative, against central differences
+// (measured 1.0e-6).
+constexpr double kTableGradientRel = 3e-6;
+// nu ~ 1e-7 1/m: the regular part, of order 2 nu ln(nu r'), times r' (measured 4.1e-5). No
+// derivation of 1e-4.
+constexpr double kLowFrequencyRegularMax = 1e-4;
+// nu ~ 160 1/m: the first correction of the asymptotic series is 2 P_1/(nu r'^2), bounded by
+// 2/(nu r'^2); it must also be present (not below 0.1/(nu r'^2)): measured |w r' + 2| =
+// 1.33 / (nu r').
+constexpr double kHighFrequencyCorrectionMax = 2.0;
+constexpr double kHighFrequencyCorrectionMin = 0.1;
+// Finite depth -> deep water: the difference falls like (kh)^-3 (measured 6.2e-4, 1.0e-4, 1.3e-5 at
+// kh = 10, 20, 40, i.e. 0.62-0.82 (kh)^-3), bounded by 10 (kh)^-3, and each doubling of kh must cut
+// it below 0.3 of the previous (measured 0.16 and 0.13). No derivation of 10 or 0.3.
+constexpr double kDeepLimitCoefficient = 10.0;
+constexpr double kDeepLimitFallPerDoublingMax = 0.3;
+
 // Struve H0 from its integral (A&S 12.1.7): H0(x) = (2/pi) int_0^{pi/2} sin(x cos t) dt.
 double struve_h0_integral(double x) {
   std::vector<double> g, w;
@@ -57,7 +90,7 @@ TEST_CASE("fast Bessel J0 J1 Y0 Y1 against the standard library", "[green][speci
     const double mine[4] = {b.j0, b.j1, b.y0, b.y1};
     for (int q = 0; q < 4; ++q) worst = std::max(worst, std::abs(mine[q] - ref[q]) / std::max(env, std::abs(ref[q])));
   }
-  CHECK(worst < 1e-14);
+  CHECK(worst < kFastBesselRel);
   WARN("fast Bessel max relative (to envelope) difference vs std long double: " << worst);
 }
 
@@ -68,7 +101,7 @@ TEST_CASE("F(X, 0) = -(pi/2) [H0(X) + Y0(X)] and F against direct quadrature", "
     const double ref = -0.5 * kPi * (struve_h0_integral(X) + std::cyl_neumann(0.0, X));
     INFO("X " << X);
     // the universal table (rho >= 2) is good to ~3e-8 next to the series region, better beyond
-    CHECK(std::abs(F - ref) < 5e-8 * std::max(1.0, std::abs(ref)));
+    CHECK(std::abs(F - ref) < kWaveFunctionTableRel * std::max(1.0, std::abs(ref)));
   }
   for (double X : {0.0, 0.4, 1.5, 3.0, 8.0, 20.0})
     for (double Y : {0.3, 1.0, 2.5, 6.0}) {
@@ -76,16 +109,16 @@ TEST_CASE("F(X, 0) = -(pi/2) [H0(X) + Y0(X)] and F against direct quadrature", "
       deep_water_wave_function(X, Y, F, FX, FY);
       const double ref = direct_F(X, Y);
       INFO("X " << X << " Y " << Y << " F " << F << " ref " << ref);
-      CHECK(std::abs(F - ref) < 5e-8 * std::max(1.0, std::abs(ref)));
+      CHECK(std::abs(F - ref) < kWaveFunctionTableRel * std::max(1.0, std::abs(ref)));
       // derivatives against central differences of F
       const double d = 1e-5;
       double a, b, ax, ay, bx, by;
       deep_water_wave_function(X + d, Y, a, ax, ay);
       deep_water_wave_function(std::max(X - d, 0.0), Y, b, bx, by);
-      if (X > d) CHECK(std::abs((a - b) / (2 * d) - FX) < 1e-6 * (1.0 + std::abs(FX)));
+      if (X > d) CHECK(std::abs((a - b) / (2 * d) - FX) < kWaveFunctionDifferenceRel * (1.0 + std::abs(FX)));
       deep_water_wave_function(X, Y + d, a, ax, ay);
       deep_water_wave_function(X, Y - d, b, bx, by);
-      CHECK(std::abs((a - b) / (2 * d) - FY) < 1e-6 * (1.0 + std::abs(FY)));
+      CHECK(std::abs((a - b) / (2 * d) - FY) < kWaveFunctionDifferenceRel * (1.0 + std::abs(FY)));
     }
 }
 
@@ -99,8 +132,8 @@ TEST_CASE("the three evaluation methods of F meet continuously (rho = 2 and 32)"
       deep_water_wave_function(rr * (1 + 1e-12) * c, rr * (1 + 1e-12) * s, b[0], b[1], b[2]);
       for (int q = 0; q < 3; ++q) worst = std::max(worst, std::abs(a[q] - b[q]));
       INFO("rho " << rr << " theta " << th);
-      CHECK(std::abs(a[0] - b[0]) < 1e-7);
-      CHECK(std::abs(a[1] - b[1]) < 2e-6);
+      CHECK(std::abs(a[0] - b[0]) < kMethodJumpAbs);
+      CHECK(std::abs(a[1] - b[1]) < kMethodJumpGradientAbs);
     }
   WARN("deep water: max jump of F, F_X, F_Y between methods " << worst);
 }
@@ -122,7 +155,7 @@ TEST_CASE("deep water: free-surface condition and gradient by finite differences
     const Complex g0 = val(x0, xi);
     const Complex gz = (3.0 * g0 - 4.0 * val(x0 - Vec3(0, 0, d), xi) + val(x0 - Vec3(0, 0, 2 * d), xi)) / (2 * d);
     INFO("R " << R);
-    CHECK(std::abs(gz - nu * g0) < 1e-5 * (nu * std::abs(g0) + std::abs(g0) / R));
+    CHECK(std::abs(gz - nu * g0) < kFreeSurfaceDifferenceRel * (nu * std::abs(g0) + std::abs(g0) / R));
     const Vec3 x(xs.x(), xs.y(), -5.0);
     Complex g;
     Vec3c grad;
@@ -132,7 +165,7 @@ TEST_CASE("deep water: free-surface condition and gradient by finite differences
       e[c] = d;
       const Complex fd = (val(x + e, xi) - val(x - e, xi)) / (2 * d);
       // table gradients (bicubic, O(h^3)) are good to ~1e-6 relative
-      CHECK(std::abs(fd - grad[c]) < 3e-6 * (grad.norm() + std::abs(g) / R));
+      CHECK(std::abs(fd - grad[c]) < kTableGradientRel * (grad.norm() + std::abs(g) / R));
     }
   }
 }
@@ -145,7 +178,7 @@ TEST_CASE("deep water limits nu -> 0 (rigid wall: 1/r + 1/r') and nu -> inf (1/r
     Complex w;
     Vec3c gw;
     G.regular_part(x, xi, w, gw);
-    CHECK(std::abs(w) * r_image < 1e-4);
+    CHECK(std::abs(w) * r_image < kLowFrequencyRegularMax);
   }
   {
     const DeepWaterGreenFunction G(40.0);  // nu ~ 160 1/m: waves e^{-nu |z + zeta|} vanish
@@ -154,8 +187,8 @@ TEST_CASE("deep water limits nu -> 0 (rigid wall: 1/r + 1/r') and nu -> inf (1/r
     G.regular_part(x, xi, w, gw);
     // 2 nu F -> -2/r' - 2 P_1/(nu r'^2) - ... (asymptotic series), so G -> 1/r - 1/r' with a
     // first correction bounded by 2/(nu r'^2)
-    CHECK(std::abs(w * r_image + 2.0) < 2.0 / (G.wavenumber_rad_m() * r_image));
-    CHECK(std::abs(w * r_image + 2.0) > 0.1 / (G.wavenumber_rad_m() * r_image));
+    CHECK(std::abs(w * r_image + 2.0) < kHighFrequencyCorrectionMax / (G.wavenumber_rad_m() * r_image));
+    CHECK(std::abs(w * r_image + 2.0) > kHighFrequencyCorrectionMin / (G.wavenumber_rad_m() * r_image));
   }
 }
 
@@ -177,8 +210,8 @@ TEST_CASE("finite depth tends to deep water as kh grows", "[green][deep][limit]"
     // the finite-depth correction is algebraic in 1/(kh) (small-kappa part of the integral),
     // measured ~ (kh)^-3: 6e-4, 1e-4, 1.5e-5
     WARN("kh " << kh << ": max relative difference finite depth vs deep water " << worst);
-    CHECK(worst < 10.0 / (kh * kh * kh));
-    CHECK(worst < 0.3 * previous);
+    CHECK(worst < kDeepLimitCoefficient / (kh * kh * kh));
+    CHECK(worst < kDeepLimitFallPerDoublingMax * previous);
     previous = worst;
   }
 }

@@ -20,6 +20,49 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// Measured values below: build/test_green_finite_depth -s on 2026-12-25 (worst over each loop).
+// Dispersion roots: the residual of a correctly rounded root, ~eps times the conditioning
+// (measured 3.8e-15 of nu, and 1.5 % of the evanescent bound).
+constexpr double kRootResidualRoundOff = 1e-14;
+// HAMS used g = 9.807, so its nu differs from tanh(10) by ~4e-5 (the source asserts 1e-3; measured
+// 3.6e-5).
+constexpr double kHamsRootsRel = 1e-4;
+// Newman (1985) tables and FinGreen3D's own dG/dz: printed digits and the tables' own consistency;
+// Newman's Test02 dG/dz violates G_z = nu G by up to 1.2e-5 (measured 4.8e-6, 1.2e-5 and
+// 3.3e-9 against FinGreen3D).
+constexpr double kNewman1985Rel = 1e-5;
+constexpr double kNewman1985Test02GzRel = 2e-5;
+constexpr double kFinGreen3dRel = 1e-5;
+// The function's propagating wavenumber against k = kh/h: round-off of the root (measured 4.4e-16).
+constexpr double kWavenumberRoundOffRel = 1e-13;
+// Against the plain John series (3000 modes): the tabulated regular part, 24 points per length
+// (docs/green-function.md: ~5e-7 for kh <= 3; the near-surface table degrades at kh = 20;
+// measured 4.9e-7 and 6.1e-6 at kh = 20).
+constexpr double kTableVersusSeriesRel = 2e-6;
+constexpr double kTableVersusSeriesDeepRel = 2e-5;
+// Jump at the series/table switch: measured 2e-7 (kh <= 0.5) and 2.7e-6 (kh = 2) before,
+// 2.1e-7 and 2.7e-6 now.
+constexpr double kSwitchJumpRel = 1e-6;
+constexpr double kSwitchJumpHighKhRel = 4e-6;
+// Free-surface and bed conditions by one-sided second-order differences with d = 1e-3 m:
+// truncation O(d^2) times the third derivative (measured 2.2e-7 and 1.4e-10 of the scale).
+constexpr double kBoundaryConditionDifferenceRel = 1e-5;
+// Analytic gradient vs central differences, d = 1e-3 m (measured 1.1e-8).
+constexpr double kGradientCentralDifferenceRel = 1e-6;
+// Laplacian by second differences with d = 1e-3 m, relative to G / R^2: round-off (eps / d^2 ~ 2e-10
+// of G) plus the tables' interpolation (measured 8.0e-5). No derivation of 1e-3.
+constexpr double kLaplaceSecondDifferenceRel = 1e-3;
+// G(x, xi) = G(xi, x): the same expressions with arguments swapped, round-off (measured 2.4e-16).
+constexpr double kReciprocityRoundOffRel = 1e-12;
+// At R >= 20 h the evanescent modes are below e^{-20 pi}: only Bessel round-off remains
+// (measured 1.6e-14).
+constexpr double kFarFieldRel = 1e-9;
+// |G| sqrt(kR) against its cylindrical-spreading limit: the Hankel modulus converges like
+// 1/(kR)^2; 0.2/(kR) bounds it for kR >= 1 (measured 3.5 % at kR = 1, where the bound is 20 %).
+constexpr double kHankelAsymptoticCoefficient = 0.2;
+// HAMS kernel values: the tolerance Capytaine asserts for them (measured 3.5e-5).
+constexpr double kCapytaineAssertsRel = 1e-3;
+
 // Blocks of "R/H re im" rows in FinGreen3D's InputData.txt (G, dG/dR, dG/dz).
 std::vector<std::vector<std::array<double, 3>>> read_newman_blocks(const std::string& path) {
   std::ifstream in(path);
@@ -95,14 +138,14 @@ TEST_CASE("dispersion roots: equations, brackets and HAMS values", "[green][disp
   for (double y : {1e-6, 1e-4, 1e-2, 0.1, 1.0, 5.0, 20.0, 300.0}) {
     const double h = 16.0, nu = y / h;
     const double k = propagating_wavenumber_rad_m(nu, h);
-    CHECK(std::abs(k * std::tanh(k * h) - nu) <= 1e-14 * nu);
+    CHECK(std::abs(k * std::tanh(k * h) - nu) <= kRootResidualRoundOff * nu);
     for (int n : {1, 2, 3, 10, 100, 1000}) {
       const double m = evanescent_wavenumber_rad_m(nu, h, n);
       CHECK(m * h > (n - 0.5) * kPi);
       CHECK(m * h < n * kPi);
       // m tan(mh) = -nu, written as m sin(mh) + nu cos(mh) = 0 to avoid the pole of tan; the
       // residual of a correctly rounded root is ~ eps * m h * (m + nu) (conditioning of sin)
-      CHECK(std::abs(m * std::sin(m * h) + nu * std::cos(m * h)) <= 1e-14 * (m + nu) * (m * h + 1.0));
+      CHECK(std::abs(m * std::sin(m * h) + nu * std::cos(m * h)) <= kRootResidualRoundOff * (m + nu) * (m * h + 1.0));
     }
   }
   // HAMS/FinGreen3D roots for k = 1, h = 10 (capytaine_kernel_checks; HAMS used g = 9.807, so
@@ -117,7 +160,7 @@ TEST_CASE("dispersion roots: equations, brackets and HAMS values", "[green][disp
     const int idx = std::stoi(line.substr(0, line.find(',')));
     const double ref = std::stod(line.substr(line.find(',') + 1));
     const double mine = idx == 0 ? propagating_wavenumber_rad_m(nu, 10.0) : evanescent_wavenumber_rad_m(nu, 10.0, idx);
-    CHECK(mine == Approx(ref).epsilon(1e-4));
+    CHECK(mine == Approx(ref).epsilon(kHamsRootsRel));
     ++rows;
   }
   CHECK(rows == 20);
@@ -158,10 +201,10 @@ TEST_CASE("Newman (1985) exact values: G, dG/dR, dG/dz at z = zeta = 0", "[green
           // Test02 dG/dz: Newman's tabulated values violate their own free-surface condition
           // G_z = nu G by up to 1.2e-5 (R/h 0.24-0.40), while FinGreen3D's values satisfy it;
           // check FinGreen3D at 1e-5 and Newman at the 2e-5 its data allow.
-          CHECK(err < 2e-5);
-          CHECK(std::abs(std::conj(mine[q]) - fingreen_gz[i]) / std::abs(fingreen_gz[i]) < 1e-5);
+          CHECK(err < kNewman1985Test02GzRel);
+          CHECK(std::abs(std::conj(mine[q]) - fingreen_gz[i]) / std::abs(fingreen_gz[i]) < kFinGreen3dRel);
         } else {
-          CHECK(err < 1e-5);
+          CHECK(err < kNewman1985Rel);
         }
       }
     }
@@ -176,7 +219,7 @@ TEST_CASE("agrees with a plain John series at interior points, kh 0.01 to 20", "
   for (double kh : {0.01, 0.1, 0.5, 1.0, 3.0, 20.0}) {
     const double k = kh / h, nu = k * std::tanh(kh);
     const FiniteDepthGreenFunction G(omega_for_nu(nu), h);
-    CHECK(G.wavenumber_rad_m() == Approx(k).epsilon(1e-13));
+    CHECK(G.wavenumber_rad_m() == Approx(k).epsilon(kWavenumberRoundOffRel));
     const SeriesReference ref(nu, h, 3000);
     double worst = 0;
     for (int p = 0; p < 40; ++p) {
@@ -194,7 +237,7 @@ TEST_CASE("agrees with a plain John series at interior points, kh 0.01 to 20", "
                  << " ref " << rgR << " dz " << gz << " ref " << rgz);
       // Measured (docs/green-function.md): ~5e-7 for kh <= 3 with the default 24 table points
       // per length; at kh = 20 (deep water in practice) the near-surface table degrades.
-      CHECK(e < (kh > 10 ? 2e-5 : 2e-6));
+      CHECK(e < (kh > 10 ? kTableVersusSeriesDeepRel : kTableVersusSeriesRel));
     }
     WARN("kh " << kh << ": max relative difference to the plain series " << worst);
   }
@@ -218,7 +261,7 @@ TEST_CASE("branch switch at R = R_switch is continuous (values and gradients)", 
         worst = std::max(worst, e);
         INFO("kh " << kh << " z " << z << " zeta " << zeta << " near " << a << " far " << b);
         // measured 2e-7 (kh <= 0.5) and 2.7e-6 (kh = 2) with 24 table points per length
-        CHECK(e < (kh > 1 ? 4e-6 : 1e-6));
+        CHECK(e < (kh > 1 ? kSwitchJumpHighKhRel : kSwitchJumpRel));
       }
     WARN("kh " << kh << ": max jump at the switch (relative to 1/R, 1/R^2) " << worst);
   }
@@ -248,11 +291,11 @@ TEST_CASE("free-surface and bed conditions by finite differences; gradient and L
       const Complex gz_fd = (3.0 * g0 - 4.0 * val(xs - Vec3(0, 0, d), xi) + val(xs - Vec3(0, 0, 2 * d), xi)) / (2 * d);
       const double scale = std::abs(g0) * nu + std::abs(g0) / R;
       INFO("kh " << kh << " R " << R << " zeta " << zeta);
-      CHECK(std::abs(gz_fd - nu * g0) < 1e-5 * scale);
+      CHECK(std::abs(gz_fd - nu * g0) < kBoundaryConditionDifferenceRel * scale);
       // bed: dG/dz = 0 at z = -h
       const Vec3 xb(R * std::cos(th), R * std::sin(th), -h);
       const Complex gbz = (-3.0 * val(xb, xi) + 4.0 * val(xb + Vec3(0, 0, d), xi) - val(xb + Vec3(0, 0, 2 * d), xi)) / (2 * d);
-      CHECK(std::abs(gbz) < 1e-5 * std::abs(val(xb, xi)) / R);
+      CHECK(std::abs(gbz) < kBoundaryConditionDifferenceRel * std::abs(val(xb, xi)) / R);
       // interior: analytic gradient vs central differences, and Laplace (div of the FD gradient)
       const Vec3 x(R * std::cos(th), R * std::sin(th), uz(rng));
       Complex g;
@@ -264,13 +307,13 @@ TEST_CASE("free-surface and bed conditions by finite differences; gradient and L
         Vec3 e = Vec3::Zero();
         e[c] = d;
         const Complex fd = (val(x + e, xi) - val(x - e, xi)) / (2 * d);
-        CHECK(std::abs(fd - grad[c]) < 1e-6 * (grad.norm() + std::abs(g) / R));
+        CHECK(std::abs(fd - grad[c]) < kGradientCentralDifferenceRel * (grad.norm() + std::abs(g) / R));
         lap += (val(x + e, xi) - 2.0 * g + val(x - e, xi)) / (d * d);
         lap_scale += std::abs(g) / (R * R);
       }
-      CHECK(std::abs(lap) < 1e-3 * lap_scale);
+      CHECK(std::abs(lap) < kLaplaceSecondDifferenceRel * lap_scale);
       // reciprocity G(x, xi) = G(xi, x), including the gradient's consistency
-      CHECK(std::abs(val(x, xi) - val(xi, x)) < 1e-12 * std::abs(g));
+      CHECK(std::abs(val(x, xi) - val(xi, x)) < kReciprocityRoundOffRel * std::abs(g));
     }
   }
 }
@@ -289,10 +332,10 @@ TEST_CASE("far field: only the propagating mode remains (John 1950)", "[green][f
       // outgoing for e^{+i omega t}: -i 2 pi C0 cosh cosh H0^(2)(kR), H0^(2) = J0 - i Y0
       const Complex H2(std::cyl_bessel_j(0.0, k * R), -std::cyl_neumann(0.0, k * R));
       const Complex ref = Complex(0, -2 * kPi * C0 * std::cosh(k * (z + h)) * std::cosh(k * (zeta + h))) * H2;
-      CHECK(std::abs(g - ref) < 1e-9 * std::abs(ref));
+      CHECK(std::abs(g - ref) < kFarFieldRel * std::abs(ref));
       // and |G| sqrt(kR) tends to 2 pi C0 cosh cosh sqrt(2/pi) (cylindrical spreading)
       const double amp = 2 * kPi * C0 * std::cosh(k * (z + h)) * std::cosh(k * (zeta + h)) * std::sqrt(2 / kPi);
-      CHECK(std::abs(g) * std::sqrt(k * R) == Approx(amp).epsilon(0.2 / (k * R)));
+      CHECK(std::abs(g) * std::sqrt(k * R) == Approx(amp).epsilon(kHankelAsymptoticCoefficient / (k * R)));
     }
   }
 }
@@ -358,14 +401,14 @@ TEST_CASE("HAMS kernel values (capytaine_kernel_checks): G - 1/r at panel centro
       g += G.rankine_images()[m].coefficient / (centroid[i] - G.rankine_images()[m].image_of(centroid[j])).norm();
     INFO("i " << i << " j " << j << " k " << k << " mine " << std::conj(g) << " HAMS " << ref);
     if (i != j) {
-      CHECK(std::abs(std::conj(g) - ref) < 1e-3 * std::abs(ref));  // the tolerance Capytaine asserts
+      CHECK(std::abs(std::conj(g) - ref) < kCapytaineAssertsRel * std::abs(ref));
       ++rows;
     } else {
       // Self terms (R = 0) are not reproduced: the imaginary parts agree to 3e-5 but the real
       // parts differ by 1.13 (k = 1) and 1.32 (k = 2), while our R -> 0 value is the limit of
       // the plain series (checked at R = 0.05 m to 1e-6). HAMS evidently treats the self term
       // differently (unresolved; see docs/green-function.md). Only the imaginary part is checked.
-      CHECK(std::abs(std::conj(g).imag() - ref.imag()) < 1e-3 * std::abs(ref));
+      CHECK(std::abs(std::conj(g).imag() - ref.imag()) < kCapytaineAssertsRel * std::abs(ref));
       WARN("HAMS self term k = " << k << ": ours " << std::conj(g) << ", HAMS " << ref);
     }
   }

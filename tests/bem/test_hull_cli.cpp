@@ -9,6 +9,19 @@
 
 using namespace moorspec;
 
+namespace {
+// Report Table 6.1 (S125): volume 103,858 m^3 and GM 3.09 m against the generated hull's fit
+// (measured 0.08 % and 0.008 m off); GM is printed to 0.01 m, the margin is two units. No
+// derivation of 0.2 %.
+constexpr double kTable61VolumeRel = 2e-3;
+constexpr double kTable61GmAbs_m = 0.02;
+// The written .gdf read back (vertex digits of the file; measured 8.4e-12).
+constexpr double kGdfRoundTripVolumeRel = 1e-6;
+// mesh check's volume_z (centroid rule) against the exact flat-panel integral: z n_z is linear on a
+// flat panel, where the centroid rule is exact (measured 2.7e-14). No derivation of 1e-3.
+constexpr double kCentroidRuleRel = 1e-3;
+}  // namespace
+
 TEST_CASE("hull mesh writes a .gdf whose hydrostatics match the printed ones") {
   const std::string out = "/tmp/moorspec_test_hull_s125.gdf";
   std::string stdout_text, stderr_text;
@@ -20,8 +33,8 @@ TEST_CASE("hull mesh writes a .gdf whose hydrostatics match the printed ones") {
   REQUIRE(rc == 0);
   const nlohmann::json j = nlohmann::json::parse(stdout_text);
   CHECK(j["fit"]["converged"].get<bool>());
-  CHECK(j["hydrostatics"]["volume_m3"].get<double>() == Approx(103858.0).epsilon(2e-3));
-  CHECK(j["hydrostatics"]["gm_transverse_m"].get<double>() == Approx(3.09).margin(0.02));
+  CHECK(j["hydrostatics"]["volume_m3"].get<double>() == Approx(103858.0).epsilon(kTable61VolumeRel));
+  CHECK(j["hydrostatics"]["gm_transverse_m"].get<double>() == Approx(3.09).margin(kTable61GmAbs_m));
   CHECK(j["mesh"]["errors"].get<int>() == 0);
   CHECK(j["mesh"]["panels_per_wavelength"].get<double>() > 0.0);
 
@@ -30,13 +43,13 @@ TEST_CASE("hull mesh writes a .gdf whose hydrostatics match the printed ones") {
   CHECK(mesh.symmetric_y);
   CHECK(mesh.size() == j["mesh"]["panels"].get<std::size_t>());
   const auto h = bem::compute_mesh_hydrostatics(mesh, {bem::PanelQuadrature::exact_flat});
-  CHECK(h.volume_m3 == Approx(j["hydrostatics"]["volume_m3"].get<double>()).epsilon(1e-6));
+  CHECK(h.volume_m3 == Approx(j["hydrostatics"]["volume_m3"].get<double>()).epsilon(kGdfRoundTripVolumeRel));
 
   // mesh check on the written file: clean, exit 0, one JSON object.
   REQUIRE(test::run_cli("mesh check " + out + " --depth 16 --min-period 5 --json", &stdout_text, &stderr_text) == 0);
   const nlohmann::json c = nlohmann::json::parse(stdout_text);
   CHECK(c["ok"].get<bool>());
-  CHECK(c["hydrostatics"]["volume_z_m3"].get<double>() == Approx(h.volume_z_m3).epsilon(1e-3));  // centroid rule
+  CHECK(c["hydrostatics"]["volume_z_m3"].get<double>() == Approx(h.volume_z_m3).epsilon(kCentroidRuleRel));
   std::remove(out.c_str());
 }
 
