@@ -21,6 +21,13 @@ using namespace moorspec::statistics;
 namespace {
 constexpr double pi = units::pi;
 
+// Sampling errors (header): 3 standard errors, a 0.27 % two-sided false-alarm rate per check for a
+// normal estimate (measured at most 1.3 standard errors, build/test_statistics_monte_carlo -s).
+constexpr double kSamplingStandardErrors = 3.0;
+// The narrow-band over-prediction must stand out of the sampling noise by 5 standard errors
+// (measured 56).
+constexpr double kClusteringBiasStandardErrors = 5.0;
+
 struct Simulation {
   SpectralMoments moments;
   std::vector<double> window_maxima;  // 18 per block, block-major
@@ -135,8 +142,8 @@ TEST_CASE("10-minute maxima of a moderately narrow Gaussian response follow eq. 
               " | Gumbel form mean %.4f std %.4f\n",
               ten.mean, ten.se_mean, ten.std, ten.se_std, theory.mean_exact(), theory.std_exact(),
               theory.mean_gumbel(), theory.std_gumbel());
-  CHECK(std::abs(ten.mean - theory.mean_exact()) < 3 * ten.se_mean);
-  CHECK(std::abs(ten.std - theory.std_exact()) < 3 * ten.se_std);
+  CHECK(std::abs(ten.mean - theory.mean_exact()) < kSamplingStandardErrors * ten.se_mean);
+  CHECK(std::abs(ten.std - theory.std_exact()) < kSamplingStandardErrors * ten.se_std);
 
   // 3 hours: the exact expected maximum of 18 N cycles and the eq. 6.4/6.5 estimates from the
   // simulated 10-minute maxima, against the mean of the simulated 3-hour maxima.
@@ -148,8 +155,8 @@ TEST_CASE("10-minute maxima of a moderately narrow Gaussian response follow eq. 
               " | eq. 6.5 %.4f (+- %.4f)\n",
               three.mean, three.se_mean, theory.expected_max_of_intervals_exact(18), summary.expected_max_eq_6_4,
               se64, summary.expected_max_eq_6_5, se65);
-  CHECK(std::abs(three.mean - theory.expected_max_of_intervals_exact(18)) < 3 * three.se_mean);
-  CHECK(std::abs(summary.expected_max_eq_6_4 - three.mean) < 3 * se64);
+  CHECK(std::abs(three.mean - theory.expected_max_of_intervals_exact(18)) < kSamplingStandardErrors * three.se_mean);
+  CHECK(std::abs(summary.expected_max_eq_6_4 - three.mean) < kSamplingStandardErrors * se64);
   // Eq. 6.5 assumes the maxima themselves are Gumbel; for Rayleigh amplitudes it is a^2 that is
   // Gumbel, so eq. 6.5 is conservative here. Its expected bias follows from eq. 6.3 alone (exact
   // mean and std of the 10-min maxima put into eq. 6.5, minus the exact 3-h expectation):
@@ -158,7 +165,7 @@ TEST_CASE("10-minute maxima of a moderately narrow Gaussian response follow eq. 
   std::printf("  eq. 6.5 bias for Rayleigh amplitudes: predicted %+.4f, simulated %+.4f\n", bias_65,
               summary.expected_max_eq_6_5 - three.mean);
   CHECK(bias_65 > 0.0);
-  CHECK(std::abs((summary.expected_max_eq_6_5 - three.mean) - bias_65) < 3 * se65);
+  CHECK(std::abs((summary.expected_max_eq_6_5 - three.mean) - bias_65) < kSamplingStandardErrors * se65);
 }
 
 TEST_CASE("very narrow band: eq. 6.3 with N = T/Tz over-predicts (wave-group clustering), eq. 6.4 on the sample does not",
@@ -177,6 +184,6 @@ TEST_CASE("very narrow band: eq. 6.3 with N = T/Tz over-predicts (wave-group clu
               " vs eq. 6.4 on the sample %.4f (+- %.4f)\n",
               st.bandwidth_epsilon, ten.mean, ten.se_mean, theory.mean_exact(), three.mean, three.se_mean,
               summary.expected_max_eq_6_4, se64);
-  CHECK(theory.mean_exact() - ten.mean > 5 * ten.se_mean);
-  CHECK(std::abs(summary.expected_max_eq_6_4 - three.mean) < 3 * se64);
+  CHECK(theory.mean_exact() - ten.mean > kClusteringBiasStandardErrors * ten.se_mean);
+  CHECK(std::abs(summary.expected_max_eq_6_4 - three.mean) < kSamplingStandardErrors * se64);
 }
