@@ -16,6 +16,15 @@ using namespace moorspec;
 namespace {
 std::string tanker() { return test::shared_data("wamit/mss-tanker/tanker"); }
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// Heave natural period derived in notes §7.2 (9.67 s), compared loosely as in test_hydro_rao
+// (measured 2.9e-4).
+constexpr double kNotesNaturalPeriodRel = 0.01;
+// A11 lengthens the surge period by less than a 20 % added-mass share (measured A11 = 4.4 % of M).
+// No derivation of 20 %.
+constexpr double kSurgeAddedMassShareMax = 1.2;
+// RAOs vs WAMIT tanker.4: notes §7's suggested "median < 0.5 %" (measured 0.12 %).
+constexpr double kMedianTolerance = 0.005;
 }  // namespace
 
 TEST_CASE("hydro info --json summarises the tanker", "[cli][hydro]") {
@@ -27,14 +36,14 @@ TEST_CASE("hydro info --json summarises the tanker", "[cli][hydro]") {
   CHECK(j["water_depth_m"] == "infinite");
   CHECK(j["mass_kg"].get<double>() == Approx(94620210.0));
   CHECK(j["port_starboard_symmetric"] == true);
-  CHECK(j["natural_periods"]["heave"]["period_s"].get<double>() == Approx(9.67).epsilon(0.01));
+  CHECK(j["natural_periods"]["heave"]["period_s"].get<double>() == Approx(9.67).epsilon(kNotesNaturalPeriodRel));
   CHECK(j["natural_periods"]["surge"]["period_s"].is_null());
   // A surge spring k11 gives a surge period 2 pi sqrt((M + A11) / k11) (A11 at that period).
   REQUIRE(test::run_cli("hydro info " + tanker() + " --depth inf --json --stiffness-diag 1e6,0,0,0,0,0", &out, &err) == 0);
   const auto k = nlohmann::json::parse(out);
   const double t = k["natural_periods"]["surge"]["period_s"].get<double>();
   CHECK(t > 2 * units::pi * std::sqrt(94620210.0 / 1e6));  // added mass lengthens it
-  CHECK(t < 2 * units::pi * std::sqrt(1.2 * 94620210.0 / 1e6));
+  CHECK(t < 2 * units::pi * std::sqrt(kSurgeAddedMassShareMax * 94620210.0 / 1e6));
   // Short periods of the tanker .1 have negative damping: the checks say so.
   bool psd = false;
   for (const auto& w : j["warnings"]) psd = psd || contains(w.get<std::string>(), "semi-definite");
@@ -46,7 +55,7 @@ TEST_CASE("hydro rao --json reproduces tanker.4 and interpolates headings", "[cl
   REQUIRE(test::run_cli("hydro rao " + tanker() + " --heading 180 --heading 200 --json", &out, &err) == 0);
   const auto j = nlohmann::json::parse(out);
   REQUIRE(j["headings"].size() == 2);
-  CHECK(j["comparison_with_wamit_rao"]["median_relative_error"].get<double>() < 0.005);
+  CHECK(j["comparison_with_wamit_rao"]["median_relative_error"].get<double>() < kMedianTolerance);
   CHECK(j["comparison_with_wamit_rao"]["components"].get<int>() > 2000);
   // 200 deg is the mirror of 160 deg: heave amplitude equal, sway RAO sign-flipped.
   REQUIRE(test::run_cli("hydro rao " + tanker() + " --heading 160 --json", &out, &err) == 0);

@@ -16,6 +16,16 @@ namespace {
 // Tolerances from notes §7 ("median < 0.5 %"); the measured value is printed by the test.
 constexpr double kMedianTolerance = 0.005;
 constexpr double kP90Tolerance = 0.02;
+// The broken variants must fail clearly: notes §7 computed ~190 % median with X conjugated and
+// 142 % p99 without B_ext (measured 190 % and 142 %); the bounds have no derivation.
+constexpr double kConjugatedMedianMin = 0.5;
+constexpr double kNoExternalDampingP99Min = 0.3;
+// Natural periods derived in notes §7.2 (9.67, 12.85, 9.11 s; IEA-15 ~20.7 s): compared loosely,
+// they depend on interpolation details (measured 2.9e-4; IEA-15 1.6e-3).
+constexpr double kNotesNaturalPeriodRel = 0.01;
+// The fixed point T = 2 pi sqrt((M + A(T))/C) stops at a step of 1e-9 T (hydro_response.cpp);
+// re-evaluated here (measured 1.1e-11).
+constexpr double kFixedPointRel = 1e-6;
 
 const HydroDatabase& tanker() {
   static const HydroDatabase db = [] {
@@ -48,26 +58,26 @@ TEST_CASE("conjugated excitation or missing .frc damping breaks the tanker RAOs"
   for (Vec6c& v : conj.excitation.values) v = v.conjugate().eval();
   const RaoComparison c_conj = compare_raos(conj, free_floating_raos(conj), conj.reference_rao, 5.0, 0.01);
   std::cout << "conjugated X: median=" << 100 * c_conj.median_relative_error << "%\n";
-  CHECK(c_conj.median_relative_error > 0.5);  // notes: ~190 %
+  CHECK(c_conj.median_relative_error > kConjugatedMedianMin);
 
   FreeFloatingOptions no_ext;
   no_ext.include_external_damping = false;
   const HydroDatabase& db = tanker();
   const RaoComparison c_nodamp = compare_raos(db, free_floating_raos(db, no_ext), db.reference_rao, 5.0, 0.01);
   std::cout << "without B_ext: p99=" << 100 * c_nodamp.p99_relative_error << "%\n";
-  CHECK(c_nodamp.p99_relative_error > 0.3);  // notes: 142 %
+  CHECK(c_nodamp.p99_relative_error > kNoExternalDampingP99Min);
 }
 
 TEST_CASE("tanker natural periods from the fixed point T = 2 pi sqrt((M+A)/C)", "[hydro][tanker]") {
   const auto np = natural_periods(tanker());
   std::cout << "tanker natural periods: heave " << np[2].period_s << " s, roll " << np[3].period_s
             << " s, pitch " << np[4].period_s << " s\n";
-  // Derived values of notes §7.2 (9.67, 12.85, 9.11 s): compared loosely (1 %), they depend
-  // only on interpolation details.
+  // Derived values of notes §7.2 (9.67, 12.85, 9.11 s): compared loosely, they depend only on
+  // interpolation details.
   CHECK(np[2].converged);
-  CHECK(np[2].period_s == Approx(9.67).epsilon(0.01));
-  CHECK(np[3].period_s == Approx(12.85).epsilon(0.01));
-  CHECK(np[4].period_s == Approx(9.11).epsilon(0.01));
+  CHECK(np[2].period_s == Approx(9.67).epsilon(kNotesNaturalPeriodRel));
+  CHECK(np[3].period_s == Approx(12.85).epsilon(kNotesNaturalPeriodRel));
+  CHECK(np[4].period_s == Approx(9.11).epsilon(kNotesNaturalPeriodRel));
   // Surge, sway and yaw have no restoring: no period, and the note says why.
   CHECK(std::isnan(np[0].period_s));
   CHECK(np[0].note.find("no restoring") != std::string::npos);
@@ -75,7 +85,7 @@ TEST_CASE("tanker natural periods from the fixed point T = 2 pi sqrt((M+A)/C)", 
   const double t = np[2].period_s, w = 2 * units::pi / t;
   const HydroDatabase& db = tanker();
   const double m = (*db.mass_matrix)(2, 2) + db.added_mass_at(w)(2, 2);
-  CHECK(2 * units::pi * std::sqrt(m / db.hydrostatic_stiffness(2, 2)) == Approx(t).epsilon(1e-6));
+  CHECK(2 * units::pi * std::sqrt(m / db.hydrostatic_stiffness(2, 2)) == Approx(t).epsilon(kFixedPointRel));
 }
 
 TEST_CASE("IEA-15 semi heave natural period in finite depth with m = rho V", "[hydro][iea]") {
@@ -88,7 +98,7 @@ TEST_CASE("IEA-15 semi heave natural period in finite depth with m = rho V", "[h
   const auto np = natural_periods(db);
   std::cout << "IEA-15 heave natural period " << np[2].period_s << " s\n";
   REQUIRE(np[2].converged);
-  CHECK(np[2].period_s == Approx(20.7).epsilon(0.01));
+  CHECK(np[2].period_s == Approx(20.7).epsilon(kNotesNaturalPeriodRel));
   // The fixed point lies inside the table, so no extrapolation note.
   CHECK(np[2].note.empty());
 }

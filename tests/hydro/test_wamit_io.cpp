@@ -18,6 +18,46 @@ namespace {
 
 constexpr double rho = 1025.0, g = 9.80665;
 
+// Golden values of notes/wamit-format.md §7, printed there to a few significant digits: each bound
+// holds the value to its printed digits (half a unit of the last digit, relative, in brackets) with
+// some room. Measured: build/test_wamit_io -s on 2026-12-25.
+// 7 digits: C55 = 4.347174e7 (1.2e-7); measured 0 (the .hst prints these digits).
+constexpr double kNotesSevenDigitsRel = 1e-6;
+// 5-6 digits: C33 = 10221.5 (4.9e-6), C46 = 374.607 (1.3e-6), A33(0) = 0.090256 (5.5e-6);
+// measured 0, 0 and 3.4e-6.
+constexpr double kNotesSixDigitsRel = 1e-5;
+// 5 digits: A11(0) = 3981.6 (1.3e-5), A11(inf) = 1589.2 (3.1e-5), IEA C33 = 443.05 (1.1e-5);
+// measured at most 9.4e-6.
+constexpr double kNotesFiveDigitsRel = 1e-4;
+// 3-4 digits: A33 = 3.811e5, 1.894e5, 2.693e7, 2.482e7 kg, 2.428 (<= 2.6e-4), IEA C46 = -9.08
+// (5.5e-4); measured at most 7.2e-5, and 3.3e-4 for C46.
+constexpr double kNotesFourDigitsRel = 1e-3;
+// 3 digits: GM_T = 9.98 m (5.0e-4), C44 = -0.0645 (7.8e-4); measured 2.6e-4 and 1.2e-4.
+constexpr double kNotesThreeDigitsRel = 2e-3;
+// The cylinder's first and last frequencies 0.04 and 21 rad/s from periods printed to 7 digits
+// (measured 4.7e-6).
+constexpr double kFrequencyGridRel = 1e-5;
+// Golden check b: |X3| / C33 at the longest period, notes §7: tanker -0.7 %, WEC-Sim -0.01 %; the
+// IEA-15 semi at 125.66 s is -2.6 % off (not yet the long-wave limit). Measured 0.71 %, 0.014 %,
+// 2.6 %.
+constexpr double kLongWaveHeaveRel = 0.01;
+constexpr double kLongWaveHeaveIeaRel = 0.03;
+// IEA-15 semi, X(beta) vs the mirror of X(-beta) from the file's two sides: the producer's mesh and
+// printed digits (measured 0: the file's two sides are exact mirrors). No derivation of 1e-3.
+constexpr double kFileMirrorRel = 1e-3;
+// Without the sign flip sway disagrees grossly at 90 deg (measured 2 |X2|); 0.5 has no derivation.
+constexpr double kNoSignFlipMinRel = 0.5;
+// Headings completed by symmetry are exact copies with signs: the RAO solve repeated on them
+// differs by round-off (measured 0).
+constexpr double kMirrorRaoRoundOffRel = 1e-9;
+// Heading lookup of the mirror: headings are whole degrees, far apart compared with this.
+constexpr double kHeadingMatch_rad = 1e-9;
+// HAMS .4 converted by -i rho g against our RAOs: the tanker's suggested "median < 0.5 %"
+// (notes §7, as test_hydro_rao); notes §5 item 4 computed 0.04 % for the relation itself (measured
+// 0.039 %). Taken as a WAMIT .4 the file is off by rho g and 90 deg (measured median 1.0e4).
+constexpr double kHamsConvertedMedianRel = 0.005;
+constexpr double kHamsUnconvertedMedianMin = 0.9;
+
 std::string tanker_stem() { return test::shared_data("wamit/mss-tanker/tanker"); }
 std::string iea_stem() { return test::shared_data("wamit/iea15-umainesemi/IEA-15-240-RWT-UMaineSemi"); }
 std::string cyl_stem() { return test::shared_data("wamit/wecsim-cylinder-h3/cyl"); }
@@ -102,20 +142,20 @@ TEST_CASE("tanker: grid, limit rows, hydrostatics and .frc as documented", "[wam
   REQUIRE(db.added_mass_zero_frequency);
   REQUIRE(db.added_mass_infinite_frequency);
   // notes §7.4: PER = -1 is omega = 0, PER = 0 is omega = inf.
-  CHECK((*db.added_mass_zero_frequency)(0, 0) == Approx(3981.6 * rho).epsilon(1e-4));
-  CHECK((*db.added_mass_infinite_frequency)(0, 0) == Approx(1589.2 * rho).epsilon(1e-4));
-  CHECK((*db.added_mass_zero_frequency)(2, 2) == Approx(3.811e5 * rho).epsilon(1e-3));
-  CHECK((*db.added_mass_infinite_frequency)(2, 2) == Approx(1.894e5 * rho).epsilon(1e-3));
+  CHECK((*db.added_mass_zero_frequency)(0, 0) == Approx(3981.6 * rho).epsilon(kNotesFiveDigitsRel));
+  CHECK((*db.added_mass_infinite_frequency)(0, 0) == Approx(1589.2 * rho).epsilon(kNotesFiveDigitsRel));
+  CHECK((*db.added_mass_zero_frequency)(2, 2) == Approx(3.811e5 * rho).epsilon(kNotesFourDigitsRel));
+  CHECK((*db.added_mass_infinite_frequency)(2, 2) == Approx(1.894e5 * rho).epsilon(kNotesFourDigitsRel));
   CHECK(db.zero_frequency_is_true_limit);
   // Sparse .1: pairs not listed are zero (e.g. surge-sway).
   CHECK(db.added_mass[10](0, 1) == 0.0);
   // .hst kept as read: C46 != C64 = 0.
-  CHECK(db.hydrostatic_stiffness(2, 2) == Approx(10221.5 * rho * g).epsilon(1e-5));
-  CHECK(db.hydrostatic_stiffness(3, 5) == Approx(374.607 * rho * g).epsilon(1e-5));
+  CHECK(db.hydrostatic_stiffness(2, 2) == Approx(10221.5 * rho * g).epsilon(kNotesSixDigitsRel));
+  CHECK(db.hydrostatic_stiffness(3, 5) == Approx(374.607 * rho * g).epsilon(kNotesSixDigitsRel));
   CHECK(db.hydrostatic_stiffness(5, 3) == 0.0);
-  CHECK(db.hydrostatic_stiffness(4, 4) == Approx(4.347174e7 * rho * g).epsilon(1e-6));
+  CHECK(db.hydrostatic_stiffness(4, 4) == Approx(4.347174e7 * rho * g).epsilon(kNotesSevenDigitsRel));
   // GM_T = C44 / (rho g V) = 9.98 m with V = 92 310 m^3 (notes §7).
-  CHECK(db.hydrostatic_stiffness(3, 3) / (rho * g * 92309.5) == Approx(9.98).epsilon(2e-3));
+  CHECK(db.hydrostatic_stiffness(3, 3) / (rho * g * 92309.5) == Approx(9.98).epsilon(kNotesThreeDigitsRel));
   REQUIRE(db.mass_matrix);
   CHECK((*db.mass_matrix)(0, 0) == Approx(94620210.0));
   CHECK((*db.mass_matrix)(0, 4) == Approx(94620210.0 * 2.5));  // m zG
@@ -151,9 +191,9 @@ TEST_CASE("long-wave heave excitation tends to the hydrostatic C33 (golden check
     double tolerance;
   };
   wamit::ReadOptions cyl;
-  std::vector<Case> cases = {{"tanker", read_tanker(), 0.01},
-                             {"wecsim", wamit::read_database(cyl_stem(), cyl), 0.01},
-                             {"iea15", read_iea(), 0.03}};
+  std::vector<Case> cases = {{"tanker", read_tanker(), kLongWaveHeaveRel},
+                             {"wecsim", wamit::read_database(cyl_stem(), cyl), kLongWaveHeaveRel},
+                             {"iea15", read_iea(), kLongWaveHeaveIeaRel}};
   for (const auto& c : cases) {
     const double w = c.db.omega_rad_s.front();
     const double x3 = std::abs(c.db.excitation_at(w, 0.0)[2]);  // [N/m]
@@ -174,10 +214,10 @@ TEST_CASE("limit rows present and A33(0) > A33(inf) in all four cases (golden ch
     REQUIRE(db.added_mass_infinite_frequency);
     CHECK((*db.added_mass_zero_frequency)(2, 2) > (*db.added_mass_infinite_frequency)(2, 2));
   }
-  CHECK((*dbs[1].added_mass_zero_frequency)(2, 2) == Approx(2.693e7).epsilon(1e-3));  // IEA, kg
-  CHECK((*dbs[1].added_mass_infinite_frequency)(2, 2) == Approx(2.482e7).epsilon(1e-3));
-  CHECK((*dbs[2].added_mass_zero_frequency)(2, 2) == Approx(0.090256 * rho).epsilon(1e-5));  // WEC-Sim
-  CHECK((*dbs[3].added_mass_zero_frequency)(2, 2) == Approx(2.428 * rho).epsilon(1e-3));     // HAMS
+  CHECK((*dbs[1].added_mass_zero_frequency)(2, 2) == Approx(2.693e7).epsilon(kNotesFourDigitsRel));  // IEA, kg
+  CHECK((*dbs[1].added_mass_infinite_frequency)(2, 2) == Approx(2.482e7).epsilon(kNotesFourDigitsRel));
+  CHECK((*dbs[2].added_mass_zero_frequency)(2, 2) == Approx(0.090256 * rho).epsilon(kNotesSixDigitsRel));  // WEC-Sim
+  CHECK((*dbs[3].added_mass_zero_frequency)(2, 2) == Approx(2.428 * rho).epsilon(kNotesFourDigitsRel));     // HAMS
   // Finite depth: the omega = 0 row is not the true heave limit, and the checks say so.
   CHECK_FALSE(dbs[1].zero_frequency_is_true_limit);
   bool warned = false;
@@ -190,10 +230,10 @@ TEST_CASE("NUMHDR = 1 header lines parse; finite depth from the .pot; negative C
   CHECK(db.frequency_count() == 525);
   CHECK(db.heading_count() == 1);
   CHECK(db.water_depth_m == Approx(3.0));
-  CHECK(db.omega_rad_s.front() == Approx(0.04).epsilon(1e-5));
-  CHECK(db.omega_rad_s.back() == Approx(21.0).epsilon(1e-5));
+  CHECK(db.omega_rad_s.front() == Approx(0.04).epsilon(kFrequencyGridRel));
+  CHECK(db.omega_rad_s.back() == Approx(21.0).epsilon(kFrequencyGridRel));
   CHECK(db.hydrostatic_stiffness(3, 3) < 0);  // C44bar = -0.0645: VCG = 0, do not "fix"
-  CHECK(db.hydrostatic_stiffness(3, 3) == Approx(-0.0645 * rho * g).epsilon(2e-3));
+  CHECK(db.hydrostatic_stiffness(3, 3) == Approx(-0.0645 * rho * g).epsilon(kNotesThreeDigitsRel));
   CHECK_FALSE(db.mass_matrix);  // IALTFRC = 1 with zero radii and no mass known
   // Axisymmetric: detected as port/starboard symmetric although yaw is numerical noise
   // (A66 ~ 3e-11 rho), thanks to the class floor of the relative measures.
@@ -208,8 +248,8 @@ TEST_CASE("IEA-15 semi: 37 headings -180..180 merge to 36 covering the circle", 
   bool merged_note = false;
   for (const auto& n : db.notes) merged_note = merged_note || contains(n, "merged");
   CHECK(merged_note);
-  CHECK(db.hydrostatic_stiffness(2, 2) == Approx(443.05 * rho * g).epsilon(1e-4));
-  CHECK(db.hydrostatic_stiffness(3, 5) == Approx(-9.08 * rho * g).epsilon(1e-3));
+  CHECK(db.hydrostatic_stiffness(2, 2) == Approx(443.05 * rho * g).epsilon(kNotesFiveDigitsRel));
+  CHECK(db.hydrostatic_stiffness(3, 5) == Approx(-9.08 * rho * g).epsilon(kNotesFourDigitsRel));
   // Heading 350 deg (stored as -10 in the file) and 10 deg are mirror images (sign table
   // {+,-,+,-,+,-}) for this port/starboard symmetric semi: a check of the sign table on genuine
   // data from both sides (golden check g).
@@ -225,11 +265,11 @@ TEST_CASE("IEA-15 semi: 37 headings -180..180 merge to 36 covering the circle", 
       for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(a[i] - kMirrorSigns[i] * b[i]) / max_mod[i]);
     }
   INFO("largest |X(beta) - S X(-beta)| / max|X| = " << worst);
-  CHECK(worst < 1e-3);
+  CHECK(worst < kFileMirrorRel);
   // Without the sign flip the antisymmetric modes disagree grossly at beta = 90 deg.
   const double w = db.omega_rad_s[50];
   const Vec6c a = db.excitation_at(w, units::to_rad(90.0)), b = db.excitation_at(w, units::to_rad(-90.0));
-  CHECK(std::abs(a[1] - b[1]) > 0.5 * std::abs(a[1]));
+  CHECK(std::abs(a[1] - b[1]) > kNoSignFlipMinRel * std::abs(a[1]));
 }
 
 TEST_CASE("tanker heading completion: mirrored headings differ only in the signs of modes 2, 4, 6",
@@ -245,14 +285,14 @@ TEST_CASE("tanker heading completion: mirrored headings differ only in the signs
     std::size_t km = full.heading_count();
     for (std::size_t q = 0; q < full.heading_count(); ++q) {
       const double d = std::abs(full.heading_rad[q] - mirror);
-      if (d < 1e-9 || d > 2 * units::pi - 1e-9) km = q;
+      if (d < kHeadingMatch_rad || d > 2 * units::pi - kHeadingMatch_rad) km = q;
     }
     REQUIRE(km < full.heading_count());
     if (km == k) continue;  // 0 and 180 deg are their own mirror images
     for (std::size_t f = 0; f < full.frequency_count(); f += 7)
       for (int i = 0; i < 6; ++i) {
         const Complex a = xi.values[full.flat_index(f, k)][i], b = xi.values[full.flat_index(f, km)][i];
-        CHECK(std::abs(a - kMirrorSigns[i] * b) <= 1e-9 * std::max(std::abs(a), 1e-30));
+        CHECK(std::abs(a - kMirrorSigns[i] * b) <= kMirrorRaoRoundOffRel * std::max(std::abs(a), 1e-30));
       }
   }
   // A heading beyond 180 deg needs the symmetry: without it, a clear ModelError.
@@ -294,7 +334,7 @@ TEST_CASE("HAMS .4 is rejected, or converted by -i rho g and then matches our RA
             << " median=" << 100 * converted.median_relative_error << "% p99=" << 100 * converted.p99_relative_error
             << "%\n";
   CHECK(converted.component_count > 1000);
-  CHECK(converted.median_relative_error < 0.005);
+  CHECK(converted.median_relative_error < kHamsConvertedMedianRel);
 
   // Taken as a WAMIT .4 the same file is off by rho g and 90 deg.
   wamit::ReadOptions raw = o;
@@ -302,7 +342,7 @@ TEST_CASE("HAMS .4 is rejected, or converted by -i rho g and then matches our RA
   HydroDatabase db_raw = wamit::read_database(hams_stem(), raw);
   db_raw.mass_matrix = m;
   const RaoComparison unconverted = compare_raos(db_raw, free_floating_raos(db_raw), db_raw.reference_rao, 0.0, 0.01);
-  CHECK(unconverted.median_relative_error > 0.9);
+  CHECK(unconverted.median_relative_error > kHamsUnconvertedMedianMin);
 }
 
 TEST_CASE("write -> read round trip is exact to print precision and idempotent", "[wamit][roundtrip]") {

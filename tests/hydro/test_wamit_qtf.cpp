@@ -24,6 +24,45 @@ namespace {
 constexpr double kPi = units::pi;
 const double kRhoG = units::rho_seawater_kg_m3 * units::gravity_m_s2;
 
+// Measured values below: build/test_wamit_qtf -s on 2026-12-25 (worst over each loop).
+// Periods typed as 25.133 and 2.5133 s (5 digits, half a unit 2e-5): measured 0 (the file's own
+// digits).
+constexpr double kTypedPeriodFiveDigitsRel = 1e-4;
+// File rows parsed and scaled by rho g: round-off (measured 0); the first row typed with the
+// file's own 6 digits (measured 0).
+constexpr double kFileRowRoundOffRel = 1e-12;
+constexpr double kFirstRowRel = 1e-9;
+// "Diagonal real": the IEA-15 file's imaginary parts on the diagonal relative to the largest
+// value (measured 0.59 %). No derivation of 1 %.
+constexpr double kDiagonalImaginaryRel = 0.01;
+// Bilinear interpolation of a bilinear function, heading interpolation, mirror signs and the
+// sqrt(w1 w2)/w_min extrapolation are exact arithmetic: round-off (measured 3e-16 relative); the
+// floor covers exact zeros.
+constexpr double kInterpolationRoundOffRel = 1e-12;
+constexpr double kInterpolationZeroFloor = 1e-14;
+// Written with 7 significant digits and read back (measured 0: the values came from a file of
+// that precision).
+constexpr double kPrintSevenDigitsRel = 1e-6;
+// The QTF diagonal built from the mean drift itself, and the 10 % error the check reports:
+// round-off (measured 0 and 3.1e-16).
+constexpr double kDiagonalCheckRoundOffRel = 1e-12;
+constexpr double kReportedDifferenceRel = 1e-9;
+// Newman-form QTF vs Newman: bilinear (w1, w2) vs linear-in-w interpolation of D = d0 w^2
+// (measured 3.1e-4 of the peak); a real T has no quadrature spectrum (measured 0).
+constexpr double kBilinearVersusNewmanRel = 2e-3;
+constexpr double kNoQuadratureRoundOffRel = 1e-12;
+// Against an independent 20000-interval trapezoid of 8 int S S T^2 dw: the spectrum's mu grid and
+// interpolation (measured 1.6e-3 of the peak, Newman form; 4e-4 geometric). No derivation of 3e-3.
+constexpr double kVersusFineQuadratureRel = 3e-3;
+// Synthesised record, 6000 random-phase samples: 3.5 standard errors (a factor-2 error is > 25;
+// measured 0.23); leaving out the quadrature term must be off by more than 5 (measured 6.6).
+constexpr double kRecordStandardErrors = 3.5;
+constexpr double kNoQuadratureStandardErrorsMin = 5.0;
+// Mean drift 2 int S T(w, w) dw against the record's 300-midpoint sum (measured 6.2e-4).
+constexpr double kMeanDriftMidpointRel = 2e-3;
+// hydro info --json prints the diagonal value (measured 0).
+constexpr double kJsonDiagonalRel = 1e-6;
+
 std::string iea_stem() { return test::shared_data("wamit/iea15-umainesemi/IEA-15-240-RWT-UMaineSemi"); }
 
 std::string scratch(const std::string& name) {
@@ -102,8 +141,8 @@ TEST_CASE("IEA-15 .12d: one triangle read, Hermitian completion, diagonal real",
   REQUIRE(q.heading_pairs.size() == 1);
   CHECK(q.heading_rad[0] == 0.0);
   for (int m = 0; m < 6; ++m) CHECK(q.mode_present[m]);
-  CHECK(q.omega_rad_s.front() == Approx(2 * kPi / 25.133).epsilon(1e-4));
-  CHECK(q.omega_rad_s.back() == Approx(2 * kPi / 2.5133).epsilon(1e-4));
+  CHECK(q.omega_rad_s.front() == Approx(2 * kPi / 25.133).epsilon(kTypedPeriodFiveDigitsRel));
+  CHECK(q.omega_rad_s.back() == Approx(2 * kPi / 2.5133).epsilon(kTypedPeriodFiveDigitsRel));
   std::size_t stored = 0;
   for (bool b : q.stored) stored += b;
   CHECK(stored == 1081);  // 46 * 47 / 2: one triangle incl. the diagonal (notes §2)
@@ -129,7 +168,7 @@ TEST_CASE("IEA-15 .12d: one triangle read, Hermitian completion, diagonal real",
     worst = std::max(worst, std::abs(got - expected) / ref);
     if (i != j) worst = std::max(worst, std::abs(partner - std::conj(expected)) / ref);
   }
-  CHECK(worst < 1e-12);
+  CHECK(worst < kFileRowRoundOffRel);
 
   // Diagonal = mean drift: no .7/.8/.9 for IEA-15, so only "real on the diagonal" is checkable.
   HydroDatabase db = wamit::read_database(iea_stem());
@@ -139,10 +178,10 @@ TEST_CASE("IEA-15 .12d: one triangle read, Hermitian completion, diagonal real",
   CHECK(checks[0].table.empty());
   for (int m = 0; m < 6; ++m) {
     INFO("mode " << m + 1 << ": |Im T(w,w)| / max |T(w,w)| = " << checks[0].max_relative_imaginary[m]);
-    CHECK(checks[0].max_relative_imaginary[m] < 0.01);
+    CHECK(checks[0].max_relative_imaginary[m] < kDiagonalImaginaryRel);
   }
   // Surge drift at 25.1 s: 0.401132 rho g (first file row).
-  CHECK(db.qtf_difference.at(q.omega_rad_s[0], q.omega_rad_s[0], 0.0)[0].real() == Approx(0.401132 * kRhoG).epsilon(1e-9));
+  CHECK(db.qtf_difference.at(q.omega_rad_s[0], q.omega_rad_s[0], 0.0)[0].real() == Approx(0.401132 * kRhoG).epsilon(kFirstRowRel));
 }
 
 TEST_CASE("QTF interpolation is exact for a bilinear function; heading by symmetry", "[wamit][qtf]") {
@@ -162,14 +201,14 @@ TEST_CASE("QTF interpolation is exact for a bilinear function; heading by symmet
     for (double w2 : {0.3, 0.55, 1.23, 1.4}) {
       const Vec6c exact = f(w1, w2);
       const Vec6c got = q.at(w1, w2, 0.0);
-      for (int m = 0; m < 6; ++m) CHECK(std::abs(got[m] - exact[m]) < 1e-12 * std::abs(exact[m]) + 1e-14);
+      for (int m = 0; m < 6; ++m) CHECK(std::abs(got[m] - exact[m]) < kInterpolationRoundOffRel * std::abs(exact[m]) + kInterpolationZeroFloor);
       // Quarter of the way from 0 to pi/2: factor 1.5.
       const Vec6c mid = q.at(w1, w2, kPi / 8);
-      CHECK(std::abs(mid[2] - 1.5 * exact[2]) < 1e-12 * std::abs(exact[2]));
+      CHECK(std::abs(mid[2] - 1.5 * exact[2]) < kInterpolationRoundOffRel * std::abs(exact[2]));
       // beta = -pi/4 is only the mirror of pi/4 (symmetric hull): signs {+,-,+,-,+,-}.
       const Vec6c mirrored = q.at(w1, w2, -kPi / 4, true);
       const Vec6c direct = q.at(w1, w2, kPi / 4);
-      for (int m = 0; m < 6; ++m) CHECK(std::abs(mirrored[m] - kMirrorSigns[m] * direct[m]) < 1e-12 * std::abs(direct[m]));
+      for (int m = 0; m < 6; ++m) CHECK(std::abs(mirrored[m] - kMirrorSigns[m] * direct[m]) < kInterpolationRoundOffRel * std::abs(direct[m]));
     }
   }
   CHECK_THROWS_AS(q.at(1.6, 0.5, 0.0), ModelError);        // outside the table
@@ -179,7 +218,7 @@ TEST_CASE("QTF interpolation is exact for a bilinear function; heading by symmet
   // Extrapolation: held above, scaled by sqrt(w1 w2)/w_min below.
   const Vec6c edge = q.at(0.3, 0.3, 0.0);
   const Vec6c below = q.at(0.15, 0.3, 0.0, false, true);
-  CHECK(std::abs(below[0] - std::sqrt(0.5) * edge[0]) < 1e-12 * std::abs(edge[0]));
+  CHECK(std::abs(below[0] - std::sqrt(0.5) * edge[0]) < kInterpolationRoundOffRel * std::abs(edge[0]));
 }
 
 TEST_CASE("QTF and .7 files round trip; bad QTF input names file and line", "[wamit][qtf]") {
@@ -197,7 +236,7 @@ TEST_CASE("QTF and .7 files round trip; bad QTF input names file and line", "[wa
         worst = std::max(worst, std::abs(back.values[k][m] - db.qtf_difference.values[k][m]));
         scale = std::max(scale, std::abs(db.qtf_difference.values[k][m]));
       }
-    CHECK(worst < 1e-6 * scale);  // 7 significant digits
+    CHECK(worst < kPrintSevenDigitsRel * scale);
   }
 
   // .7 (6 DOF, beta1 = beta2) on the tanker grid: write, read back through read_database.
@@ -212,7 +251,7 @@ TEST_CASE("QTF and .7 files round trip; bad QTF input names file and line", "[wa
       worst = std::max(worst, std::abs(tb.mean_drift_control_surface.values[k][m] - t.mean_drift_control_surface.values[k][m]));
       scale = std::max(scale, std::abs(t.mean_drift_control_surface.values[k][m]));
     }
-  CHECK(worst < 1e-6 * scale);
+  CHECK(worst < kPrintSevenDigitsRel * scale);
 
   // Bad input.
   const std::string good = "  0.62832E+01  0.62832E+01  0.0 0.0 1  1.0 0.0  1.0  0.0\n";
@@ -260,11 +299,11 @@ TEST_CASE("difference-QTF diagonal is compared with the mean drift table", "[wam
   REQUIRE(c.size() == 1);
   CHECK(c[0].table == ".9");
   CHECK(c[0].compared == 360);  // 30 frequencies x 2 headings x 6 modes
-  CHECK(c[0].max_relative_difference[0] < 1e-12);
+  CHECK(c[0].max_relative_difference[0] < kDiagonalCheckRoundOffRel);
   // A 10 % error on one diagonal value is reported (and warned about by check_database).
   db.qtf_difference.values[db.qtf_difference.flat_index(1, 7, 7)][0] *= 1.1;
   c = check_qtf_diagonal(db);
-  CHECK(c[0].max_relative_difference[0] == Approx(0.1 * drift(db.omega_rad_s[7]) / drift(db.omega_rad_s.back())).epsilon(1e-9));
+  CHECK(c[0].max_relative_difference[0] == Approx(0.1 * drift(db.omega_rad_s[7]) / drift(db.omega_rad_s.back())).epsilon(kReportedDifferenceRel));
   HydroCheckOptions tight;
   tight.qtf_diagonal_tolerance = 1e-3;
   bool warned = false;
@@ -317,8 +356,8 @@ TEST_CASE("full-QTF slow drift reduces to Newman for a QTF built from the mean d
     max_quad = std::max(max_quad, sa.quadrature[j].cwiseAbs().maxCoeff());
   }
   INFO("Newman-form QTF vs Newman: max spectral difference " << max_diff / max_s << " of the peak");
-  CHECK(max_diff < 2e-3 * max_s);  // bilinear (w1, w2) vs linear-in-w interpolation of D = d0 w^2
-  CHECK(max_quad < 1e-12 * max_s);  // real T: no quadrature spectrum
+  CHECK(max_diff < kBilinearVersusNewmanRel * max_s);
+  CHECK(max_quad < kNoQuadratureRoundOffRel * max_s);
 
   // (b) T = sign(D) sqrt(D(w1) D(w2)) (sign-preserving geometric mean): against an independent
   // fine quadrature of 8 int S(w) S(w + mu) T(w + mu, w)^2 dw with the analytic D.
@@ -347,8 +386,8 @@ TEST_CASE("full-QTF slow drift reduces to Newman for a QTF built from the mean d
     for (const auto& m : sb.s) peak = std::max(peak, m(mode, mode));
     for (double mu : {0.0, 0.05, 0.13, 0.3, 0.5}) {
       INFO("mode " << mode << " mu " << mu);
-      CHECK(std::abs(sb.at(mu)(mode, mode) - reference(mu, mode, true)) < 3e-3 * peak);
-      CHECK(std::abs(sn.at(mu)(mode, mode) - reference(mu, mode, false)) < 3e-3 * peak);
+      CHECK(std::abs(sb.at(mu)(mode, mode) - reference(mu, mode, true)) < kVersusFineQuadratureRel * peak);
+      CHECK(std::abs(sn.at(mu)(mode, mode) - reference(mu, mode, false)) < kVersusFineQuadratureRel * peak);
     }
   }
   const double var_newman = variance(sn, 0), var_geometric = variance(sb, 0);
@@ -438,8 +477,8 @@ TEST_CASE("full-QTF slow-drift spectrum against a synthesised second-order force
   }
   INFO("surge: record variance " << var_x << " +- " << se_x << ", formula " << formula_x);
   INFO("surge + delayed sway: record " << var_y << " +- " << se_y << ", formula " << formula_y);
-  CHECK(std::abs(var_x - formula_x) < 3.5 * se_x);  // a factor-2 error is > 25 standard errors
-  CHECK(std::abs(var_y - formula_y) < 3.5 * se_y);
+  CHECK(std::abs(var_x - formula_x) < kRecordStandardErrors * se_x);
+  CHECK(std::abs(var_y - formula_y) < kRecordStandardErrors * se_y);
   // Without the quadrature term the delayed combination would be off by many standard errors.
   double no_quadrature = 0;
   for (std::size_t j = 0; j + 1 < s.s.size(); ++j) {
@@ -451,10 +490,10 @@ TEST_CASE("full-QTF slow-drift spectrum against a synthesised second-order force
     if (b > a) no_quadrature += 0.5 * (integrand(a) + integrand(b)) * (b - a);
   }
   INFO("without quadrature " << no_quadrature);
-  CHECK(std::abs(var_y - no_quadrature) > 5 * se_y);
+  CHECK(std::abs(var_y - no_quadrature) > kNoQuadratureStandardErrorsMin * se_y);
   // Mean drift from the QTF diagonal (no .7/.8/.9 here): 2 int S T(w, w) dw.
   const Vec6 mean = response::mean_drift_force(db, Vec3::Zero(), sea);
-  CHECK(mean[0] == Approx(mean_expected).epsilon(2e-3));
+  CHECK(mean[0] == Approx(mean_expected).epsilon(kMeanDriftMidpointRel));
 }
 
 TEST_CASE("IEA-15: Newman vs full-QTF slow-drift surge force (measured, not asserted)", "[response][drift][qtf]") {
@@ -494,6 +533,6 @@ TEST_CASE("hydro info reports the QTF and its diagonal check", "[cli][qtf]") {
   CHECK(j["files"]["qtf_sum"] == false);
   CHECK(j["qtf_difference"]["frequency_count"] == 46);
   CHECK(j["qtf_difference"]["heading_pairs_deg"].size() == 1);
-  CHECK(j["qtf_difference"]["surge_diagonal_N_m2"][0].get<double>() == Approx(0.401132 * kRhoG).epsilon(1e-6));
+  CHECK(j["qtf_difference"]["surge_diagonal_N_m2"][0].get<double>() == Approx(0.401132 * kRhoG).epsilon(kJsonDiagonalRel));
   CHECK(j["qtf_difference"]["diagonal_check"][0]["drift_table"].is_null());
 }
