@@ -39,6 +39,17 @@ constexpr double kEvanescentResidualRelTol = 1e-9;
 /// c_g = sqrt(g h)(1 - (kh)^2 / 2 + ...) puts the correction to (h1/h2)^(1/4) near
 /// ((kh2)^2 - (kh1)^2) / 4 ~ 2e-6, inside 1e-5.
 constexpr double kGreensLawRelTol = 1e-5;
+/// The large-n expansion's own O(x^5, x^3/(n pi)) remainder bounds the margin; this floor is
+/// round-off of m_60 h ~ 190 (a few ulps of 190 are 1e-13); it binds at omega = 0.05 rad/s, where
+/// the difference measured 0 (-s, 2026-12-25).
+constexpr double kLargeNRoundOffAbs = 1e-12;
+/// The textbook minimum 0.913 at kh ~ 1.19 (typed as 0.9129 and 1.19): two units of the typed last
+/// digit; the depth scan (steps of 0.1 %) is far finer (measured 9.3e-5 and 0.0096 off).
+constexpr double kTextbookMinimumAbs = 2e-4;
+constexpr double kTextbookKhAbs = 0.02;
+/// The report's K_s = 0.9 against linear theory over 13-18 s (docs/waves-and-statistics.md):
+/// measured 0.0019 (13 s) and 0.0002 (18 s) off. No derivation of 0.025.
+constexpr double kReportShoalingAbs = 0.025;
 }  // namespace
 
 TEST_CASE("wave number satisfies omega^2 = g k tanh(kh) for kh from 1e-4 to 1e3", "[dispersion]") {
@@ -101,7 +112,7 @@ TEST_CASE("evanescent wave numbers: residual, brackets and large-n asymptote", "
     // tan t = t + t^3/3 + ..., t = x + x^2/(n pi) - x^3/3 + O(x^5, x^3/(n pi)).
     const double n = 60, x = nu * h / (n * pi);
     const double t = x + x * x / (n * pi) - x * x * x / 3.0;
-    CHECK(m[59] * h == Approx(n * pi - t).margin(x * x * x * x * x + 3 * x * x * x / (n * pi) + 1e-12));
+    CHECK(m[59] * h == Approx(n * pi - t).margin(x * x * x * x * x + 3 * x * x * x / (n * pi) + kLargeNRoundOffAbs));
   }
   CHECK_THROWS_AS(evanescent_wavenumber_rad_m(1.0, kDeepWater, 1), ModelError);
   CHECK_THROWS_AS(evanescent_wavenumber_rad_m(1.0, 10.0, 0), ModelError);
@@ -136,8 +147,8 @@ TEST_CASE("linear shoaling factor limits", "[dispersion][shoaling]") {
         kh_at_min = wavenumber_rad_m(omega, h) * h;
       }
     }
-    CHECK(k_min == Approx(0.9129).margin(2e-4));
-    CHECK(kh_at_min == Approx(1.19).margin(0.02));
+    CHECK(k_min == Approx(0.9129).margin(kTextbookMinimumAbs));
+    CHECK(kh_at_min == Approx(1.19).margin(kTextbookKhAbs));
   }
   SECTION("reciprocity: K(h1 -> h2) K(h2 -> h1) = 1") {
     CHECK(shoaling_factor(0.4, 8.5, 15.5) * shoaling_factor(0.4, 15.5, 8.5) == Approx(1.0).epsilon(kRoundOffRelTol));
@@ -159,6 +170,6 @@ TEST_CASE("report 6.4.4: linear shoaling into the channel for swell periods 13-1
   }
   // The report's 0.9 is within 0.025 of linear theory over the whole swell band (documented in
   // docs/waves-and-statistics.md): it is a rounded linear-shoaling value, slightly high.
-  CHECK(shoaling_factor(2 * pi / 13.0, 8.5, 15.5) == Approx(0.9).margin(0.025));
-  CHECK(shoaling_factor(2 * pi / 18.0, 10.5, 17.5) == Approx(0.9).margin(0.025));
+  CHECK(shoaling_factor(2 * pi / 13.0, 8.5, 15.5) == Approx(0.9).margin(kReportShoalingAbs));
+  CHECK(shoaling_factor(2 * pi / 18.0, 10.5, 17.5) == Approx(0.9).margin(kReportShoalingAbs));
 }

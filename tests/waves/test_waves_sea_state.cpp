@@ -14,6 +14,24 @@ using namespace moorspec::waves;
 namespace {
 constexpr double pi = units::pi;
 
+// Measured values below: build/test_waves_sea_state -s on 2026-12-25.
+// Sums of weights and densities over components: a few roundings (measured 1.1e-16 and 0).
+constexpr double kWeightSumRoundOffRel = 1e-15;
+constexpr double kDensitySumRoundOffRel = 1e-14;
+// Hs, Tz and energy fractions through the adaptive spectral moments (1e-12 requested,
+// spectrum.cpp): measured 3.6e-16. The fractions over [0, 100] rad/s also miss the omega^-5 tail
+// above 100 rad/s, 5 A wp^4 / (4 w^4) = 3.3e-10 of m0 (A the JONSWAP normalisation, Tp 14 s;
+// measured 3.3e-10). The same origin held at two bounds; no derivation of either.
+constexpr double kSpectralMomentLooseRel = 1e-8;
+constexpr double kSpectralMomentRel = 1e-9;
+// A piecewise-linear table integrated panel by panel (GK15 exact): round-off (measured 5.8e-16).
+constexpr double kPiecewiseLinearRoundOffRel = 1e-12;
+// The refined grid's trapezoid against the 4e5-interval Simpson of a lightly damped resonance
+// (measured 0.044 %, printed by the test). No derivation of 1 %.
+constexpr double kRefinedGridRel = 0.01;
+// The uniform grid of the same size must be worse by this factor (measured 290: 13 % off).
+constexpr double kUniformGridWorseFactor = 3.0;
+
 DirectionalSeaState from_text(const std::string& text) {
   const auto doc = parse_json_text(text, "sea.json");
   return read_sea_state(JsonView(doc, "sea.json"));
@@ -47,37 +65,37 @@ TEST_CASE("two-system sea state: components, weights and energy", "[sea_state]")
   REQUIRE(sea.components.size() == 9 + 2);
   double sea_weights = 0;
   for (int i = 0; i < 9; ++i) sea_weights += sea.components[i].weight;
-  CHECK(sea_weights == Approx(1.0).epsilon(1e-15));
+  CHECK(sea_weights == Approx(1.0).epsilon(kWeightSumRoundOffRel));
   // Swell: two directions 187 and 209 deg, each half of the shoaled energy (K_s^2 = 0.81).
   CHECK(units::to_deg(sea.components[9].heading_rad) == Approx(187.0));
   CHECK(units::to_deg(sea.components[10].heading_rad) == Approx(209.0));
   CHECK(sea.components[9].weight == Approx(0.5 * 0.81));
   // Total Hs = sqrt(Hs_sea^2 + (K_s Hs_swell)^2).
-  CHECK(sea.significant_wave_height_m() == Approx(std::sqrt(1.1 * 1.1 + 0.81 * 0.24 * 0.24)).epsilon(1e-8));
+  CHECK(sea.significant_wave_height_m() == Approx(std::sqrt(1.1 * 1.1 + 0.81 * 0.24 * 0.24)).epsilon(kSpectralMomentLooseRel));
   // The densities sampled on a grid match the component spectra.
   Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(50, 0.2, 2.0);
   const Eigen::MatrixXd d = sea.sample_densities(w);
   REQUIRE(d.rows() == 50);
   REQUIRE(d.cols() == 11);
-  CHECK(d.row(10).sum() == Approx(sea.density_m2s_rad(w[10])).epsilon(1e-14));
+  CHECK(d.row(10).sum() == Approx(sea.density_m2s_rad(w[10])).epsilon(kDensitySumRoundOffRel));
   // JSON summary for --json outputs.
   const nlohmann::json j = sea_state_summary_json(sea);
   CHECK(j.at("components").size() == 11);
-  CHECK(j.at("systems").at(1).at("hs_m").get<double>() == Approx(0.9 * 0.24).epsilon(1e-8));
+  CHECK(j.at("systems").at(1).at("hs_m").get<double>() == Approx(0.9 * 0.24).epsilon(kSpectralMomentLooseRel));
   CHECK(j.at("components").at(9).at("heading_deg").get<double>() == Approx(187.0));
-  CHECK(j.at("components").at(9).at("hs_m").get<double>() == Approx(0.9 * 0.24 / std::sqrt(2.0)).epsilon(1e-8));
+  CHECK(j.at("components").at(9).at("hs_m").get<double>() == Approx(0.9 * 0.24 / std::sqrt(2.0)).epsilon(kSpectralMomentLooseRel));
 }
 
 TEST_CASE("single-system files, tabulated spectra and period alternatives", "[sea_state]") {
   const auto a = from_text(R"({"hs_m": 0.31, "tz_s": 10.0, "gamma": 3.3, "direction_deg": 192})");
   REQUIRE(a.components.size() == 1);
-  CHECK(spectral_periods(*a.components[0].spectrum).tz_s == Approx(10.0).epsilon(1e-8));
+  CHECK(spectral_periods(*a.components[0].spectrum).tz_s == Approx(10.0).epsilon(kSpectralMomentLooseRel));
   const auto pm = from_text(R"({"spectrum": "pierson-moskowitz", "hs_m": 2, "tp_s": 9, "direction_deg": 180})");
-  CHECK(pm.significant_wave_height_m() == Approx(2.0).epsilon(1e-9));
+  CHECK(pm.significant_wave_height_m() == Approx(2.0).epsilon(kSpectralMomentRel));
   const auto tab = from_text(R"({"spectrum": "tabulated", "direction_deg": 183,
       "frequencies_hz": [0.05, 0.06, 0.07, 0.08], "density_m2_per_hz": [0.0, 0.4, 0.2, 0.0]})");
   // Trapezoid in Hz: 0.01 * (0.2 + 0.3 + 0.1) = 0.006 m^2.
-  CHECK(spectral_moment(*tab.components[0].spectrum, 0) == Approx(0.006).epsilon(1e-12));
+  CHECK(spectral_moment(*tab.components[0].spectrum, 0) == Approx(0.006).epsilon(kPiecewiseLinearRoundOffRel));
 }
 
 TEST_CASE("sea-state files: every error names the JSON path and the rule", "[sea_state][errors]") {
@@ -135,12 +153,12 @@ TEST_CASE("sea-state file errors name the file", "[sea_state][errors]") {
 TEST_CASE("CLI parameters build a single-system sea state", "[sea_state][cli]") {
   const auto sea = sea_state_from_parameters(0.3, 14.0, 3.3, 189.0, "cos2s:20:15");
   CHECK(sea.components.size() == 15);
-  CHECK(sea.significant_wave_height_m() == Approx(0.3).epsilon(1e-9));
+  CHECK(sea.significant_wave_height_m() == Approx(0.3).epsilon(kSpectralMomentRel));
   const auto pm = sea_state_from_parameters(1.0, 8.0, 1.0, 180.0, "none");
   CHECK(pm.systems[0].spectrum->describe().find("Pierson-Moskowitz") != std::string::npos);
   const auto two = sea_state_from_parameters(0.26, 14.0, 3.3, 189.0, "two-direction:6", 0.9);
   REQUIRE(two.components.size() == 2);
-  CHECK(two.significant_wave_height_m() == Approx(0.9 * 0.26).epsilon(1e-9));
+  CHECK(two.significant_wave_height_m() == Approx(0.9 * 0.26).epsilon(kSpectralMomentRel));
   CHECK_THROWS_WITH(sea_state_from_parameters(-1, 14, 3.3, 189, "none"), Catch::Contains("--hs"));
   CHECK_THROWS_WITH(sea_state_from_parameters(1, 0.1, 3.3, 189, "none"), Catch::Contains("--tp"));
   CHECK_THROWS_WITH(sea_state_from_parameters(1, 8, 0.5, 189, "none"), Catch::Contains("--gamma"));
@@ -153,9 +171,9 @@ TEST_CASE("CLI parameters build a single-system sea state", "[sea_state][cli]") 
 TEST_CASE("energy outside the database frequency range is a clear error", "[sea_state]") {
   const auto swell = sea_state_from_parameters(0.3, 14.0, 3.3, 189.0, "none");
   const double wp = 2 * pi / 14.0;
-  CHECK(energy_fraction_in_range(swell, 0.0, 100.0) == Approx(1.0).epsilon(1e-9));
+  CHECK(energy_fraction_in_range(swell, 0.0, 100.0) == Approx(1.0).epsilon(kSpectralMomentRel));
   CHECK(energy_fraction_in_range(swell, 0.0, wp) + energy_fraction_in_range(swell, wp, 100.0) ==
-        Approx(1.0).epsilon(1e-9));
+        Approx(1.0).epsilon(kSpectralMomentRel));
   REQUIRE_NOTHROW(require_energy_in_range(swell, 0.2, 3.0));
   // A database starting at 0.6 rad/s (T < 10.5 s) misses the swell.
   CHECK_THROWS_WITH(require_energy_in_range(swell, 0.6, 3.0), Catch::Contains("% of the wave energy"));
@@ -198,8 +216,8 @@ TEST_CASE("integration frequencies resolve a lightly damped resonance", "[sea_st
   const double uniform = trapezoid(Eigen::VectorXd::LinSpaced(grid.size(), a, b));
   std::printf("  %ld frequencies: refined grid error %.3f %%, uniform grid of the same size %.1f %%\n",
               static_cast<long>(grid.size()), 100 * (refined / reference - 1), 100 * (uniform / reference - 1));
-  CHECK(refined == Approx(reference).epsilon(0.01));
-  CHECK(std::abs(uniform / reference - 1) > 3 * std::abs(refined / reference - 1));
+  CHECK(refined == Approx(reference).epsilon(kRefinedGridRel));
+  CHECK(std::abs(uniform / reference - 1) > kUniformGridWorseFactor * std::abs(refined / reference - 1));
   // Invalid ranges and options are errors.
   options.omega_max_rad_s = a;
   CHECK_THROWS_AS(integration_frequencies(sea, options), ModelError);

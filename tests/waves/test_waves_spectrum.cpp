@@ -12,6 +12,41 @@ using namespace moorspec::waves;
 namespace {
 constexpr double pi = units::pi;
 
+// Measured values below: build/test_waves_spectrum -s on 2026-12-25 (worst over each loop).
+// spectral_moment: adaptive Gauss-Kronrod at 1e-12 relative (spectrum.cpp); Hs, sums and scaled
+// spectra are held to 1e-9 (measured 2.6e-16). No derivation of 1e-9.
+constexpr double kAdaptiveQuadratureRel = 1e-9;
+// The independent Simpson m0 below: 2e5 intervals, tail factors 1 to 1e-6 (measured 5.8e-12).
+constexpr double kSimpsonM0Rel = 1e-6;
+// A = 1 - 0.287 ln gamma is an approximation of the normalisation, not exact (measured 1.8 % for
+// 1 <= gamma <= 7). No derivation of 3 %.
+constexpr double kNormalisationApproxRel = 0.03;
+// gamma = 1 is Pierson-Moskowitz: the numerically normalised JONSWAP against the analytic 1
+// (measured 2.2e-16) and the two densities (measured 2.9e-16). No derivation of the bounds.
+constexpr double kPmNormalisationRel = 1e-10;
+constexpr double kPmDensityRel = 1e-9;
+// dS/dw at the peak by a central difference with d = 1e-5 rad/s: truncation d^2 times the third
+// derivative and round-off eps S / d ~ 2e-11 (measured 6.9e-9 of S).
+constexpr double kPeakSlopeCentralDifferenceRel = 1e-6;
+// Period ratios and round trips through the spectral moments (adaptive quadrature, measured
+// 5.8e-16). No derivation of 1e-9.
+constexpr double kPeriodMomentRel = 1e-9;
+// Tp back from the spectrum's own peak: 2 pi / omega_p, round-off only (measured 0).
+constexpr double kPeakPeriodRoundOffRel = 1e-12;
+// Notes §6 fits (4 coefficients): 0.5 % is what such fits claim (measured 0.20 % and 0.22 %).
+constexpr double kNotesFitRel = 5e-3;
+// The same table in Hz and rad/s (S_f = 2 pi S_w): round-off only (measured 0).
+constexpr double kUnitConversionRoundOffRel = 1e-12;
+// Piecewise-linear moment (GK15 per panel, exact for linear pieces) against the trapezoid summed
+// here: summation order only (measured 1.5e-16).
+constexpr double kPiecewiseLinearRoundOffRel = 1e-11;
+// A sampled JONSWAP keeps its Hs to the sampling accuracy: df = 0.0025 Hz against a peak width of
+// ~0.005 Hz, about 1 % (measured 0.044 %).
+constexpr double kSampledHsRel = 0.01;
+// The peak of a table is one of its samples: within one spacing of the 0.0025 Hz table (measured
+// 0.43 of it).
+constexpr double kTablePeakSpacing_Hz = 0.0025;
+
 // Independent m0: composite Simpson on omega/omega_p in [0.2, 40] with 200000 intervals plus the
 // analytic omega^-5 tail beyond (density there ~ C w^-5, exp and gamma factors are 1 to 1e-6).
 double simpson_m0(const WaveSpectrum& s) {
@@ -30,30 +65,30 @@ TEST_CASE("JONSWAP is normalised so that 4 sqrt(m0) = Hs", "[spectrum]") {
   for (double gamma : {1.0, 2.0, 3.3, 5.0, 7.0, 10.0}) {
     const JonswapSpectrum s({1.7, 11.0, gamma, 0.07, 0.09});
     INFO("gamma = " << gamma);
-    CHECK(4.0 * std::sqrt(simpson_m0(s)) == Approx(1.7).epsilon(1e-6));
-    CHECK(significant_wave_height_m(s) == Approx(1.7).epsilon(1e-9));
+    CHECK(4.0 * std::sqrt(simpson_m0(s)) == Approx(1.7).epsilon(kSimpsonM0Rel));
+    CHECK(significant_wave_height_m(s) == Approx(1.7).epsilon(kAdaptiveQuadratureRel));
     // The usual approximation A = 1 - 0.287 ln gamma is close, not exact, and only meant for
     // the usual range 1 <= gamma <= 7 (at gamma = 10 it is 7 % low).
-    if (gamma <= 7.0) CHECK(s.normalisation() == Approx(1.0 - 0.287 * std::log(gamma)).epsilon(0.03));
+    if (gamma <= 7.0) CHECK(s.normalisation() == Approx(1.0 - 0.287 * std::log(gamma)).epsilon(kNormalisationApproxRel));
   }
 }
 
 TEST_CASE("gamma = 1 is Pierson-Moskowitz, whose normalisation is 1 analytically", "[spectrum]") {
   const JonswapSpectrum j({2.0, 9.0, 1.0, 0.07, 0.09});
-  CHECK(j.normalisation() == Approx(1.0).epsilon(1e-10));
+  CHECK(j.normalisation() == Approx(1.0).epsilon(kPmNormalisationRel));
   const auto pm = make_pierson_moskowitz(2.0, 9.0);
-  for (double w = 0.2; w < 4.0; w *= 1.1) CHECK(pm->density_m2s_rad(w) == Approx(j.density_m2s_rad(w)).epsilon(1e-9));
+  for (double w = 0.2; w < 4.0; w *= 1.1) CHECK(pm->density_m2s_rad(w) == Approx(j.density_m2s_rad(w)).epsilon(kPmDensityRel));
   // The peak is at omega_p: dS/dw = 0 (central difference).
   const double wp = 2 * pi / 9.0, d = 1e-5;
   CHECK(std::abs(pm->density_m2s_rad(wp + d) - pm->density_m2s_rad(wp - d)) / (2 * d) <
-        1e-6 * pm->density_m2s_rad(wp));
+        kPeakSlopeCentralDifferenceRel * pm->density_m2s_rad(wp));
 }
 
 TEST_CASE("period ratios: analytic for Pierson-Moskowitz", "[spectrum][periods]") {
   // m_n/m_0 = (1.25 wp^4)^(n/4) Gamma(1 - n/4) for S ~ w^-5 exp(-1.25 (wp/w)^4).
   const auto r = jonswap_period_ratios(1.0);
-  CHECK(r.tm01_over_tp == Approx(1.0 / (std::pow(1.25, 0.25) * std::tgamma(0.75))).epsilon(1e-9));
-  CHECK(r.tz_over_tp == Approx(1.0 / std::sqrt(std::sqrt(1.25) * std::tgamma(0.5))).epsilon(1e-9));
+  CHECK(r.tm01_over_tp == Approx(1.0 / (std::pow(1.25, 0.25) * std::tgamma(0.75))).epsilon(kPeriodMomentRel));
+  CHECK(r.tz_over_tp == Approx(1.0 / std::sqrt(std::sqrt(1.25) * std::tgamma(0.5))).epsilon(kPeriodMomentRel));
 }
 
 TEST_CASE("period ratios vs the fitted polynomials of the notes (ndspec)", "[spectrum][periods]") {
@@ -70,8 +105,8 @@ TEST_CASE("period ratios vs the fitted polynomials of the notes (ndspec)", "[spe
                     << r.tm01_over_tp << " (fit " << t1_fit << ")");
     // A 4-coefficient fit: agreement to 0.5 % is what such fits claim; it does not depend on
     // our integration (which is exact to 1e-9 at gamma = 1, see above).
-    CHECK(r.tz_over_tp == Approx(tz_fit).epsilon(5e-3));
-    CHECK(r.tm01_over_tp == Approx(t1_fit).epsilon(5e-3));
+    CHECK(r.tz_over_tp == Approx(tz_fit).epsilon(kNotesFitRel));
+    CHECK(r.tm01_over_tp == Approx(t1_fit).epsilon(kNotesFitRel));
   }
   std::printf("  worst relative deviation from the fits: Tz/Tp %.2e, Tm01/Tp %.2e\n", worst_tz, worst_t1);
   // Ratios grow with gamma (energy concentrates at the peak).
@@ -83,10 +118,10 @@ TEST_CASE("period conversions round-trip through the spectral moments", "[spectr
   const double gamma = 3.3, tz = 7.2;
   const double tp = jonswap_tp_from_tz(tz, gamma);
   const auto p = spectral_periods(JonswapSpectrum({1.0, tp, gamma, 0.07, 0.09}));
-  CHECK(p.tz_s == Approx(tz).epsilon(1e-9));
-  CHECK(p.tp_s == Approx(tp).epsilon(1e-12));
+  CHECK(p.tz_s == Approx(tz).epsilon(kPeriodMomentRel));
+  CHECK(p.tp_s == Approx(tp).epsilon(kPeakPeriodRoundOffRel));
   const double tp2 = jonswap_tp_from_tm01(p.tm01_s, gamma);
-  CHECK(tp2 == Approx(tp).epsilon(1e-9));
+  CHECK(tp2 == Approx(tp).epsilon(kPeriodMomentRel));
   CHECK(p.tz_s < p.tm01_s);
   CHECK(p.tm01_s < p.tp_s);
 }
@@ -103,17 +138,17 @@ TEST_CASE("tabulated spectra in Hz and rad/s describe the same sea", "[spectrum]
   }
   const TabulatedSpectrum hz(f_hz, s_hz, FrequencyUnit::hertz, "buoy-hz");
   const TabulatedSpectrum rad(w, s_w, FrequencyUnit::rad_per_s, "buoy-rad");
-  CHECK(spectral_moment(hz, 0) == Approx(spectral_moment(rad, 0)).epsilon(1e-12));
-  CHECK(hz.density_m2s_rad(2 * pi * 0.0713) == Approx(rad.density_m2s_rad(2 * pi * 0.0713)).epsilon(1e-12));
+  CHECK(spectral_moment(hz, 0) == Approx(spectral_moment(rad, 0)).epsilon(kUnitConversionRoundOffRel));
+  CHECK(hz.density_m2s_rad(2 * pi * 0.0713) == Approx(rad.density_m2s_rad(2 * pi * 0.0713)).epsilon(kUnitConversionRoundOffRel));
   // Piecewise-linear integral = trapezoid of the samples (computed here by hand).
   double trapezoid = 0;
   for (std::size_t i = 1; i < w.size(); ++i) trapezoid += 0.5 * (s_w[i] + s_w[i - 1]) * (w[i] - w[i - 1]);
-  CHECK(spectral_moment(rad, 0) == Approx(trapezoid).epsilon(1e-11));
+  CHECK(spectral_moment(rad, 0) == Approx(trapezoid).epsilon(kPiecewiseLinearRoundOffRel));
   // And the sampled JONSWAP keeps its Hs to the sampling accuracy (df = 0.0025 Hz, peak width
   // sigma_a wp ~ 0.005 Hz: about 1 %).
-  CHECK(significant_wave_height_m(hz) == Approx(0.3).epsilon(0.01));
+  CHECK(significant_wave_height_m(hz) == Approx(0.3).epsilon(kSampledHsRel));
   CHECK(hz.density_m2s_rad(2 * pi * 0.5) == 0.0);
-  CHECK(hz.peak_frequency_rad_s() == Approx(2 * pi / 14.0).margin(2 * pi * 0.0025));
+  CHECK(hz.peak_frequency_rad_s() == Approx(2 * pi / 14.0).margin(2 * pi * kTablePeakSpacing_Hz));
 }
 
 TEST_CASE("bad tabulated input is a precise error", "[spectrum][tabulated]") {
@@ -131,13 +166,13 @@ TEST_CASE("sums and scaled spectra add energy linearly", "[spectrum]") {
   const auto sea = make_jonswap({1.1, 6.3, 3.3, 0.07, 0.09});
   const auto swell = make_jonswap({0.2, 14.0, 5.0, 0.07, 0.09});
   const SpectrumSum total({sea, swell});
-  CHECK(spectral_moment(total, 0) == Approx((1.1 * 1.1 + 0.2 * 0.2) / 16.0).epsilon(1e-9));
+  CHECK(spectral_moment(total, 0) == Approx((1.1 * 1.1 + 0.2 * 0.2) / 16.0).epsilon(kAdaptiveQuadratureRel));
   CHECK(total.peak_frequency_rad_s() == Approx(2 * pi / 6.3));
   const ScaledSpectrum shoaled(swell, 0.81);
-  CHECK(significant_wave_height_m(shoaled) == Approx(0.9 * 0.2).epsilon(1e-9));
+  CHECK(significant_wave_height_m(shoaled) == Approx(0.9 * 0.2).epsilon(kAdaptiveQuadratureRel));
   // A band-limited moment is below the total and the bands add up.
   const double wp = sea->peak_frequency_rad_s();
   const double low = spectral_moment(*sea, 0, 0.0, wp), high = spectral_moment(*sea, 0, wp);
-  CHECK(low + high == Approx(1.1 * 1.1 / 16.0).epsilon(1e-9));
+  CHECK(low + high == Approx(1.1 * 1.1 / 16.0).epsilon(kAdaptiveQuadratureRel));
   CHECK(low < high);  // the omega^-5 tail holds more energy than the steep low side
 }
