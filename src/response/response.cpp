@@ -3,6 +3,8 @@
 // components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
+
+#include "moorspec/response/equivalent_linearisation.hpp"
 #include "moorspec/response/element_maxima.hpp"
 #include "response/system_contributions.hpp"
 #include "moorspec/core/option_check.hpp"
@@ -875,30 +877,14 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     if (!equivalent) break;
     // Element stds of this pass (wave + low frequency) against the ones it was linearised with.
     const Eigen::Index q0 = static_cast<Eigen::Index>(quantities.size());
-    double change = 0.0;
     std::vector<double> response_std(n_elements);
     for (std::size_t e = 0; e < n_elements; ++e) {
       const Eigen::Index q = q0 + static_cast<Eigen::Index>(e);
       double m0 = row_moments(r.omega_rad_s, r.wave_spectra, q).m0;
       if (r.mu_rad_s.size() > 1) m0 += row_moments(r.mu_rad_s, r.low_frequency_spectra, q).m0;
       response_std[e] = std::sqrt(std::max(0.0, m0));
-      const double used = e < n_lines ? element_std.line_distance_m[e] : element_std.fender_deflection_m[e - n_lines];
-      change = std::max(change, std::abs(response_std[e] - used) /
-                                    (o.linearisation.relative_tolerance * response_std[e] + o.linearisation.absolute_tolerance_m));
     }
-    r.linearisation.last_change = change;
-    r.linearisation.iterations = pass;
-    r.linearisation.line_distance_std_m = element_std.line_distance_m;
-    r.linearisation.fender_deflection_std_m = element_std.fender_deflection_m;
-    const bool converged = pass > 0 && change <= 1.0;
-    if (converged || pass >= o.linearisation.max_iterations) {
-      r.linearisation.converged = converged;
-      break;
-    }
-    for (std::size_t e = 0; e < n_elements; ++e) {
-      double& used = e < n_lines ? element_std.line_distance_m[e] : element_std.fender_deflection_m[e - n_lines];
-      used += o.linearisation.relaxation * (response_std[e] - used);
-    }
+    if (equivalent_linearisation_pass(o.linearisation, pass, response_std, element_std, r.linearisation)) break;
     model.set_element_std(element_std);
     r.equilibrium = solve_equilibrium(model, StaticOptions{}, &r.equilibrium.state);
   }
@@ -927,15 +913,8 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     if (r.low_frequency_spectra.rows() > nq) r.low_frequency_spectra.conservativeResize(nq, Eigen::NoChange);
     if (r.wind_spectra.rows() > nq) r.wind_spectra.conservativeResize(nq, Eigen::NoChange);
   }
-  if (equivalent) {
-    if (!r.linearisation.converged)
-      r.warnings.push_back(warning("equivalent_linearisation_not_converged", "linearisation",
-                                   "equivalent linearisation of the lines and fenders did not converge in " +
-                                       std::to_string(o.linearisation.max_iterations) +
-                                       " iterations (element std change " + num(r.linearisation.last_change, 3) +
-                                       " x the tolerance); the last iterate is used",
-                                   r.linearisation.last_change, 1.0, "-"));
-  }
+  if (equivalent && !r.linearisation.converged)
+    r.warnings.push_back(equivalent_linearisation_not_converged(o.linearisation, r.linearisation));
 
   {
     DriftOptions drift_options = o.drift;
