@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   const double t_assess = seconds_since(t0) / reps;
   // The same with Gaussian-force maxima (no element rows, no element-law quadrature), same run.
   EvaluatorOptions gaussian;
-  gaussian.maxima = response::ElementMaxima::gaussian_force;
+  gaussian.linearisation.maxima = response::ElementMaxima::gaussian_force;
   const SpectralEvaluator ev_gaussian(c.design, c.condition, c.database->database, spec.seas, gaussian);
   const DesignAssessor assessor_gaussian(c.design_json, design_file, spec, ev_gaussian);
   t0 = Clock::now();

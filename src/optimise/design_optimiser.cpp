@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -71,6 +72,11 @@ DesignAssessment DesignAssessor::assess(const std::vector<double>& point) const 
     return a;
   }
   a.ok = true;
+  for (const auto& l : e.linearisation) {
+    a.linearisation_iterations.push_back(l.iterations);
+    a.linearisation_converged = a.linearisation_converged && l.converged;
+  }
+  a.warnings = e.warnings;
   a.natural_periods_s = e.modes.period_s;
   a.damping_ratio = e.modes.damping_ratio;
   a.k66_N_m_rad = e.equilibrium.mooring_stiffness(5, 5);
@@ -297,6 +303,7 @@ OptimisationResult optimise_design(const DesignAssessor& assessor,
     }
     auto consider = [&](const std::vector<double>& x, const DesignAssessment& a) {
       if (!a.ok) return;
+      if (!a.linearisation_converged) ++out.linearisation_not_converged;
       double viol = 0;
       for (const auto& k : a.constraints) viol = std::max(viol, k.g);
       if (viol <= 0 && a.objective < best) {
@@ -348,6 +355,11 @@ OptimisationResult optimise_design(const DesignAssessor& assessor,
     out.evaluations += r.evaluations;
   }
   out.evaluations += 1;  // the baseline
+  if (!out.baseline.linearisation_converged) ++out.linearisation_not_converged;
+  if (out.linearisation_not_converged > 0)
+    out.notes.push_back("the equivalent linearisation did not converge in some sea state in " +
+                        std::to_string(out.linearisation_not_converged) + " of " + std::to_string(out.evaluations) +
+                        " evaluations (their last iterate is used; docs/linearisation.md §7)");
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (!have) throw InputError(spec.file, "variables", "no design point inside the bounds could be evaluated");
   if (!out.feasible) {
@@ -362,6 +374,20 @@ OptimisationResult optimise_design(const DesignAssessor& assessor,
   }
   out.best_design = apply_design_point(assessor.design_json(), spec, out.best_point);
   return out;
+}
+
+nlohmann::json rebase_design_paths(nlohmann::json design, const std::string& from_file, const std::string& to_file) {
+  namespace fs = std::filesystem;
+  if (!design.is_object() || !design.contains("hydro") || !design["hydro"].is_string()) return design;
+  const fs::path h(design["hydro"].get<std::string>());
+  if (h.empty() || h.is_absolute()) return design;
+  std::error_code ec;
+  const fs::path target = fs::absolute(fs::path(from_file).parent_path() / h, ec).lexically_normal();
+  if (ec) return design;
+  const fs::path to_dir = fs::absolute(fs::path(to_file), ec).parent_path();
+  fs::path rel = ec ? fs::path() : target.lexically_relative(to_dir.lexically_normal());
+  design["hydro"] = (rel.empty() ? target : rel).generic_string();
+  return design;
 }
 
 nlohmann::json assessment_json(const DesignAssessment& a, const OptimisationSpec& spec) {
@@ -402,6 +428,9 @@ nlohmann::json assessment_json(const DesignAssessment& a, const OptimisationSpec
     lines.push_back({{"id", l.id}, {"group", l.group}, {"mean_t", l.mean_t}, {"max_3h_t", l.max_3h_t},
                      {"utilisation_pct_wll", l.utilisation_pct_wll}, {"wll_t", l.wll_t}});
   j["lines_worst_over_sea_states"] = lines;
+  j["linearisation_iterations"] = a.linearisation_iterations;
+  j["linearisation_converged"] = a.linearisation_converged;
+  j["warnings"] = diagnostics_json(a.warnings);
   return j;
 }
 
@@ -419,7 +448,11 @@ nlohmann::json to_json(const OptimisationResult& r, const OptimisationSpec& spec
   for (const auto& s : evaluator.sea_states()) seas.push_back({{"name", s.name}, {"probability", s.probability}});
   out["sea_states"] = seas;
   // Which maxima of the line and fender forces the objective and constraints use (docs/linearisation.md §8).
-  out["maxima"] = evaluator.options().maxima == response::ElementMaxima::element_law ? "element_law" : "gaussian_force";
+  out["maxima"] = evaluator.options().linearisation.maxima == response::ElementMaxima::element_law ? "element_law" : "gaussian_force";
+  // Which linearisation of the lines and fenders (docs/linearisation.md §7).
+  out["linearisation"] =
+      evaluator.options().linearisation.method == response::MooringLinearisation::equivalent ? "equivalent" : "tangent";
+  out["linearisation_not_converged_evaluations"] = r.linearisation_not_converged;
   out["frequency_grid"] = {{"count", evaluator.omega_rad_s().size()}, {"step_rad_s", spec.frequency_step_rad_s},
                            {"from_rad_s", evaluator.omega_rad_s()[0]},
                            {"to_rad_s", evaluator.omega_rad_s()[evaluator.omega_rad_s().size() - 1]}};

@@ -38,7 +38,8 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
     throw InputError("<command line>", "--from/--to", "expected two different finite values");
   SweepResult r;
   r.vary = vary_in;
-  r.maxima = ev.options().maxima;
+  r.maxima = ev.options().linearisation.maxima;
+  r.linearisation = ev.options().linearisation.method;
   r.sea_peak_period_s = 2.0 * units::pi / ev.sea_states().front().sea.components.front().spectrum->peak_frequency_rad_s();
   const bool k66 = vary_in == "k66";
   std::string vary = vary_in;
@@ -46,6 +47,13 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
   OptimisationSpec spec;
   if (k66) {
     if (from <= 0 || to <= 0) throw InputError("<command line>", "--from/--to", "k66 [GN m/rad] must be positive");
+    // k66 is set directly in the condensed stiffness; the equivalent linearisation derives the
+    // stiffness from the element laws, so the two do not combine.
+    if (r.linearisation == response::MooringLinearisation::equivalent)
+      throw InputError("<command line>", "--linearisation",
+                       "--vary k66 sets the condensed yaw stiffness directly and needs --linearisation tangent; the "
+                       "equivalent linearisation derives the stiffness from the line and fender laws (vary "
+                       "lines.stiffness_scale or a group's stiffness_scale instead)");
     r.unit = "GN m/rad";
     r.notes.push_back("k66 varied alone in the condensed mooring stiffness of the design's equilibrium; the other "
                       "stiffness terms, static tensions and tension Jacobians are the design's");
@@ -87,6 +95,7 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
         p.natural_periods_s = e.modes.period_s;
         p.damping_ratio = e.modes.damping_ratio;
         fill_point(p, e, e.stats[0]);
+        if (!e.linearisation.front().converged) ++r.linearisation_not_converged;
       } catch (const InputError& err) {
         p.failure = err.rule();
       } catch (const ModelError& err) {
@@ -106,6 +115,9 @@ SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator&
   int failed = 0;
   for (const auto& p : r.points) failed += p.failure.empty() ? 0 : 1;
   if (failed == steps) throw ModelError("sweep: no value of " + vary_in + " gives a solvable design (first: " + r.points.front().failure + ")");
+  if (r.linearisation_not_converged > 0)
+    r.notes.push_back("the equivalent linearisation did not converge at " + std::to_string(r.linearisation_not_converged) +
+                      " of " + std::to_string(steps) + " values (their last iterate is used; docs/linearisation.md §7)");
   if (failed > 0) r.notes.push_back(std::to_string(failed) + " of " + std::to_string(steps) + " values gave no solvable design (see their \"failure\")");
   r.yaw_peak = argmax([](const SweepPoint& p) { return p.yaw_max_3h_deg; });
   r.sway_peak = argmax([](const SweepPoint& p) { return p.sway_max_3h_m; });
@@ -123,6 +135,7 @@ nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, c
   out["sea"] = waves::sea_state_summary_json(sea);
   out["sea_peak_period_s"] = r.sea_peak_period_s;
   out["maxima"] = r.maxima == response::ElementMaxima::element_law ? "element_law" : "gaussian_force";
+  out["linearisation"] = r.linearisation == response::MooringLinearisation::equivalent ? "equivalent" : "tangent";
   out["water_level_m"] = berth.condition.water_level_m;
   out["loading_pct"] = berth.condition.loading_pct;
   out["line_ids"] = r.line_ids;

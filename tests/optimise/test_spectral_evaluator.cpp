@@ -170,9 +170,9 @@ TEST_CASE("the evaluator's element-law maxima of lines and fenders are response:
   const response::BerthCase bc = withnell_bay_case(c);
   const auto seas = swell();
   const SpectralEvaluator ev(bc.design, c, bc.database->database, seas);  // default: element-law maxima
-  REQUIRE(ev.options().maxima == response::ElementMaxima::element_law);
+  REQUIRE(ev.options().linearisation.maxima == response::ElementMaxima::element_law);
   EvaluatorOptions gaussian;
-  gaussian.maxima = response::ElementMaxima::gaussian_force;
+  gaussian.linearisation.maxima = response::ElementMaxima::gaussian_force;
   const SpectralEvaluator ev_gaussian(bc.design, c, bc.database->database, seas, gaussian);
   const MooringEvaluation e = ev.evaluate(bc.design);
   const MooringEvaluation eg = ev_gaussian.evaluate(bc.design);
@@ -209,4 +209,128 @@ TEST_CASE("the evaluator's element-law maxima of lines and fenders are response:
   CHECK(worst_line < tolerance);
   CHECK(worst_fender < tolerance);
   CHECK(law_effect > 10 * tolerance);  // the comparison can tell the two kinds of maxima apart
+}
+
+namespace {
+
+/// Largest elasticity d ln M / d ln sigma of the element-law maxima in one sea state, about the
+/// equilibrium `eq` that state's statistics used and its moments `m` (rows: n_q quantities, then the
+/// elements), as largest_maxima_elasticity above.
+double sea_maxima_elasticity(const SpectralEvaluator& ev, const Design& d, const Equilibrium& eq,
+                             const std::vector<statistics::SpectralMoments>& m, std::size_t nq) {
+  const std::size_t n_lines = eq.lines.size(), n_elements = n_lines + eq.fenders.size();
+  double worst = 0;
+  for (std::size_t el = 0; el < n_elements; ++el) {
+    const statistics::SpectralMoments& mo = m[nq + el];
+    if (!(mo.m0 > 0)) continue;
+    double maxima[2][2];
+    for (int side = 0; side < 2; ++side) {
+      const double f = std::pow(side == 0 ? 0.99 : 1.01, 2);
+      response::QuantityStatistics force;  // mean 0: the maxima come out as absolute forces
+      response::apply_element_law_maxima(d.lines, d.jetty.fenders, eq, el, {f * mo.m0, f * mo.m1, f * mo.m2, f * mo.m4},
+                                         ev.options().statistics, force);
+      const double f0 = el < n_lines ? eq.lines[el].tension_N : eq.fenders[el - n_lines].force_N;
+      maxima[side][0] = force.mean_max_interval - f0;
+      maxima[side][1] = force.max_duration - f0;
+    }
+    for (int k = 0; k < 2; ++k)
+      if (maxima[0][k] > 0 && maxima[1][k] > 0)
+        worst = std::max(worst, std::log(maxima[1][k] / maxima[0][k]) / std::log(1.01 / 0.99));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("with the equivalent linearisation the evaluator's sigma and element-law maxima are response::analyse's") {
+  BerthCondition c;
+  const response::BerthCase bc = withnell_bay_case(c);
+  const auto seas = swell();
+  EvaluatorOptions eo;
+  eo.linearisation.method = response::MooringLinearisation::equivalent;  // element-law maxima (default)
+  const SpectralEvaluator ev(bc.design, c, bc.database->database, seas, eo);
+  const SpectralEvaluator ev_tangent(bc.design, c, bc.database->database, seas);
+  const MooringEvaluation e = ev.evaluate(bc.design);
+  const MooringEvaluation et = ev_tangent.evaluate(bc.design);
+  REQUIRE(e.sea_equilibria.size() == seas.size());
+  REQUIRE(e.linearisation.size() == seas.size());
+  CHECK(e.warnings.empty());
+
+  response::ResponseOptions o;  // first order, no mean drift: what the evaluator computes
+  o.low_frequency = false;
+  o.mean_drift_in_statics = false;
+  o.linearisation.method = response::MooringLinearisation::equivalent;
+  // Tolerances as in the tangent comparisons: the grids' sigma bound, and for the maxima that bound
+  // times the largest elasticity of the maxima through the laws in this case (measured below about
+  // each sea state's own equivalent equilibrium). Both sides stop the same fixed point by the same
+  // rule after the same number of passes (asserted), so the grid difference is what remains.
+  double elasticity = 0;
+  const std::size_t nq = e.quantities.size();
+  for (std::size_t s = 0; s < seas.size(); ++s) {
+    const Equilibrium& eq = e.sea_equilibria[s];
+    const auto q = response::standard_quantities(bc.design, eq, {response::manifold_point(bc.design, eq.loading)});
+    Eigen::MatrixXd rows(static_cast<Eigen::Index>(q.size() + eq.lines.size() + eq.fenders.size()), 6);
+    rows.topRows(static_cast<Eigen::Index>(q.size())) = response::quantity_rows(q);
+    rows.bottomRows(static_cast<Eigen::Index>(eq.lines.size() + eq.fenders.size())) = response::element_coordinate_rows(eq);
+    std::vector<statistics::SpectralMoments> m;
+    ev.solve_sea_moments(eq.mooring_stiffness, rows, s, m);
+    elasticity = std::max(elasticity, sea_maxima_elasticity(ev, bc.design, eq, m, nq));
+  }
+  const double maxima_tolerance = elasticity * kGridSigmaRelTol;
+  double worst_sigma = 0, worst_mean = 0, worst_line = 0, worst_fender = 0, method_effect = 0;
+  int lines = 0, fenders = 0;
+  for (std::size_t s = 0; s < seas.size(); ++s) {
+    const response::ResponseResult r = response::analyse(bc.design, c, bc.database->database, seas[s].sea, o);
+    REQUIRE(r.linearisation.converged);
+    REQUIRE(e.linearisation[s].converged);
+    CHECK(e.linearisation[s].iterations == r.linearisation.iterations);
+    CHECK(e.linearisation[s].iterations > 1);  // the fixed point did iterate
+    REQUIRE(r.quantities.size() == nq);
+    for (std::size_t q = 0; q < nq; ++q) {
+      const auto& ref = r.quantities[q];
+      const bool line = ref.quantity.kind == response::QuantityKind::line;
+      if (!line && ref.quantity.kind != response::QuantityKind::fender) continue;
+      if (!(ref.combined.std > 0)) continue;
+      const auto& st = e.stats[s][q];
+      worst_sigma = std::max(worst_sigma, relative(st.std, ref.combined.std));
+      worst_mean = std::max(worst_mean, relative(st.mean, ref.quantity.mean));  // E[F]: the mean offset shift
+      const double d = std::max(relative(st.max_3h, ref.combined.max_duration),
+                                relative(st.mean_max_interval, ref.combined.mean_max_interval));
+      (line ? worst_line : worst_fender) = std::max(line ? worst_line : worst_fender, d);
+      ++(line ? lines : fenders);
+      const auto& tangent = et.stats[s][q];
+      method_effect = std::max({method_effect, relative(st.std, tangent.std), relative(st.max_3h, tangent.max_3h)});
+    }
+  }
+  WARN("equivalent linearisation, evaluator vs response::analyse: worst relative difference sigma " << worst_sigma
+       << ", mean " << worst_mean << ", maxima lines " << worst_line << " (" << lines << "), fenders " << worst_fender << " ("
+       << fenders << "); tolerance sigma " << kGridSigmaRelTol << ", maxima " << maxima_tolerance << " = elasticity "
+       << elasticity << " x " << kGridSigmaRelTol << "; passes " << e.linearisation[0].iterations << ", "
+       << e.linearisation[1].iterations << "; equivalent vs tangent: up to " << method_effect);
+  CHECK(lines > 0);
+  CHECK(fenders > 0);
+  CHECK(elasticity > 0.5);  // the maxima do follow sigma (a linear law has 1)
+  CHECK(worst_sigma < kGridSigmaRelTol);
+  CHECK(worst_mean < kGridSigmaRelTol);
+  CHECK(worst_line < maxima_tolerance);
+  CHECK(worst_fender < maxima_tolerance);
+  CHECK(method_effect > 10 * maxima_tolerance);  // the comparison can tell the two linearisations apart
+}
+
+TEST_CASE("the equivalent linearisation's non-convergence is a diagnostic of the evaluation") {
+  BerthCondition c;
+  const response::BerthCase bc = withnell_bay_case(c);
+  EvaluatorOptions eo;
+  eo.linearisation.method = response::MooringLinearisation::equivalent;
+  eo.linearisation.max_iterations = 1;  // one relaxed step cannot meet the 0.5 % tolerance from the tangent
+  const SpectralEvaluator ev(bc.design, c, bc.database->database, swell(), eo);
+  const MooringEvaluation e = ev.evaluate(bc.design);
+  REQUIRE(e.linearisation.size() == 2);
+  CHECK_FALSE(e.linearisation[0].converged);
+  CHECK(has_code(e.warnings, "equivalent_linearisation_not_converged"));
+  CHECK(e.warnings.size() == 2);  // one per sea state, naming it
+  CHECK(e.warnings[0].message.find("Tp 16 s 198 deg") != std::string::npos);
+  // Options the fixed point cannot use are bad input.
+  eo.linearisation.relaxation = 0.0;
+  CHECK_THROWS_AS(SpectralEvaluator(bc.design, c, bc.database->database, swell(), eo), InputError);
 }

@@ -51,6 +51,11 @@ struct DesignAssessment {
   std::vector<LineSummary> lines;
   double yaw_max_3h_deg = 0, manifold_surge_max_3h_m = 0, manifold_sway_max_3h_m = 0;  ///< worst over sea states
   std::pair<double, double> band_period_s{0, 0};  ///< energy band of the sea states [s]
+  /// Per sea state, the passes of the equivalent linearisation (0 with the tangent) and whether
+  /// every sea state's fixed point converged (MooringEvaluation::linearisation).
+  std::vector<int> linearisation_iterations;
+  bool linearisation_converged = true;
+  Diagnostics warnings;  ///< the evaluation's (equivalent_linearisation_not_converged per sea state)
 };
 
 /// Evaluates design points of one optimisation (holds the design JSON, the spec and the
@@ -95,6 +100,8 @@ struct OptimisationResult {
   std::vector<std::string> stages;
   std::vector<std::string> notes;
   nlohmann::json best_design;             ///< the design file of the best point
+  /// Evaluations whose equivalent linearisation did not converge in some sea state (also a note).
+  int linearisation_not_converged = 0;
 };
 
 /// Runs the optimisation. Throws InputError when the discrete combinations exceed
@@ -102,6 +109,12 @@ struct OptimisationResult {
 /// (naming the constraint that stayed violated and by how much at the least-violating design).
 OptimisationResult optimise_design(const DesignAssessor& assessor,
                                    const std::function<void(const OptimisationProgress&)>& progress = {});
+
+/// `design` (a design file's JSON read from `from_file`) made fit to be written to `to_file`: a
+/// relative "hydro" field, which the reader resolves against the design file's directory
+/// (mooring/design.cpp), is rewritten relative to `to_file`'s directory, or made absolute when no
+/// relative path leads there. Relative file names resolve against the working directory.
+nlohmann::json rebase_design_paths(nlohmann::json design, const std::string& from_file, const std::string& to_file);
 
 /// JSON of an assessment (units in the keys: t, deg, m, s).
 nlohmann::json assessment_json(const DesignAssessment& a, const OptimisationSpec& spec);

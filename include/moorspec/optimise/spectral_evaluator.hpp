@@ -15,7 +15,16 @@
 // The maxima of the line tensions and fender reactions are those of `moorspec response` by
 // default: eq. 6.3-6.5 on each element's Gaussian coordinate (fairlead-hook distance, deflection;
 // its row rides along in the same solve) mapped through the element's law
-// (response/element_maxima.hpp, docs/linearisation.md §8); EvaluatorOptions::maxima chooses.
+// (response/element_maxima.hpp, docs/linearisation.md §8); EvaluatorOptions::linearisation.maxima
+// chooses.
+//
+// The lines and fenders are linearised at the static mean (tangent, default) or, with
+// EvaluatorOptions::linearisation.method = equivalent, as response::analyse does it
+// (docs/linearisation.md §7): per sea state, the element stiffnesses E[dF/dx] and forces E[F] of
+// the Gaussian element coordinates, iterated to consistency with the element stds of that sea
+// state's response (response::equivalent_linearisation_pass, the same rule and tolerances).
+// The first pass, the tangent one, is one solve for all sea states; each further pass re-solves
+// the statics with the expected laws and one sea state's spectra with its own K.
 //
 // First order (wave frequency) only: the slow drift and the mean drift in the statics are left out
 // of the objective (docs/optimisation.md measures what that omits against response::analyse).
@@ -56,10 +65,13 @@ struct EvaluatorOptions {
   response::StatisticsOptions statistics;
   ExcitationInterpolation interpolation = ExcitationInterpolation::modulus_phase;
   double min_rcond = 1e-13;  ///< as response::TransferOptions
-  /// Maxima of the line and fender forces: through the element laws (default, as
-  /// response::LinearisationOptions and `moorspec response`) or of the tangent-linearised force
-  /// taken Gaussian. The stds do not depend on it.
-  response::ElementMaxima maxima = response::LinearisationOptions{}.maxima;
+  /// The linearisation of the lines and fenders, as response::ResponseOptions::linearisation:
+  /// `method` tangent (default) or equivalent (iterated per sea state with `relaxation`,
+  /// `relative_tolerance`, `absolute_tolerance_m`, `max_iterations`, `mean_offset_shift`, the same
+  /// defaults as `moorspec response`), and `maxima` of the line and fender forces: through the
+  /// element laws (default) or of the linearised force taken Gaussian (the stds do not depend on
+  /// it). Checked by the constructor (InputError naming the field).
+  response::LinearisationOptions linearisation;
 };
 
 /// Statistics of one quantity in one sea state (SI; rotations in rad).
@@ -84,6 +96,15 @@ struct MooringEvaluation {
   std::vector<double> line_wll_N;                       ///< per line, MEG4 working load limit
   std::vector<double> fender_rated_reaction_N;          ///< per fender, rated reaction x units (0: unknown)
   int manifold_x = -1, manifold_y = -1;                 ///< indices of manifold.x/.y in `quantities`
+  /// Per sea state, what the linearisation did (tangent: iterations 0, converged).
+  std::vector<response::LinearisationReport> linearisation;
+  /// Equivalent linearisation only, per sea state: the equilibrium of the expected element laws
+  /// (mean offset shift) whose stiffness, means and Jacobians that sea state's statistics use.
+  /// `equilibrium`, `modes` and `quantities` above stay the static tangent ones (k66 and the
+  /// natural periods are the small-amplitude ones with either method).
+  std::vector<Equilibrium> sea_equilibria;
+  /// equivalent_linearisation_not_converged, one per sea state that did not converge.
+  Diagnostics warnings;
 };
 
 /// Precomputed hydrodynamics of one berth condition and a set of design sea states.
@@ -106,13 +127,22 @@ class SpectralEvaluator {
   void solve_moments(const Mat6& mooring_stiffness, const Eigen::MatrixXd& rows,
                      std::vector<statistics::SpectralMoments>& moments) const;
 
-  /// The output rows evaluate() solves for `e`: response::quantity_rows of its quantities, then
-  /// (maxima = element_law) response::element_coordinate_rows of its equilibrium.
+  /// The same for sea state `sea` alone (its headings and spectral weights): moments[q], n_q
+  /// entries. No allocation after the first call with the same sizes. What each pass of the
+  /// equivalent linearisation solves, with that sea state's stiffness.
+  void solve_sea_moments(const Mat6& mooring_stiffness, const Eigen::MatrixXd& rows, std::size_t sea,
+                         std::vector<statistics::SpectralMoments>& moments) const;
+
+  /// The output rows evaluate() solves for `e`'s static equilibrium: response::quantity_rows of its
+  /// quantities, then (maxima = element_law, or the equivalent linearisation, which needs the
+  /// element stds) response::element_coordinate_rows of its equilibrium.
   Eigen::MatrixXd evaluation_rows(const MooringEvaluation& e) const;
 
   /// Statistics of every quantity of `e` (order of e.quantities) in sea state `sea` from the
-  /// `moments` solve_moments gave for evaluation_rows(e); `design` (the one evaluated) gives the
-  /// line and fender laws. What evaluate() fills e.stats with.
+  /// `moments` solve_moments gave for evaluation_rows(e), with the tangent linearisation at e's
+  /// static equilibrium; `design` (the one evaluated) gives the line and fender laws. What
+  /// evaluate() fills e.stats with for the tangent method (the equivalent one uses each sea
+  /// state's own equilibrium and rows).
   std::vector<QuantitySeaStatistics> sea_statistics(const Design& design, const MooringEvaluation& e,
                                                     const std::vector<statistics::SpectralMoments>& moments,
                                                     std::size_t sea) const;
@@ -144,9 +174,20 @@ class SpectralEvaluator {
   struct Term { int sea; int heading; };
   std::vector<Term> terms_;             // one per (sea, component)
   Eigen::MatrixXd weights_;             // (n_terms x n_omega): S_k(w_f) dw_f
+  // What one solve covers: the heading columns it solves for, and per term its weight row, its
+  // column among those headings and its slot (sea state) in the moments.
+  struct SolveTerm { int term; int column; int slot; };
+  struct SolveSet { std::vector<int> headings; std::vector<SolveTerm> terms; };
+  SolveSet all_seas_;                   // every sea state, slots = sea index
+  std::vector<SolveSet> per_sea_;       // one sea state, slot 0
+  void solve(const Mat6& k, const Eigen::MatrixXd& rows, const SolveSet& set, std::size_t slots,
+             std::vector<statistics::SpectralMoments>& moments) const;
+  std::vector<QuantitySeaStatistics> statistics_of(const Design& design, const Equilibrium& equilibrium,
+                                                   const std::vector<response::Quantity>& quantities,
+                                                   const statistics::SpectralMoments* moments, bool element_rows) const;
   // buffers of solve_moments
   mutable Eigen::Matrix<Complex, 6, Eigen::Dynamic> rhs_, sol_;
-  mutable Eigen::MatrixXcd out_;
+  mutable Eigen::MatrixXcd out_, rows_c_;
 };
 
 }  // namespace moorspec::optimise

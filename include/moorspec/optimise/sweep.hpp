@@ -39,6 +39,9 @@ struct SweepResult {
   double sea_peak_period_s = 0;                          ///< spectral peak of the (first) sea state
   /// Line and fender maxima of the evaluator (EvaluatorOptions::maxima, docs/linearisation.md §8).
   response::ElementMaxima maxima = response::ElementMaxima::element_law;
+  /// Linearisation of the lines and fenders (EvaluatorOptions::linearisation.method).
+  response::MooringLinearisation linearisation = response::MooringLinearisation::tangent;
+  int linearisation_not_converged = 0;  ///< points whose equivalent linearisation stopped unconverged
   std::vector<std::string> notes;
 };
 
@@ -47,7 +50,8 @@ struct SweepResult {
 /// "group:NAME.pretension_t", "group:NAME.pretension_scale", "group:NAME.tail_length_m". Statistics
 /// are those of the evaluator's first sea state. A value whose design cannot be solved (e.g. lines
 /// too stiff to take their pretension) is kept as a failed point with the reason. InputError for an unknown variable or group, a
-/// step count below 2 or a non-finite range.
+/// step count below 2 or a non-finite range, and for "k66" with the equivalent linearisation (k66 is
+/// set directly; the equivalent stiffness comes from the element laws).
 SweepResult run_sweep(const response::BerthCase& berth, const SpectralEvaluator& evaluator, const std::string& vary, double from,
                       double to, int steps);
 
