@@ -82,10 +82,17 @@ inline response::ElementMaxima element_maxima_option(const std::string& value) {
   throw InputError("<command line>", "--maxima", "expected gaussian-force or element-law, got \"" + value + "\"");
 }
 
+/// The value of a --linearisation option (InputError naming the option and the choices); also for
+/// optimise and sweep, which do not take the other case options.
+inline response::MooringLinearisation mooring_linearisation_option(const std::string& value) {
+  if (value == "tangent") return response::MooringLinearisation::tangent;
+  if (value == "equivalent") return response::MooringLinearisation::equivalent;
+  throw InputError("<command line>", "--linearisation", "expected tangent or equivalent, got \"" + value + "\"");
+}
+
 /// Checks --linearisation and --maxima (InputError naming the option and the choices).
 inline void check_linearisation_options(const CaseArgs& a) {
-  if (a.linearisation != "tangent" && a.linearisation != "equivalent")
-    throw InputError("<command line>", "--linearisation", "expected tangent or equivalent, got \"" + a.linearisation + "\"");
+  mooring_linearisation_option(a.linearisation);
   element_maxima_option(a.maxima);
 }
 

@@ -17,6 +17,7 @@ using namespace moorspec::optimise;
 
 struct OptimiseArgs {
   std::string design, spec, seas, hydro, out;
+  std::string linearisation = "tangent";  ///< of the lines and fenders (case_args.hpp)
   std::string maxima = "element-law";  ///< of the objective and constraints (case_args.hpp)
   bool json = false, quiet = false;
 };
@@ -29,12 +30,14 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--seas", a->seas, "design sea states (JSON: sea_states list or scatter table); replaces the spec's");
   sub->add_option("--hydro", a->hydro, kHydroHelp);
   sub->add_option("--out", a->out, "write the optimised design file here")->required();
+  sub->add_option("--linearisation", a->linearisation, "tangent (default) | equivalent: stiffness of the lines and fenders, the tangent at the static mean or the equivalent (Gaussian) one iterated with each sea state's response, as `response` (docs/linearisation.md §7)");
   sub->add_option("--maxima", a->maxima, "element-law (default, as `response`) | gaussian-force: maxima of the line and fender forces through their laws or of the linearised force taken Gaussian (docs/linearisation.md §8)");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->callback([a, sub] {
     const auto t0 = std::chrono::steady_clock::now();
     const response::ElementMaxima maxima = element_maxima_option(a->maxima);  // checked first
+    const response::MooringLinearisation linearisation = mooring_linearisation_option(a->linearisation);
     const nlohmann::json design_json = parse_json_file(a->design);
     OptimisationSpec spec = read_optimisation_spec(a->spec, design_json, a->design);
     if (!a->seas.empty()) spec.seas = read_design_sea_states_file(a->seas);
@@ -49,7 +52,8 @@ CommandRegistration reg([](CLI::App& app) {
     const response::BerthCase c = response::prepare_case(request);
     EvaluatorOptions eo;
     eo.omega_step_rad_s = spec.frequency_step_rad_s;
-    eo.maxima = maxima;
+    eo.linearisation.maxima = maxima;
+    eo.linearisation.method = linearisation;
     const SpectralEvaluator evaluator(c.design, c.condition, c.database->database, spec.seas, eo);
     const DesignAssessor assessor(c.design_json, a->design, spec, evaluator);
     auto last = std::chrono::steady_clock::now();
@@ -66,7 +70,8 @@ CommandRegistration reg([](CLI::App& app) {
     {
       std::ofstream f(a->out);
       if (!f) throw InputError(a->out, "", "cannot write the optimised design file");
-      nlohmann::json d = r.best_design;
+      // The design's relative "hydro" field must still lead to the database from the new file's directory.
+      nlohmann::json d = rebase_design_paths(r.best_design, a->design, a->out);
       d["notes"] = std::string(d.value("notes", "")) + (d.contains("notes") ? " " : "") +
                    "Optimised by moorspec optimise with " + a->spec + " (" + std::to_string(r.evaluations) + " evaluations).";
       f << d.dump(1) << "\n";

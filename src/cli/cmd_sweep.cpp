@@ -17,6 +17,7 @@ struct SweepArgs {
   double from = 0, to = 0;
   int steps = 0;
   double water_level_m = 0.0, loading_pct = 50.0;
+  std::string linearisation = "tangent";  ///< of the lines and fenders (case_args.hpp)
   std::string maxima = "element-law";  ///< of the line maxima (case_args.hpp)
   bool json = false, quiet = false;
 };
@@ -33,11 +34,13 @@ CommandRegistration reg([](CLI::App& app) {
   add_sea_options(sub, a->sea);
   sub->add_option("--water-level", a->water_level_m, "water level relative to chart datum [m]");
   sub->add_option("--loading", a->loading_pct, "loading condition [%]: 0 ballast .. 100 laden");
+  sub->add_option("--linearisation", a->linearisation, "tangent (default) | equivalent: stiffness of the lines and fenders, the tangent at the static mean or the equivalent (Gaussian) one iterated with each sea state's response, as `response` (docs/linearisation.md §7)");
   sub->add_option("--maxima", a->maxima, "element-law (default, as `response`) | gaussian-force: maxima of the line and fender forces through their laws or of the linearised force taken Gaussian (docs/linearisation.md §8)");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->callback([a, sub] {
     const response::ElementMaxima maxima = element_maxima_option(a->maxima);  // checked first
+    const response::MooringLinearisation linearisation = mooring_linearisation_option(a->linearisation);
     const bool parametric = check_sea_options(a->sea, *sub);
     std::vector<DesignSeaState> seas;
     seas.push_back({"sea state", 1.0, sea_state(a->sea, parametric)});
@@ -50,7 +53,8 @@ CommandRegistration reg([](CLI::App& app) {
     request.check_reach_at_converged_lengths_only = true;
     const response::BerthCase berth = response::prepare_case(request);
     EvaluatorOptions eo;
-    eo.maxima = maxima;
+    eo.linearisation.maxima = maxima;
+    eo.linearisation.method = linearisation;
     const SpectralEvaluator ev(berth.design, c, berth.database->database, seas, eo);
     if (!a->quiet && a->steps > 50) std::cerr << "sweep: " << a->steps << " evaluations of " << a->vary << "\n";
     const SweepResult r = run_sweep(berth, ev, a->vary, a->from, a->to, a->steps);

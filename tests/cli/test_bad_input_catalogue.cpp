@@ -616,3 +616,18 @@ TEST_CASE("catalogue: mesh files", "[bad-input][catalogue]") {
   cases.push_back({"mesh check " + good + " --min-period nan", {"--min-period", "finite"}});
   run_catalogue(cases);
 }
+
+TEST_CASE("catalogue: the optimiser's linearisation (optimise, sweep --linearisation)", "[bad-input][catalogue]") {
+  // docs/optimisation.md §1: tangent | equivalent, as response; k66 set directly needs the tangent.
+  const std::string d = design_path(), out = work_dir();
+  const std::string spec = moorspec::test::source_path("designs/withnell-bay/optimisation-swell.json");
+  run_catalogue({
+      {"optimise " + d + " --spec " + spec + " --out " + out + "/never_opt.json --linearisation gaussian --quiet",
+       {"--linearisation", "tangent or equivalent"}},
+      {"optimise " + d + " --spec " + spec + " --out " + out + "/never_opt.json --linearisation '' --quiet", {"--linearisation"}},
+      {"sweep " + d + " --vary lines.stiffness_scale --from 0.5 --to 2 --steps 3 --hs 0.5 --tp 16 --linearisation Equivalent",
+       {"--linearisation", "tangent or equivalent"}},
+      {"sweep " + d + " --vary k66 --from 50 --to 150 --steps 3 --hs 0.5 --tp 16 --linearisation equivalent",
+       {"--linearisation", "--vary k66", "tangent"}},
+  });
+}

@@ -1,6 +1,8 @@
 // moorspec optimise / sweep / yaw-fit end to end with small budgets, and their bad input (exit 2).
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -98,6 +100,68 @@ TEST_CASE("optimise lowers the worst breast-line maximum, meets every constraint
   REQUIRE(test::run_cli("tide /tmp/moorspec_test_optimised_ok.json --json") == 0);
 }
 
+TEST_CASE("optimise --linearisation equivalent: the objective is response --linearisation equivalent's") {
+  std::string out, err;
+  REQUIRE(optimise(small_spec(), "equivalent", &out, &err, "--linearisation equivalent") == "0");
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["linearisation"] == "equivalent");
+  CHECK(j["linearisation_not_converged_evaluations"] == 0);
+  REQUIRE(j["optimised"]["linearisation_iterations"].size() == 6);
+  for (const auto& n : j["optimised"]["linearisation_iterations"]) CHECK(n.get<int>() > 1);  // it iterated
+  CHECK(j["optimised"]["linearisation_converged"].get<bool>());
+  const double after = j["optimised"]["objective"]["terms"][0]["value"];
+  // The written design through `response --linearisation equivalent --no-drift` (the optimiser's
+  // first-order case) over the six sea states: the worst breast maximum to the grids' bound, 2e-3
+  // as in the test above (the equivalent comparison in test_spectral_evaluator measured an
+  // elasticity of 1.64 and sigma within 2.2e-4).
+  constexpr double kGridMaximaRelTol = 2e-3;
+  double breast = 0;
+  const auto seas = nlohmann::json::parse(test::slurp(kSeas));
+  REQUIRE(seas["sea_states"].size() == 6);
+  for (const auto& sea : seas["sea_states"]) {
+    std::string rout;
+    REQUIRE(test::run_cli("response /tmp/moorspec_test_optimised_equivalent.json --linearisation equivalent --no-drift --hs " +
+                              std::to_string(sea["hs_m"].get<double>()) + " --tp " + std::to_string(sea["tp_s"].get<double>()) +
+                              " --gamma " + std::to_string(sea["gamma"].get<double>()) + " --direction " +
+                              std::to_string(sea["direction_deg"].get<double>()) + " --json",
+                          &rout) == 0);
+    const auto r = nlohmann::json::parse(rout);
+    for (std::size_t i = 0; i < r["lines"].size(); ++i)
+      if (j["optimised"]["lines_worst_over_sea_states"][i]["group"].get<std::string>().find("breast") != std::string::npos)
+        breast = std::max(breast, r["lines"][i]["max_3h_t"].get<double>());
+  }
+  WARN("equivalent: worst breast-line expected 3-h max, optimiser " << after << " t, response --linearisation equivalent "
+       "--no-drift " << breast << " t");
+  CHECK(std::abs(breast - after) <= kGridMaximaRelTol * after);
+}
+
+TEST_CASE("the written design's relative hydro field leads to the same database from its new directory") {
+  namespace fs = std::filesystem;
+  const fs::path dir = "/tmp/moorspec_test_optimise_elsewhere/deeper";
+  fs::create_directories(dir);
+  const std::string spec = write_temp("elsewhere", small_spec());
+  std::string out, err;
+  REQUIRE(test::run_cli("optimise " + kDesign + " --spec " + spec + " --seas " + kSeas + " --out " + (dir / "new.json").string() +
+                            " --quiet",
+                        &out, &err) == 0);
+  const auto d = nlohmann::json::parse(test::slurp((dir / "new.json").string()));
+  const auto original = nlohmann::json::parse(test::slurp(kDesign));
+  REQUIRE(original["hydro"].is_string());
+  REQUIRE(fs::path(original["hydro"].get<std::string>()).is_relative());  // the case this is about
+  const fs::path written = d["hydro"].get<std::string>();
+  INFO("hydro field " << original["hydro"] << " -> " << written);
+  CHECK(written.is_relative());
+  CHECK(fs::equivalent(dir / written, fs::path(kDesign).parent_path() / original["hydro"].get<std::string>()));
+  // And `response` finds it by the design field alone (MOORSPEC_HYDRO, set by ctest, comes first).
+  const char* env = std::getenv("MOORSPEC_HYDRO");
+  const std::string saved = env ? env : "";
+  unsetenv("MOORSPEC_HYDRO");
+  const int status = test::run_cli("response " + (dir / "new.json").string() + " --hs 0.5 --tp 16 --direction 198 --json", &out, &err);
+  if (env) setenv("MOORSPEC_HYDRO", saved.c_str(), 1);
+  CHECK(status == 0);
+  INFO(err);
+}
+
 TEST_CASE("optimise bad input: clear messages, exit 2") {
   std::string out, err;
   auto spec = small_spec();
@@ -187,6 +251,14 @@ TEST_CASE("sweep shows the yaw resonance moving to softer k66 for longer swell")
   CHECK(test::run_cli("sweep " + kDesign + " --vary group:nowhere.stiffness_scale --from 0.5 --to 2 --steps 3 --hs 0.5 --tp 16", &out, &err) == 2);
   CHECK(err.find("unknown line group") != std::string::npos);
   CHECK(test::run_cli("sweep " + kDesign + " --vary k66 --from 50 --to 150 --steps 1 --hs 0.5 --tp 16", &out, &err) == 2);
+  // --linearisation on sweep: printed; k66 set directly does not combine with the equivalent one.
+  REQUIRE(test::run_cli("sweep " + kDesign + " --vary lines.stiffness_scale --from 0.6 --to 1.2 --steps 2 --hs 0.5 --tp 16 "
+                            "--direction 198 --linearisation equivalent --json",
+                        &out, &err) == 0);
+  CHECK(nlohmann::json::parse(out)["linearisation"] == "equivalent");
+  CHECK(test::run_cli("sweep " + kDesign + " --vary k66 --from 50 --to 150 --steps 3 --hs 0.5 --tp 16 --linearisation equivalent",
+                      &out, &err) == 2);
+  CHECK(err.find("--linearisation tangent") != std::string::npos);
 }
 
 TEST_CASE("yaw-fit on a small box gives a finite C_yaw and rejects Tp <= 8 s") {
