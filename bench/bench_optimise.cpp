@@ -71,6 +71,23 @@ int main(int argc, char** argv) {
   for (int i = 0; i < reps; ++i) (void)assessor_gaussian.assess(x);
   const double t_assess_gaussian = seconds_since(t0) / reps;
 
+  // The equivalent linearisation (element-law maxima), same run: the tangent pass for every sea
+  // state, then per sea state the passes of its fixed point (statics + one sea state's solve).
+  EvaluatorOptions equivalent;
+  equivalent.linearisation.method = response::MooringLinearisation::equivalent;
+  const SpectralEvaluator ev_equivalent(c.design, c.condition, c.database->database, spec.seas, equivalent);
+  const DesignAssessor assessor_equivalent(c.design_json, design_file, spec, ev_equivalent);
+  const DesignAssessment a_equivalent = assessor_equivalent.assess(x);
+  int passes = 0;
+  for (int n : a_equivalent.linearisation_iterations) passes += n;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)assessor_equivalent.assess(x);
+  const double t_assess_equivalent = seconds_since(t0) / reps;
+  // One sea state's solve (what each pass after the first costs besides the statics).
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) ev.solve_sea_moments(e.equilibrium.mooring_stiffness, all_rows, 0, m);
+  const double t_solve_sea = seconds_since(t0) / reps;
+
   // The same statistics from the full chain: one response::analyse per sea state (WF only).
   response::ResponseOptions o;
   o.low_frequency = false;
@@ -89,6 +106,9 @@ int main(int argc, char** argv) {
             << "  design file -> Design + pretension lengths:       " << t_design * 1e3 << " ms\n"
             << "  one objective evaluation (all of it + tide study): " << t_assess * 1e3 << " ms (element-law maxima)\n"
             << "  the same with Gaussian-force maxima:               " << t_assess_gaussian * 1e3 << " ms\n"
+            << "  the same with the equivalent linearisation:        " << t_assess_equivalent * 1e3 << " ms (element-law maxima, "
+            << passes << " passes over the " << spec.seas.size() << " sea states)\n"
+            << "  one sea state's solve (a pass after the first):    " << t_solve_sea * 1e3 << " ms\n"
             << "  response::analyse per sea state x " << spec.seas.size() << " (for comparison): " << t_analyse * 1e3 << " ms\n";
   return 0;
 }
