@@ -81,7 +81,7 @@ struct QuantitySeaStatistics {
   double significant = 0;   ///< 2 sigma (eq. 8.7)
   double tz_s = 0;
   /// Mean of the interval (10-minute) maxima, deviation from the mean (eq. 6.3; lines and fenders
-  /// through their laws with EvaluatorOptions::maxima = element_law).
+  /// through their laws with EvaluatorOptions::linearisation.maxima = element_law).
   double mean_max_interval = 0;
   double max_3h = 0;        ///< expected maximum over the duration, deviation from the mean (eq. 6.4/6.5; as above)
 };

@@ -37,7 +37,7 @@ struct SweepResult {
   std::vector<std::string> line_groups;
   int yaw_peak = -1, sway_peak = -1, breast_peak = -1;  ///< indices of the maxima
   double sea_peak_period_s = 0;                          ///< spectral peak of the (first) sea state
-  /// Line and fender maxima of the evaluator (EvaluatorOptions::maxima, docs/linearisation.md §8).
+  /// Line and fender maxima of the evaluator (EvaluatorOptions::linearisation.maxima, docs/linearisation.md §8).
   response::ElementMaxima maxima = response::ElementMaxima::element_law;
   /// Linearisation of the lines and fenders (EvaluatorOptions::linearisation.method).
   response::MooringLinearisation linearisation = response::MooringLinearisation::tangent;
