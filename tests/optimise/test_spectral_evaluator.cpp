@@ -131,35 +131,45 @@ TEST_CASE("an empty sea-state set is bad input") {
 
 namespace {
 
-/// Largest elasticity d ln M / d ln sigma of the element-law maxima M (10-minute mean and 3-hour,
-/// deviations from the mean) over the lines and fenders of `e` in every sea state: a relative
-/// sigma difference r moves M by about elasticity x r. Central differences of +-1 % in sigma
-/// (all moments x (1 +- 0.01)^2: Tz unchanged).
+/// Largest elasticity d ln M / d ln sigma of the element-law maxima in one sea state, about the
+/// equilibrium `eq` that state's statistics used and its moments `m` (rows: n_q quantities, then the
+/// elements): a relative sigma difference r moves M by about elasticity x r. Central differences of
+/// +-1 % in sigma (all moments x (1 +- 0.01)^2: Tz unchanged).
+double sea_maxima_elasticity(const SpectralEvaluator& ev, const Design& d, const Equilibrium& eq,
+                             const std::vector<statistics::SpectralMoments>& m, std::size_t nq) {
+  const std::size_t n_lines = eq.lines.size(), n_elements = n_lines + eq.fenders.size();
+  double worst = 0;
+  for (std::size_t el = 0; el < n_elements; ++el) {
+    const statistics::SpectralMoments& mo = m[nq + el];
+    if (!(mo.m0 > 0)) continue;
+    double maxima[2][2];
+    for (int side = 0; side < 2; ++side) {
+      const double f = std::pow(side == 0 ? 0.99 : 1.01, 2);
+      response::QuantityStatistics force;  // mean 0: the maxima come out as absolute forces
+      response::apply_element_law_maxima(d.lines, d.jetty.fenders, eq, el, {f * mo.m0, f * mo.m1, f * mo.m2, f * mo.m4},
+                                         ev.options().statistics, force);
+      const double f0 = el < n_lines ? eq.lines[el].tension_N : eq.fenders[el - n_lines].force_N;
+      maxima[side][0] = force.mean_max_interval - f0;
+      maxima[side][1] = force.max_duration - f0;
+    }
+    for (int k = 0; k < 2; ++k)
+      if (maxima[0][k] > 0 && maxima[1][k] > 0)
+        worst = std::max(worst, std::log(maxima[1][k] / maxima[0][k]) / std::log(1.01 / 0.99));
+  }
+  return worst;
+}
+
+/// The same over every sea state of an evaluation at its (tangent) equilibrium.
 double largest_maxima_elasticity(const SpectralEvaluator& ev, const Design& d, const MooringEvaluation& e) {
   std::vector<statistics::SpectralMoments> m;
   ev.solve_moments(e.equilibrium.mooring_stiffness, ev.evaluation_rows(e), m);
   const std::size_t nq = e.quantities.size(), n_rows = static_cast<std::size_t>(ev.evaluation_rows(e).rows());
-  const std::size_t n_elements = n_rows - nq;
   double worst = 0;
-  for (std::size_t s = 0; s < ev.sea_states().size(); ++s)
-    for (std::size_t el = 0; el < n_elements; ++el) {
-      const statistics::SpectralMoments& mo = m[s * n_rows + nq + el];
-      if (!(mo.m0 > 0)) continue;
-      double maxima[2][2];
-      for (int side = 0; side < 2; ++side) {
-        const double f = std::pow(side == 0 ? 0.99 : 1.01, 2);
-        response::QuantityStatistics force;  // mean 0: the maxima come out as absolute forces
-        response::apply_element_law_maxima(d.lines, d.jetty.fenders, e.equilibrium, el, {f * mo.m0, f * mo.m1, f * mo.m2, f * mo.m4},
-                                           ev.options().statistics, force);
-        const double f0 = el < e.equilibrium.lines.size() ? e.equilibrium.lines[el].tension_N
-                                                          : e.equilibrium.fenders[el - e.equilibrium.lines.size()].force_N;
-        maxima[side][0] = force.mean_max_interval - f0;
-        maxima[side][1] = force.max_duration - f0;
-      }
-      for (int k = 0; k < 2; ++k)
-        if (maxima[0][k] > 0 && maxima[1][k] > 0)
-          worst = std::max(worst, std::log(maxima[1][k] / maxima[0][k]) / std::log(1.01 / 0.99));
-    }
+  for (std::size_t s = 0; s < ev.sea_states().size(); ++s) {
+    const std::vector<statistics::SpectralMoments> sea(m.begin() + static_cast<std::ptrdiff_t>(s * n_rows),
+                                                       m.begin() + static_cast<std::ptrdiff_t>((s + 1) * n_rows));
+    worst = std::max(worst, sea_maxima_elasticity(ev, d, e.equilibrium, sea, nq));
+  }
   return worst;
 }
 
@@ -211,36 +221,6 @@ TEST_CASE("the evaluator's element-law maxima of lines and fenders are response:
   CHECK(law_effect > 10 * tolerance);  // the comparison can tell the two kinds of maxima apart
 }
 
-namespace {
-
-/// Largest elasticity d ln M / d ln sigma of the element-law maxima in one sea state, about the
-/// equilibrium `eq` that state's statistics used and its moments `m` (rows: n_q quantities, then the
-/// elements), as largest_maxima_elasticity above.
-double sea_maxima_elasticity(const SpectralEvaluator& ev, const Design& d, const Equilibrium& eq,
-                             const std::vector<statistics::SpectralMoments>& m, std::size_t nq) {
-  const std::size_t n_lines = eq.lines.size(), n_elements = n_lines + eq.fenders.size();
-  double worst = 0;
-  for (std::size_t el = 0; el < n_elements; ++el) {
-    const statistics::SpectralMoments& mo = m[nq + el];
-    if (!(mo.m0 > 0)) continue;
-    double maxima[2][2];
-    for (int side = 0; side < 2; ++side) {
-      const double f = std::pow(side == 0 ? 0.99 : 1.01, 2);
-      response::QuantityStatistics force;  // mean 0: the maxima come out as absolute forces
-      response::apply_element_law_maxima(d.lines, d.jetty.fenders, eq, el, {f * mo.m0, f * mo.m1, f * mo.m2, f * mo.m4},
-                                         ev.options().statistics, force);
-      const double f0 = el < n_lines ? eq.lines[el].tension_N : eq.fenders[el - n_lines].force_N;
-      maxima[side][0] = force.mean_max_interval - f0;
-      maxima[side][1] = force.max_duration - f0;
-    }
-    for (int k = 0; k < 2; ++k)
-      if (maxima[0][k] > 0 && maxima[1][k] > 0)
-        worst = std::max(worst, std::log(maxima[1][k] / maxima[0][k]) / std::log(1.01 / 0.99));
-  }
-  return worst;
-}
-
-}  // namespace
 
 TEST_CASE("with the equivalent linearisation the evaluator's sigma and element-law maxima are response::analyse's") {
   BerthCondition c;

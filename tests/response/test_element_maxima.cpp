@@ -34,6 +34,15 @@ statistics::SpectralMoments moments(double sigma, double tz_s, double eps) {
   return m;
 }
 
+/// A stiffening tension-only law with a kink in its slope (a segment knot at 0.62 m) and a
+/// table-like piecewise-cubic part: slack below 0.35 m, slope 2e6 N/m there [N of m].
+constexpr double kKnottedSlope = 2.0e6, kKnottedSlack = 0.35, kKnottedKnot = 0.62;
+double knotted_law(double x) {
+  if (x <= kKnottedSlack) return 0.0;
+  const double s = x - kKnottedSlack, above = std::max(0.0, x - kKnottedKnot);
+  return kKnottedSlope * s * (1 + 6 * s) + 4.0e6 * above * above * (1 + 3 * above);
+}
+
 statistics::SpectralMoments scaled(statistics::SpectralMoments m, double k2) {
   return {m.m0 * k2, m.m1 * k2, m.m2 * k2, m.m4 * k2};
 }
@@ -153,12 +162,8 @@ TEST_CASE("a non-decreasing law: the coarser panels give the fine-panel maxima",
   // stiffening tension-only law with a kink in its slope (a segment knot) inside the range and a
   // table-like piecewise-cubic part. Requirement fixed before the run: 1e-6 of every maximum.
   constexpr double kPanelConvergenceRelTol = 1e-6;
-  const double k = 2.0e6, g = 0.35, knot = 0.62;
-  const auto law = [&](double x) {
-    if (x <= g) return 0.0;
-    const double s = x - g, above = std::max(0.0, x - knot);
-    return k * s * (1 + 6 * s) + 4.0e6 * above * above * (1 + 3 * above);
-  };
+  const double k = kKnottedSlope, g = kKnottedSlack;
+  const auto law = knotted_law;
   double worst = 0;
   for (double sigma : {0.02, 0.08, 0.2})
     for (double tz : {8.0, 30.0}) {
@@ -183,12 +188,8 @@ TEST_CASE("a non-decreasing law: the Gumbel rule gives the composite maxima", "[
   // composite rule on 0.05-sigma panels. Requirement fixed before the run: 1e-6 of every maximum
   // (the panel requirement above), the measured difference printed.
   constexpr double kGumbelVsCompositeRelTol = 1e-6;
-  const double k = 2.0e6, g = 0.35, knot = 0.62;
-  const auto law = [&](double x) {
-    if (x <= g) return 0.0;
-    const double s = x - g, above = std::max(0.0, x - knot);
-    return k * s * (1 + 6 * s) + 4.0e6 * above * above * (1 + 3 * above);
-  };
+  const double k = kKnottedSlope, g = kKnottedSlack;
+  const auto law = knotted_law;
   double worst = 0;
   for (double sigma : {0.02, 0.08, 0.2})
     for (double tz : {8.0, 15.0, 20.0}) {
