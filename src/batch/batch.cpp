@@ -2,6 +2,7 @@
 // the per-case fast path (spectrum weights, spreading, moments, statistics), threads and shards.
 // Physics and verification: batch.hpp, docs/batch.md.
 #include "moorspec/batch/batch.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -19,12 +20,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * units::pi;
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "moorspec/environment/coefficients.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,12 +12,7 @@ namespace moorspec::environment {
 
 namespace {
 
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v, int precision = 4) { return format::significant(v, precision); }
 
 double wrap_deg(double a) {
   double w = std::fmod(a, 360.0);

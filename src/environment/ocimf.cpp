@@ -11,12 +11,7 @@ namespace moorspec::environment {
 
 namespace {
 
-std::string fmt(double v, int precision = 3) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v, int precision = 3) { return format::significant(v, precision); }
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 // Objective and constraints of a design point and the optimisation run (design_optimiser.hpp).
 #include "moorspec/optimise/design_optimiser.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,12 +15,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * units::pi;
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 bool in_groups(const std::vector<std::string>& groups, const std::string& g) {
   return groups.empty() || std::find(groups.begin(), groups.end(), g) != groups.end();

@@ -1,6 +1,7 @@
 // Reading the optimisation file and turning design points into design files
 // (optimisation_spec.hpp, format in docs/optimisation.md).
 #include "moorspec/optimise/optimisation_spec.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +13,7 @@ namespace moorspec::optimise {
 
 namespace {
 
-std::string num(double v, int precision = 6) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 6) { return format::significant(v, precision); }
 
 constexpr const char* kAllLines = "*";  // target of "lines.stiffness_scale" / "lines.pretension_scale"
 

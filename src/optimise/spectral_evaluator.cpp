@@ -2,6 +2,7 @@
 // (spectral_evaluator.hpp). The linear algebra repeats response::compute_transfer (same scaling,
 // same heading interpolation) so that both give the same transfer functions; the test compares them.
 #include "moorspec/optimise/spectral_evaluator.hpp"
+#include "core/format.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -17,12 +18,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * units::pi;
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 /// Frequency [rad/s] below which `q` of the sea state's m0 lies (trapezoid on a fine grid).
 double energy_quantile(const waves::DirectionalSeaState& sea, double q, double lo, double hi) {

@@ -1,5 +1,6 @@
 // The equivalent linearisation's fixed-point pass (equivalent_linearisation.hpp).
 #include "moorspec/response/equivalent_linearisation.hpp"
+#include "core/format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,7 @@ namespace moorspec::response {
 
 namespace {
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 }  // namespace
 

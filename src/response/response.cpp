@@ -3,6 +3,7 @@
 // components, statistics (report eq. 6.3-6.5, 8.7), and the end-to-end analysis. Physics and
 // verification: docs/response.md.
 #include "moorspec/response/response.hpp"
+#include "core/format.hpp"
 
 #include "moorspec/response/equivalent_linearisation.hpp"
 #include "moorspec/response/element_maxima.hpp"
@@ -25,12 +26,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * units::pi;
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 std::string db_label(const HydroDatabase& db) { return db.source.empty() ? "hydro database" : db.source; }
 

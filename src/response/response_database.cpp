@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
+#include "core/format.hpp"
 #include "moorspec/core/option_check.hpp"
 #include "moorspec/hydro/wamit.hpp"
 
@@ -16,12 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 std::string depth_text(double d) {
   if (std::isnan(d)) return "unknown";

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
+#include "core/format.hpp"
 #include "moorspec/core/option_check.hpp"
 
 namespace moorspec::response {
@@ -31,12 +32,7 @@ namespace {
 constexpr double kTwoPi = 2.0 * units::pi;
 constexpr int kModes[3] = {0, 1, 5};  // surge, sway, yaw
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 /// Moment about the CoG from the moment about the origin: M_G = M_O - r x F (z component).
 template <typename T>

@@ -5,17 +5,13 @@
 #include <sstream>
 
 #include "moorspec/response/response.hpp"
+#include "core/format.hpp"
 
 namespace moorspec::response {
 
 namespace {
 
-std::string num(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string num(double v, int precision = 4) { return format::significant(v, precision); }
 
 }  // namespace
 
