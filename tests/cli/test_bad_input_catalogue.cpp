@@ -196,6 +196,7 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"rao " + d + " --tending Held", {"--tending", "held or retensioned"}},
       {"response " + d + " --hs 1 --tp 12 --tending retension", {"--tending", "held or retensioned"}},
       {"simulate " + d + " --hs 1 --tp 12 --duration 1200 --tending 1", {"--tending", "held or retensioned"}},
+      {"ocimf " + d + " --tending both", {"--tending", "held or retensioned"}},
       // Re-tensioned at a level where a line cannot reach its hook: the reach check names this condition.
       {"static " + d + " --water-level 30 --tending retensioned", {"hook", "30"}},
       {"rao " + d + " --heading 1e300", {"--heading", "720"}},

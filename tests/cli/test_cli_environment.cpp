@@ -45,6 +45,24 @@ TEST_CASE("ocimf: every case, criteria with sources, worst case", "[cli][environ
   CHECK_THAT(j["current_coefficients"].get<std::string>(), Catch::Contains("UFC 4-159-03"));
 }
 
+TEST_CASE("ocimf: the condition defaults to the design's pretension reference", "[cli][environment]") {
+  // The product tanker's pretension reference is laden (100 %) at 0 m: without --loading the check
+  // runs laden, as static and response do (it used to run at 50 % whatever the design said).
+  std::string out, err;
+  REQUIRE(test::run_cli("ocimf " + test::source_path("designs/product-tanker/design.json") + " --wind-step 90 --json", &out,
+                        &err) == 0);
+  const auto j = nlohmann::json::parse(out);
+  CHECK(j["loading_pct"].get<double>() == Approx(100.0));
+  CHECK(j["water_level_m"].get<double>() == Approx(0.0));
+  CHECK(j["line_tending"] == "held");
+  REQUIRE(test::run_cli("ocimf " + test::source_path(kDesign) + " --wind-step 90 --water-level 1.0 --tending retensioned --json",
+                        &out, &err) == 0);
+  const auto r = nlohmann::json::parse(out);
+  CHECK(r["loading_pct"].get<double>() == Approx(50.0));  // Withnell Bay's reference
+  CHECK(r["water_level_m"].get<double>() == Approx(1.0));
+  CHECK(r["line_tending"] == "retensioned");
+}
+
 TEST_CASE("response with wind: wind std in the lines, mean wind load in the JSON", "[cli][environment]") {
   const std::string sea = write_temp("sea.json", R"({"hs_m": 0.12, "tm01_s": 13.0, "gamma": 3.3, "direction_deg": 192,
     "wind": {"speed_m_s": 11.6, "direction_deg": 273, "height_m": 10, "spectrum": "harris"}})");
