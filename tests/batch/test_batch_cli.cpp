@@ -11,6 +11,10 @@ using namespace moorspec;
 
 namespace {
 
+/// batch --full runs response::analyse on the same case as `response`: the same numbers, printed
+/// with 17 significant digits, summed and divided again here: round-off only. No derivation of 1e-9.
+constexpr double kSameAnalysisThroughJsonRel = 1e-9;
+
 const std::string kDesign = test::source_path("designs/withnell-bay/design.json");
 const std::string kCriteria = test::source_path("designs/withnell-bay/criteria.json");
 
@@ -124,7 +128,7 @@ TEST_CASE("batch --full equals moorspec response (slow drift included) for the s
   for (std::size_t i = 0; i < pct.size(); ++i) {
     const double wll_kN = batch["lines"][i]["wll_kN"];
     const double total_kN = resp["lines"][i]["mean_kN"].get<double>() + resp["lines"][i]["max_3h_kN"].get<double>();
-    CHECK(pct[i].get<double>() == Approx(100.0 * total_kN / wll_kN).epsilon(1e-9));
+    CHECK(pct[i].get<double>() == Approx(100.0 * total_kN / wll_kN).epsilon(kSameAnalysisThroughJsonRel));
   }
 }
 

@@ -18,6 +18,10 @@ using moorspec::test::source_path;
 
 namespace {
 
+/// --maxima changes only how the maxima are taken: the stds are the same computation in both runs,
+/// printed with 17 significant digits: equal to round-off.
+constexpr double kSameStdRel = 1e-12;
+
 nlohmann::json response_json(const std::string& extra) {
   std::string out, err;
   const std::string design = source_path("designs/withnell-bay/design.json");
@@ -41,12 +45,12 @@ TEST_CASE("response --linearisation / --maxima: stated in the JSON, acting on fo
   REQUIRE(def["lines"].size() == gauss["lines"].size());
   bool some_line_differs = false;
   for (std::size_t i = 0; i < def["lines"].size(); ++i) {
-    CHECK(def["lines"][i]["std_t"].get<double>() == Approx(gauss["lines"][i]["std_t"].get<double>()).epsilon(1e-12));
+    CHECK(def["lines"][i]["std_t"].get<double>() == Approx(gauss["lines"][i]["std_t"].get<double>()).epsilon(kSameStdRel));
     some_line_differs = some_line_differs || std::abs(def["lines"][i]["max_3h_t"].get<double>() -
                                                       gauss["lines"][i]["max_3h_t"].get<double>()) > 1e-3;
   }
   CHECK(some_line_differs);
-  CHECK(def["motions"]["sway"]["std"].get<double>() == Approx(gauss["motions"]["sway"]["std"].get<double>()).epsilon(1e-12));
+  CHECK(def["motions"]["sway"]["std"].get<double>() == Approx(gauss["motions"]["sway"]["std"].get<double>()).epsilon(kSameStdRel));
 }
 
 TEST_CASE("batch: --maxima on the fast and full paths, --linearisation with --full only", "[cli][linearisation]") {

@@ -9,6 +9,9 @@ using namespace moorspec::criteria;
 
 namespace {
 
+/// A maximum set to exactly the WLL gives 100 % through one sum and one ratio: round-off.
+constexpr double kUtilisationRoundOffRel = 1e-12;
+
 std::string message_of(const std::string& text) {
   try {
     read_criteria(JsonView(parse_json_text(text, "crit.json"), "crit.json"));
@@ -75,8 +78,8 @@ TEST_CASE("case measures: line utilisation against the MEG4 WLL of the governing
   REQUIRE(line3 >= 0);
   const CaseMeasures m = case_measures(design, qs, ex);
   CHECK(m.worst_line == 2);
-  CHECK(m.line_utilisation_pct_wll[2] == Approx(100.0).epsilon(1e-12));
-  CHECK(m.at(Measure::line_utilisation_pct_wll) == Approx(100.0).epsilon(1e-12));
+  CHECK(m.line_utilisation_pct_wll[2] == Approx(100.0).epsilon(kUtilisationRoundOffRel));
+  CHECK(m.at(Measure::line_utilisation_pct_wll) == Approx(100.0).epsilon(kUtilisationRoundOffRel));
   // The WLL is 50 % (synthetic) or 55 % (steel) of an MBL: the % MBL follows.
   const double fraction = design.lines[2].working_load_limit_N() / design.lines[2].mbl_N();
   CHECK((fraction == Approx(0.5) || fraction == Approx(0.55)));

@@ -12,6 +12,10 @@
 using namespace moorspec;
 using namespace moorspec::report;
 
+/// The report's document and the CLI's JSON come from the same library call; the JSON prints 17
+/// significant digits: equal to round-off.
+constexpr double kSameCallThroughJsonRel = 1e-12;
+
 TEST_CASE("result kinds: the kind key, legacy keys, unknown kinds") {
   CHECK(result_kind({{"kind", "batch"}}, "x.json") == "batch");
   CHECK(result_kind({{"motions", 1}, {"natural_periods_s", 1}, {"lines", 1}}, "x.json") == "response");
@@ -85,7 +89,7 @@ TEST_CASE("report --design runs the same case as `moorspec response --json --spe
   for (std::size_t i = 0; i < cli["lines"].size(); ++i) {
     INFO("line " << i + 1);
     // The same library call: equal to the printed digits (the CLI's JSON has 17 significant).
-    CHECK(doc["lines"][i]["max_3h_t"].get<double>() == Approx(cli["lines"][i]["max_3h_t"].get<double>()).epsilon(1e-12));
+    CHECK(doc["lines"][i]["max_3h_t"].get<double>() == Approx(cli["lines"][i]["max_3h_t"].get<double>()).epsilon(kSameCallThroughJsonRel));
   }
   CHECK(doc["spectra"]["wave_frequency"].contains("line 1"));
   REQUIRE(doc["raos"]["headings"].size() == 1);

@@ -19,6 +19,11 @@ using namespace moorspec;
 
 namespace {
 
+/// A rendered page is mostly white paper with a few per cent of ink (text, tables, the plan): more
+/// than 2 % says something was drawn, less than 90 % that the page is not a dark or failed render.
+/// Judgement bounds around the pages seen, no derivation.
+constexpr double kPageInkMinFraction = 0.02, kPageInkMaxFraction = 0.9;
+
 const std::string kFlags =
     "--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
     "--disable-component-update --disable-sync --hide-scrollbars";
@@ -104,8 +109,8 @@ TEST_CASE("response report in headless Chromium: not blank, 16 line labels, lege
   CHECK(s.height == 2400);
   // A blank page is all white; text, tables and the plan darken a few per cent of the pixels and
   // bring in the colours of the utilisation scale.
-  CHECK(s.non_white_fraction > 0.02);
-  CHECK(s.non_white_fraction < 0.9);
+  CHECK(s.non_white_fraction > kPageInkMinFraction);
+  CHECK(s.non_white_fraction < kPageInkMaxFraction);
   CHECK(s.distinct_colours > 50);
 #else
   WARN("libpng not found at configure time: screenshot taken but not analysed");
