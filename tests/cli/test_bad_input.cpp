@@ -149,8 +149,16 @@ TEST_CASE("transverse lines restrain surge only by their geometric stiffness T/L
     const Vec3 e = (s.hook_m - s.fairlead_m) / s.distance_m;
     geometric += s.tension_N / s.distance_m * (1 - e.x() * e.x()) + s.axial_stiffness_N_m * e.x() * e.x();
   }
-  CHECK(eq.mooring_stiffness(0, 0) == Approx(geometric).epsilon(0.02));
-  CHECK(eq.mooring_stiffness(0, 0) < 0.05 * eq.mooring_stiffness(1, 1));
+  // The hand formula sums each line's T/D across and k_axial along; measured -2.5e-4 against the
+  // assembled k11 (the WARN, 2026-12-25): no derivation of the 2 % bound, far looser than measured.
+  constexpr double kGeometricEstimateRel = 0.02;
+  // "Surge only by T/L": small against sway; measured k11 / k22 = 0.0016.
+  constexpr double kSurgeOverSwayMax = 0.05;
+  WARN("transverse lines: k11 / geometric estimate - 1 = " << eq.mooring_stiffness(0, 0) / geometric - 1
+                                                           << ", k11 / k22 = "
+                                                           << eq.mooring_stiffness(0, 0) / eq.mooring_stiffness(1, 1));
+  CHECK(eq.mooring_stiffness(0, 0) == Approx(geometric).epsilon(kGeometricEstimateRel));
+  CHECK(eq.mooring_stiffness(0, 0) < kSurgeOverSwayMax * eq.mooring_stiffness(1, 1));
 }
 
 TEST_CASE("non-converging equilibrium reports slack lines and open fenders", "[bad-input]") {
