@@ -136,8 +136,7 @@ void BatchRunner::build_condition(ConditionModel& m) const {
       }
     m.pair_coefficients.assign(m.row_count * kMotionPairs, 0.0);
     for (Eigen::Index q = 0; q < rows.rows(); ++q) {
-      const Eigen::RowVectorXd r = rows.row(q);
-      const auto c = motion_pair_coefficients(r);
+      const auto c = motion_pair_coefficients(rows.row(q));
       std::copy(c.begin(), c.end(), m.pair_coefficients.begin() + q * kMotionPairs);
     }
     m.trapezoid_weight = Eigen::VectorXd::Zero(nf);

@@ -4,15 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace moorspec::response {
-
-namespace {
-
-std::string num(double v, int precision = 4) { return format::significant(v, precision); }
-
-}  // namespace
 
 bool equivalent_linearisation_pass(const LinearisationOptions& o, int pass, const std::vector<double>& response_std,
                                    ElementMotionStd& used, LinearisationReport& report) {
@@ -45,7 +38,7 @@ Diagnostic equivalent_linearisation_not_converged(const LinearisationOptions& o,
   return warning("equivalent_linearisation_not_converged", "linearisation",
                  "equivalent linearisation of the lines and fenders did not converge in " +
                      std::to_string(o.max_iterations) + " iterations" + (where.empty() ? "" : " (" + where + ")") +
-                     " (element std change " + num(report.last_change, 3) + " x the tolerance); the last iterate is used",
+                     " (element std change " + format::significant(report.last_change, 3) + " x the tolerance); the last iterate is used",
                  report.last_change, 1.0, "-");
 }
 
