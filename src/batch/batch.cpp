@@ -215,12 +215,13 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
 
   // The spectrum on the grid (no quadrature: alpha from the table) and its energy in range.
   const double alpha = scale_.alpha(c.gamma);
-  const double wp = kTwoPi / c.tp_s;
+  const JonswapDensity jonswap(c.hs_m, c.tp_s, c.gamma, alpha);
+  const double wp = jonswap.peak_rad_s();
   double m0_grid = 0.0;
   for (std::size_t f = 0; f < nf; ++f) {
     const double w = omega[static_cast<Eigen::Index>(f)];
     // Below 0.3 wp the JONSWAP density is < 1e-67 of its scale (waves::JonswapSpectrum support).
-    ws.density[f] = w < 0.3 * wp ? 0.0 : jonswap_density(w, c.hs_m, c.tp_s, c.gamma, alpha);
+    ws.density[f] = w < 0.3 * wp ? 0.0 : jonswap(w);
     m0_grid += m.trapezoid_weight[static_cast<Eigen::Index>(f)] * ws.density[f];
   }
   const double fraction = m0_grid / (c.hs_m * c.hs_m / 16.0);
@@ -299,7 +300,7 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
       const std::size_t row = n_reported + static_cast<std::size_t>(quantity.index) + (line ? 0 : n_lines);
       response::apply_element_law_maxima(design_.lines, design_.jetty.fenders, m.equilibrium, row - n_reported, moments_of(row),
                                          options_.statistics, ws.statistics[q], ws.mean_shift[row],
-                                         {&line_laws_, options_.element_maxima_quadrature});
+                                         {&line_laws_, options_.element_maxima_quadrature, options_.element_interval_maxima});
     }
   }
 }

@@ -157,14 +157,15 @@ void add_slow_drift(const FastDrift& dr, const response::TransferTable& headings
   ws.coeff_mean.assign(nh, 0.0);
   ws.coeff_a.assign(nh, 0.0);
   ws.coeff_b.assign(nh, 0.0);
-  ws.e.resize((2 * n - 1) * 6);
+  ws.e.resize(12 * n);
   ws.force.resize(n_mu * 6);
   // The density on the uniform grid and its support.
-  const double wp = kTwoPi / tp_s;
+  const JonswapDensity jonswap(hs_m, tp_s, gamma, alpha);
+  const double wp = jonswap.peak_rad_s();
   std::size_t i_lo = n, i_hi = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double w = dr.omega0 + dr.step * static_cast<double>(i);
-    const double s = w < 0.3 * wp ? 0.0 : jonswap_density(w, hs_m, tp_s, gamma, alpha);
+    const double s = w < 0.3 * wp ? 0.0 : jonswap(w);
     ws.density[i] = s;
     if (s > 0) {
       i_lo = std::min(i_lo, i);
@@ -215,40 +216,63 @@ void add_slow_drift(const FastDrift& dr, const response::TransferTable& headings
     const double* r = dr.mean_per_force.data() + q * 3;
     mean_shift[q] += r[0] * f[0] + r[1] * f[1] + r[2] * f[2];
   }
-  // E(w) on the half-step grid where the integrand lives, then the Newman force samples.
+  // E(w) on the half-step grid where the integrand lives, stored per entry and parity of the
+  // half-step index (e[(k * 2 + parity) * n + i] = E_k(w_i + parity dw / 2)) so that the force
+  // sums below read contiguous memory.
   const std::size_t j_lo = 2 * i_lo, j_hi = 2 * i_hi;
   for (std::size_t j = j_lo; j <= j_hi; ++j) {
-    double* e = ws.e.data() + j * 6;
-    std::fill(e, e + 6, 0.0);
+    double e[6] = {0, 0, 0, 0, 0, 0};
     for (int h : ws.active) {
       const double ca = ws.coeff_a[static_cast<std::size_t>(h)], cb = ws.coeff_b[static_cast<std::size_t>(h)];
       const double* a = dr.a.data() + (j * nh + static_cast<std::size_t>(h)) * 6;
       const double* x = dr.x.data() + (j * nh + static_cast<std::size_t>(h)) * 6;
       for (int k = 0; k < 6; ++k) e[k] += ca * a[k] + cb * x[k];
     }
+    for (std::size_t k = 0; k < 6; ++k) ws.e[(k * 2 + j % 2) * n + j / 2] = e[k];
   }
+  // The Newman force samples S_F(mu_m) = 8 dw sum_i S(w_i) S(w_i + mu_m) E(w_i + mu_m / 2): the
+  // mid-frequency index 2 i + m is the even node i + m / 2 or the odd node i + (m - 1) / 2.
   std::fill(ws.force.begin(), ws.force.end(), 0.0);
   const std::size_t m_max = std::min(n_mu - 1, i_hi - i_lo);
+  const double* __restrict density = ws.density.data();
   for (std::size_t m = 0; m <= m_max; ++m) {
-    double acc[6] = {0, 0, 0, 0, 0, 0};
-    for (std::size_t i = i_lo; i + m <= i_hi; ++i) {
-      const double ss = ws.density[i] * ws.density[i + m];
-      const double* e = ws.e.data() + (2 * i + m) * 6;  // at w_i + mu / 2
-      for (int k = 0; k < 6; ++k) acc[k] += ss * e[k];
+    const std::size_t parity = m % 2, shift = m / 2;
+    const double* __restrict e0 = ws.e.data() + (0 * 2 + parity) * n + shift;
+    const double* __restrict e1 = ws.e.data() + (1 * 2 + parity) * n + shift;
+    const double* __restrict e2 = ws.e.data() + (2 * 2 + parity) * n + shift;
+    const double* __restrict e3 = ws.e.data() + (3 * 2 + parity) * n + shift;
+    const double* __restrict e4 = ws.e.data() + (4 * 2 + parity) * n + shift;
+    const double* __restrict e5 = ws.e.data() + (5 * 2 + parity) * n + shift;
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0, a4 = 0, a5 = 0;
+#pragma omp simd reduction(+ : a0, a1, a2, a3, a4, a5)
+    for (std::size_t i = i_lo; i <= i_hi - m; ++i) {
+      const double ss = density[i] * density[i + m];
+      a0 += ss * e0[i];
+      a1 += ss * e1[i];
+      a2 += ss * e2[i];
+      a3 += ss * e3[i];
+      a4 += ss * e4[i];
+      a5 += ss * e5[i];
     }
-    for (int k = 0; k < 6; ++k) ws.force[m * 6 + static_cast<std::size_t>(k)] = 8.0 * dr.step * acc[k];
+    double* f = ws.force.data() + m * 6;
+    const double scale = 8.0 * dr.step;
+    f[0] = scale * a0;
+    f[1] = scale * a1;
+    f[2] = scale * a2;
+    f[3] = scale * a3;
+    f[4] = scale * a4;
+    f[5] = scale * a5;
   }
-  // LF moments through the kernels.
+  // LF moments through the kernels: for each moment order a product of the (m, e) x pair kernel
+  // block with the force samples (Eigen's matrix-vector kernel; no allocation, fixed-size result).
+  using KernelBlock = Eigen::Matrix<double, Eigen::Dynamic, kMotionPairs, Eigen::RowMajor>;
+  const Eigen::Index rows = static_cast<Eigen::Index>((m_max + 1) * 6);
+  const Eigen::Map<const Eigen::VectorXd> force(ws.force.data(), rows);
   double* moments[4] = {m0, m1, m2, m4};
   for (std::size_t k = 0; k < 4; ++k) {
-    double* __restrict out = moments[k];
-    for (std::size_t m = 0; m <= m_max; ++m)
-      for (std::size_t e = 0; e < 6; ++e) {
-        const double s = ws.force[m * 6 + e];
-        if (s == 0.0) continue;
-        const double* __restrict kk = dr.kernel.data() + ((k * n_mu + m) * 6 + e) * np;
-        for (std::size_t q = 0; q < np; ++q) out[q] += s * kk[q];
-      }
+    const Eigen::Map<const KernelBlock> kernel(dr.kernel.data() + k * n_mu * 6 * np, rows, kMotionPairs);
+    Eigen::Map<Eigen::Matrix<double, kMotionPairs, 1>> out(moments[k]);
+    out.noalias() += kernel.transpose() * force;
   }
 }
 

@@ -45,14 +45,11 @@ double JonswapScaleTable::alpha(double gamma) const {
   return sum;
 }
 
+JonswapDensity::JonswapDensity(double hs_m, double tp_s, double gamma, double alpha)
+    : wp_(2.0 * units::pi / tp_s), log_gamma_(std::log(gamma)), scale_(alpha * 5.0 / 16.0 * hs_m * hs_m / wp_) {}
+
 double jonswap_density(double w, double hs, double tp, double gamma, double alpha) {
-  if (!(w > 0.0)) return 0.0;
-  const double wp = 2.0 * units::pi / tp;
-  const double x = w / wp;
-  const double x4 = x * x * x * x;
-  const double sigma = w <= wp ? 0.07 : 0.09;
-  const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));
-  return alpha * 5.0 / 16.0 * hs * hs / wp * std::exp(-5.0 * std::log(x) - 1.25 / x4 + r * std::log(gamma));
+  return JonswapDensity(hs, tp, gamma, alpha)(w);
 }
 
 const std::vector<waves::HeadingWeight>& SpreadingTable::offsets(const std::string& text) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "moorspec/core/option_check.hpp"
 #include "moorspec/mooring/gaussian_linearisation.hpp"
@@ -108,7 +109,7 @@ void remainder_moments_gumbel(const std::function<double(double)>& law, double x
 
 ElementLawMaxima element_law_maxima(const std::function<double(double)>& law, double x0, double slope,
                                     const QuantityStatistics& x, const StatisticsOptions& o, bool non_decreasing,
-                                    MaximaQuadrature quadrature) {
+                                    MaximaQuadrature quadrature, bool interval_maxima) {
   require_valid(o, "response::element_law_maxima options");
   if (!std::isfinite(x0) || !std::isfinite(slope))
     throw ModelError("element_law_maxima: coordinate mean " + std::to_string(x0) + " m and slope " +
@@ -124,6 +125,19 @@ ElementLawMaxima element_law_maxima(const std::function<double(double)>& law, do
   // One interval (N cycles) and the whole duration (duration/interval x N cycles, eq. 6.3 with that N).
   const double cycles[2] = {n, n * intervals};
   RemainderMoments moments[2];
+  if (!interval_maxima) {
+    // The duration's maxima only (the caller writes no interval statistics): one cycle count.
+    const double all_count[1] = {cycles[1]};
+    RemainderMoments all_m[1];
+    if (quadrature == MaximaQuadrature::gumbel_rule && non_decreasing && all_count[0] >= kGumbelMinCycles)
+      remainder_moments_gumbel(law, x0, slope, x.std, all_count, all_m);
+    else
+      remainder_moments(law, x0, slope, x.std, non_decreasing ? kPanelNonDecreasingSigma : kPanelSigma, all_count, all_m);
+    r.mean_max_interval_N = r.std_max_interval_N = std::numeric_limits<double>::quiet_NaN();
+    r.max_duration_N = f0 + slope * x.max_duration + all_m[0].mean_d;
+    r.max_duration_exact_N = f0 + slope * x.max_duration_exact + all_m[0].mean_d;
+    return r;
+  }
   if (quadrature == MaximaQuadrature::gumbel_rule && non_decreasing && n >= kGumbelMinCycles) {
     remainder_moments_gumbel(law, x0, slope, x.std, cycles, moments);
   } else if (quadrature == MaximaQuadrature::gumbel_rule && non_decreasing) {
@@ -194,7 +208,8 @@ QuantityStatistics apply_element_law_maxima(const std::vector<MooringLine>& line
   // Lines never fall; a fender whose table never falls has a monotone (Fritsch-Carlson) curve; a
   // buckling fender needs the running maximum.
   const bool non_decreasing = line || (fenders[k].type && fenders[k].type->reaction_of_deflection.non_decreasing());
-  const ElementLawMaxima m = element_law_maxima(law, x0, slope, xs, o, non_decreasing, evaluation.quadrature);
+  const ElementLawMaxima m =
+      element_law_maxima(law, x0, slope, xs, o, non_decreasing, evaluation.quadrature, evaluation.interval_maxima);
   force.mean_max_interval = m.mean_max_interval_N - force.mean;
   force.std_max_interval = m.std_max_interval_N;
   force.max_duration = m.max_duration_N - force.mean;

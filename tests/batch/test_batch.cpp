@@ -33,6 +33,7 @@ batch::BatchJob job(int threads = 1) {
   j.options.hydro = test::source_path("hydro");
   j.options.threads = threads;
   j.options.slow_drift = false;  // these tests are of the wave-frequency path; drift: below
+  j.options.element_interval_maxima = true;  // the 10-minute maxima are compared too
   return j;
 }
 
@@ -284,4 +285,80 @@ TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the s
     CHECK(regular.max < (element_law ? kDriftElementMaxRelTol : kDriftMaxRelTol));
     CHECK(regular.lf < kDriftLowFrequencyRelTol);
   }
+}
+
+TEST_CASE("the slow-drift grid step is converged: a step four times finer changes every statistic by < 5e-4") {
+  // The fast path's drift sums (fast_drift.hpp: the Newman force samples S_F(mu) and the
+  // wave-frequency integral of the mean drift) on their uniform grid, against the same sums at a
+  // quarter of the step. tools/study_batch_grid 400 measured 2.5e-4 worst over 400 cases and
+  // every measure (step 0.01 against 0.000625 rad/s; 0.02 gives 1.0e-3), on "steep" (its worst
+  // case): the bound is that x 2. Measured here 2.6e-4 (2026-12-25); a 0.03 rad/s step gives
+  // 2.1e-3 and fails.
+  constexpr double kDriftGridRelTol = 5e-4;
+  batch::BatchJob j = job();
+  j.options.slow_drift = true;
+  const std::string csv =
+      "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+      "swell,1.0,14,3.3,190,none,0,50\n"
+      "narrow,0.6,19,7,200,none,0,50\n"
+      "steep,2.44,13,4,207,none,0,50\n"
+      "spread,1.2,12,2,170,cos2s:15:9,1,50\n"
+      "two,0.8,16,5,205,two-direction:10,0,50\n";
+  const batch::BatchSession coarse(j, batch::read_cases_csv(csv, "drift.csv"));
+  j.options.drift_step_rad_s = 0.25 * batch::BatchOptions{}.drift_step_rad_s;
+  const batch::BatchSession fine(j, batch::read_cases_csv(csv, "drift.csv"));
+  batch::CaseWorkspace ws_coarse, ws_fine;
+  double worst = 0;
+  for (const auto& c : coarse.cases()) {
+    const auto a = coarse.runner().statistics(c, ws_coarse);
+    const auto b = fine.runner().statistics(c, ws_fine);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t q = 0; q < a.size(); ++q) {
+      if (b[q].std == 0) continue;
+      // Means (the linearised mean drift) against the quantity's sigma: motions have a mean near 0.
+      worst = std::max({worst, rel(a[q].std, b[q].std), rel(a[q].max_duration, b[q].max_duration),
+                        std::abs(a[q].mean - b[q].mean) / b[q].std});
+    }
+  }
+  WARN("slow-drift grid " << batch::BatchOptions{}.drift_step_rad_s << " against a quarter of it: worst relative std / 3-h max / mean (over sigma) "
+       << worst);
+  CHECK(worst > 0);  // the step matters at all
+  CHECK(worst < kDriftGridRelTol);
+}
+
+TEST_CASE("without interval maxima the lines' and fenders' 3-hour maxima are the same to the bit") {
+  // BatchOptions::element_interval_maxima false (the default: the batch writes 3-hour maxima
+  // only) integrates the duration maxima alone; they are the same sums as with both counts.
+  batch::BatchJob j = job();
+  j.options.slow_drift = true;
+  const std::string csv =
+      "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+      "swell,1.0,14,3.3,190,none,0,50\n"
+      "spread,1.2,12,2,170,cos2s:15:9,1,50\n";
+  const batch::BatchSession both(j, batch::read_cases_csv(csv, "cases.csv"));
+  j.options.element_interval_maxima = batch::BatchOptions{}.element_interval_maxima;
+  REQUIRE_FALSE(j.options.element_interval_maxima);
+  const batch::BatchSession duration_only(j, batch::read_cases_csv(csv, "cases.csv"));
+  batch::CaseWorkspace ws_both, ws_duration;
+  int elements = 0;
+  for (const auto& c : both.cases()) {
+    const auto a = both.runner().statistics(c, ws_both);
+    const auto b = duration_only.runner().statistics(c, ws_duration);
+    const auto& quantities = both.runner().condition(c.water_level_m, c.loading_pct).quantities;
+    for (std::size_t q = 0; q < a.size(); ++q) {
+      const bool element = quantities[q].kind == response::QuantityKind::line || quantities[q].kind == response::QuantityKind::fender;
+      CHECK(b[q].max_duration == a[q].max_duration);
+      CHECK(b[q].max_duration_exact == a[q].max_duration_exact);
+      CHECK(b[q].std == a[q].std);
+      if (element && a[q].std > 0) {
+        ++elements;
+        CHECK(std::isfinite(a[q].mean_max_interval));
+        CHECK(std::isnan(b[q].mean_max_interval));
+        CHECK(std::isnan(b[q].std_max_interval));
+      } else {
+        CHECK(b[q].mean_max_interval == a[q].mean_max_interval);
+      }
+    }
+  }
+  CHECK(elements > 0);
 }

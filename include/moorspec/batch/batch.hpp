@@ -67,7 +67,7 @@ struct BatchOptions {
   /// wave-frequency response only (= `moorspec response --no-drift`).
   bool slow_drift = true;
   /// Step of the fast path's drift grid [rad/s] (docs/batch.md: convergence).
-  double drift_step_rad_s = 0.005;
+  double drift_step_rad_s = 0.01;
   /// Options of the full path; of the fast path only `linearisation.maxima` (the fast path is
   /// tangent: `linearisation.method` must stay tangent unless full_response).
   response::ResponseOptions response;
@@ -76,6 +76,10 @@ struct BatchOptions {
   /// residual against it below 2e-4 on the knotted rope laws (10 % of the grid tolerance of
   /// docs/batch.md; tests/response/test_element_maxima.cpp).
   response::MaximaQuadrature element_maxima_quadrature = response::MaximaQuadrature::gumbel_rule;
+  /// Fast path, element-law maxima: also the 10-minute (interval) maxima of the lines and fenders
+  /// through their laws. The batch writes only 3-hour maxima, so by default they are not
+  /// integrated (half the law evaluations) and are NaN in statistics() for those rows.
+  bool element_interval_maxima = false;
   int threads = 1;                     ///< worker threads (>= 1)
 };
 
@@ -145,8 +149,9 @@ class BatchRunner {
   const ConditionModel& condition(double water_level_m, double loading_pct) const;
 
   /// Statistics of every quantity for one valid case (fast or full path), in the order of the
-  /// condition's quantities, written to ws.statistics. Throws ModelError or InputError for a case
-  /// that cannot be analysed.
+  /// condition's quantities, written to ws.statistics (fast path with element-law maxima: the
+  /// lines' and fenders' interval maxima are NaN unless BatchOptions::element_interval_maxima).
+  /// Throws ModelError or InputError for a case that cannot be analysed.
   const std::vector<response::QuantityStatistics>& statistics(const SeaCase& c, CaseWorkspace& ws) const;
 
   /// One case; never throws (failures become ok = false with the reason).

@@ -13,6 +13,7 @@
 // frequency grid are evaluated.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <mutex>
 #include <string>
@@ -38,8 +39,29 @@ class JonswapScaleTable {
   mutable std::map<int, double> nodes_;
 };
 
-/// JONSWAP density [m^2 s/rad] at w [rad/s] with the given alpha (same formula as
-/// waves::JonswapSpectrum; equal to it within round-off: test_fast_sea_state).
+/// The JONSWAP density of one case with what does not depend on w computed once (wp, ln gamma,
+/// the scale): two exponentials per frequency and no logarithm. Same formula as
+/// waves::JonswapSpectrum; equal to it within round-off (test_fast_sea_state).
+class JonswapDensity {
+ public:
+  /// Hs [m], Tp [s], gamma [-] and alpha [-] (JonswapScaleTable::alpha).
+  JonswapDensity(double hs_m, double tp_s, double gamma, double alpha);
+  /// S(w) [m^2 s/rad] at w [rad/s]; 0 for w <= 0.
+  double operator()(double omega_rad_s) const {
+    if (!(omega_rad_s > 0.0)) return 0.0;
+    const double x = omega_rad_s / wp_, x4 = x * x * x * x;
+    const double sigma = x <= 1.0 ? 0.07 : 0.09;
+    const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));
+    return scale_ / (x4 * x) * std::exp(-1.25 / x4 + r * log_gamma_);
+  }
+  /// The peak frequency 2 pi / Tp [rad/s].
+  double peak_rad_s() const { return wp_; }
+
+ private:
+  double wp_ = 0, log_gamma_ = 0, scale_ = 0;
+};
+
+/// JONSWAP density [m^2 s/rad] at w [rad/s] with the given alpha (JonswapDensity for one value).
 double jonswap_density(double omega_rad_s, double hs_m, double tp_s, double gamma, double alpha);
 
 /// Spreading discretised about a zero mean direction, per spreading text. Thread-safe.

@@ -70,11 +70,13 @@ enum class MaximaQuadrature {
 /// law never falls, e.g. a line's tension): no running maximum is needed, the panels are 0.25 sigma
 /// (5x fewer law evaluations; against 0.05 sigma the maxima differ by < 1e-6 relative: 5.6e-10 on a
 /// stiffening law with a knot in tests/response/test_element_maxima, <= 5.5e-7 on the Withnell Bay
-/// lines and fenders in `response`).
+/// lines and fenders in `response`). `interval_maxima` false: only the duration maxima are
+/// integrated (half the law evaluations), the interval fields are NaN (not computed).
 ElementLawMaxima element_law_maxima(const std::function<double(double)>& law, double coordinate_mean_m, double slope_N_m,
                                     const QuantityStatistics& coordinate, const StatisticsOptions& options = {},
                                     bool non_decreasing = false,
-                                    MaximaQuadrature quadrature = MaximaQuadrature::composite_legendre);
+                                    MaximaQuadrature quadrature = MaximaQuadrature::composite_legendre,
+                                    bool interval_maxima = true);
 
 /// How apply_element_law_maxima evaluates, for callers that run many sea states of one mooring.
 struct ElementLawEvaluation {
@@ -82,6 +84,10 @@ struct ElementLawEvaluation {
   /// MBL of the Newton solution) instead of a Newton iteration per evaluation; nullptr: Newton.
   const std::vector<LineLawTable>* line_laws = nullptr;
   MaximaQuadrature quadrature = MaximaQuadrature::composite_legendre;
+  /// false: the 10-minute (interval) maxima of the force are not integrated through the law and
+  /// are left NaN in the force's statistics (a caller that writes only the duration maximum, as
+  /// the batch: half the law evaluations); the duration maxima are unchanged.
+  bool interval_maxima = true;
 };
 
 // --- the elements of one equilibrium: their coordinate rows and laws ---------------------------------
