@@ -44,7 +44,7 @@ namespace moorspec::batch {
 struct FastDriftOptions {
   /// Uniform step of the wave-frequency grid of the force integral and of the force samples in
   /// mu [rad/s] (docs/batch.md: convergence).
-  double omega_step_rad_s = 0.005;
+  double omega_step_rad_s = 0.01;
   /// The full path's drift options (LF grid points, extra LF damping).
   response::DriftOptions drift;
 };
