@@ -18,6 +18,12 @@ namespace moorspec::batch {
 
 namespace {
 
+std::shared_ptr<const std::vector<LineLawTable>> tabulated_line_laws(const Design& design) {
+  auto laws = std::make_shared<std::vector<LineLawTable>>();
+  for (const MooringLine& line : design.lines) laws->emplace_back(line);
+  return laws;
+}
+
 constexpr double kTwoPi = 2.0 * units::pi;
 
 std::string num(double v, int precision = 4) { return format::significant(v, precision); }
@@ -67,8 +73,15 @@ BatchRunner::BatchRunner(const Design& design, BatchOptions options, const crite
   if (!options_.full_response && options_.response.linearisation.method != response::MooringLinearisation::tangent)
     throw InputError("<batch options>", "response.linearisation.method",
                      "the fast path keeps one tangent system per condition: the equivalent linearisation needs full_response");
-  if (!options_.full_response && element_law_maxima())
-    for (const MooringLine& line : design_.lines) line_laws_.emplace_back(line);
+  if (!options_.full_response && element_law_maxima() && options_.tending == response::LineTending::held)
+    line_laws_ = tabulated_line_laws(design_);
+}
+
+BerthCondition BatchRunner::condition_of(const SeaCase& c) const {
+  BerthCondition bc;
+  bc.water_level_m = c.water_level_m.value_or(design_.pretension_reference.water_level_m);
+  bc.loading_pct = c.loading_pct.value_or(design_.pretension_reference.loading_pct);
+  return bc;
 }
 
 bool BatchRunner::element_law_maxima() const {
@@ -76,8 +89,14 @@ bool BatchRunner::element_law_maxima() const {
 }
 
 std::string BatchRunner::model_description() const {
-  const std::string maxima = element_law_maxima() ? "line and fender maxima through the element laws"
-                                                   : "Gaussian-force maxima of the lines and fenders (--maxima gaussian-force)";
+  const std::string lines = options_.tending == response::LineTending::retensioned
+                                ? "; lines re-tensioned to their pretensions at each condition"
+                                : "; lines held at their lengths of the pretension reference (water level " +
+                                      num(design_.pretension_reference.water_level_m, 4) + " m, loading " +
+                                      num(design_.pretension_reference.loading_pct, 4) + " %)";
+  const std::string maxima = (element_law_maxima() ? "line and fender maxima through the element laws"
+                                                    : "Gaussian-force maxima of the lines and fenders (--maxima gaussian-force)") +
+                             lines;
   if (options_.full_response)
     return "full response per case (response::analyse: wave frequency + mean and slow drift; equals `moorspec response`; " +
            maxima + ")";
@@ -92,23 +111,39 @@ std::string BatchRunner::model_description() const {
 
 void BatchRunner::build_condition(ConditionModel& m) const {
   try {
-    const LoadingCondition loading = design_.ship.at_loading(m.loading_pct);
-    const double depth = m.water_level_m - design_.jetty.bottom_level_m;
-    response::DatabaseChoice choice = response::choose_database(options_.hydro, loading.draft_m, depth);
-    m.database_description = choice.description;
-    m.warnings = choice.warnings;
-    m.database = std::make_shared<const HydroDatabase>(std::move(choice.database));
-    m.database->validate();
     BerthCondition bc;
     bc.water_level_m = m.water_level_m;
     bc.loading_pct = m.loading_pct;
-    m.equilibrium = solve_equilibrium(MooringModel(design_, bc));
+    if (options_.tending == response::LineTending::retensioned) {
+      // The crew re-tensions at this condition: it is the reference of the inverse problem.
+      auto own = std::make_shared<Design>(design_);
+      own->pretension_reference.water_level_m = m.water_level_m;
+      own->pretension_reference.loading_pct = m.loading_pct;
+      const PretensionResult pre = set_lengths_from_pretension(*own);
+      append(m.warnings, pre.warnings, "pretension: ");
+      m.design = own;
+      if (!options_.full_response && element_law_maxima()) m.line_laws = tabulated_line_laws(*own);
+    } else {
+      m.design = std::shared_ptr<const Design>(&design_, [](const Design*) {});  // the runner's, not owned
+      m.line_laws = line_laws_;
+    }
+    const Design& design = *m.design;
+    const LoadingCondition loading = design.ship.at_loading(m.loading_pct);
+    const double depth = m.water_level_m - design.jetty.bottom_level_m;
+    response::DatabaseChoice choice = response::choose_database(options_.hydro, loading.draft_m, depth);
+    m.database_description = choice.description;
+    m.warnings = choice.warnings;
+    // A database of another ship fails this condition (its cases keep the reason) unless forced.
+    append(m.warnings, response::check_database_matches_ship(choice, options_.hydro, design, loading, options_.match));
+    m.database = std::make_shared<const HydroDatabase>(std::move(choice.database));
+    m.database->validate();
+    m.equilibrium = solve_equilibrium(MooringModel(design, bc));
     append(m.warnings, m.equilibrium.warnings, "statics: ");
     // analyse() builds its own system per case (mean drift in the statics); the quantities' kinds,
     // names and order are the same, which is all the measures read.
-    m.quantities = response::standard_quantities(design_, m.equilibrium, response::reported_points(design_, m.equilibrium.loading));
+    m.quantities = response::standard_quantities(design, m.equilibrium, response::reported_points(design, m.equilibrium.loading));
     if (options_.full_response) return;
-    m.system = response::make_motion_system(design_, m.equilibrium, *m.database, options_.system);
+    m.system = response::make_motion_system(design, m.equilibrium, *m.database, options_.system);
     append(m.warnings, m.system.warnings);
     m.modes = response::natural_modes(*m.database, m.system);
     const Eigen::VectorXd omega = batch_frequency_grid(m.database->omega_rad_s.front(), m.database->omega_rad_s.back(),
@@ -167,11 +202,12 @@ void BatchRunner::build_condition(ConditionModel& m) const {
 void BatchRunner::prepare(const std::vector<SeaCase>& cases) {
   for (const auto& c : cases) {
     if (!c.error.empty()) continue;
-    const auto key = std::make_pair(c.water_level_m, c.loading_pct);
+    const BerthCondition bc = condition_of(c);
+    const auto key = std::make_pair(bc.water_level_m, bc.loading_pct);
     if (conditions_.count(key) == 0) {
       auto m = std::make_unique<ConditionModel>();
-      m->water_level_m = c.water_level_m;
-      m->loading_pct = c.loading_pct;
+      m->water_level_m = bc.water_level_m;
+      m->loading_pct = bc.loading_pct;
       build_condition(*m);
       conditions_.emplace(key, std::move(m));
     }
@@ -189,6 +225,11 @@ const ConditionModel& BatchRunner::condition(double wl, double loading) const {
   if (it == conditions_.end())
     throw ModelError("batch: condition water level " + num(wl) + " m, loading " + num(loading) + " % was not prepared");
   return *it->second;
+}
+
+const ConditionModel& BatchRunner::condition(const SeaCase& c) const {
+  const BerthCondition bc = condition_of(c);
+  return condition(bc.water_level_m, bc.loading_pct);
 }
 
 std::vector<const ConditionModel*> BatchRunner::conditions() const {
@@ -298,22 +339,20 @@ void BatchRunner::fast_statistics(const ConditionModel& m, const SeaCase& c, Cas
       // As response::analyse: eq. 6.3-6.5 on the element coordinate (with its linearised mean
       // drift shift), mapped through the law.
       const std::size_t row = n_reported + static_cast<std::size_t>(quantity.index) + (line ? 0 : n_lines);
-      response::apply_element_law_maxima(design_.lines, design_.jetty.fenders, m.equilibrium, row - n_reported, moments_of(row),
+      response::apply_element_law_maxima(m.design->lines, m.design->jetty.fenders, m.equilibrium, row - n_reported, moments_of(row),
                                          options_.statistics, ws.statistics[q], ws.mean_shift[row],
-                                         {&line_laws_, options_.element_maxima_quadrature, options_.element_interval_maxima});
+                                         {m.line_laws.get(), options_.element_maxima_quadrature, options_.element_interval_maxima});
     }
   }
 }
 
 std::vector<response::QuantityStatistics> BatchRunner::full_statistics(const ConditionModel& m, const SeaCase& c) const {
   const auto sea = waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading);
-  BerthCondition bc;
-  bc.water_level_m = c.water_level_m;
-  bc.loading_pct = c.loading_pct;
+  const BerthCondition bc = condition_of(c);
   response::ResponseOptions o = options_.response;
   o.system = options_.system;
   o.statistics = options_.statistics;
-  const response::ResponseResult r = response::analyse(design_, bc, *m.database, sea, o);
+  const response::ResponseResult r = response::analyse(*m.design, bc, *m.database, sea, o);
   std::vector<response::QuantityStatistics> out;
   for (const auto& q : r.quantities) out.push_back(q.combined);
   // The quantities' means include the mean drift offset: carry them in the statistics' mean.
@@ -322,7 +361,7 @@ std::vector<response::QuantityStatistics> BatchRunner::full_statistics(const Con
 
 const std::vector<response::QuantityStatistics>& BatchRunner::statistics(const SeaCase& c, CaseWorkspace& ws) const {
   if (!c.error.empty()) throw InputError("", "", c.error);
-  const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
+  const ConditionModel& m = condition(c);
   if (!m.error.empty()) throw ModelError(m.error);
   if (options_.full_response) ws.statistics = full_statistics(m, c);
   else fast_statistics(m, c, ws);
@@ -332,16 +371,19 @@ const std::vector<response::QuantityStatistics>& BatchRunner::statistics(const S
 CaseOutcome BatchRunner::run_case(const SeaCase& c, CaseWorkspace& ws) const {
   CaseOutcome out;
   out.input = c;
+  const BerthCondition bc = condition_of(c);
+  out.input.water_level_m = bc.water_level_m;
+  out.input.loading_pct = bc.loading_pct;
   if (!c.error.empty()) {
     out.reason = c.error;
     return out;
   }
   try {
     const auto& stats = statistics(c, ws);
-    const ConditionModel& m = condition(c.water_level_m, c.loading_pct);
+    const ConditionModel& m = condition(c);
     ws.extremes.resize(stats.size());
     for (std::size_t i = 0; i < stats.size(); ++i) ws.extremes[i] = {stats[i].mean, stats[i].max_duration, stats[i].std, stats[i].tz_s};
-    out.measures = criteria::case_measures(design_, m.quantities, ws.extremes);
+    out.measures = criteria::case_measures(*m.design, m.quantities, ws.extremes);
     out.pass = true;
     if (criteria_) {
       out.criteria = criteria::evaluate(*criteria_, out.measures);

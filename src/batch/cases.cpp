@@ -48,8 +48,8 @@ std::string check_case(const SeaCase& c) {
   if (bad(c.tp_s, 0.5, 100.0)) return "tp_s must be in [0.5, 100] s";
   if (bad(c.gamma, 1.0, 20.0)) return "gamma must be in [1, 20]";
   if (bad(c.direction_deg, -360.0, 360.0)) return "direction_deg must be in [-360, 360] deg (direction waves travel to)";
-  if (bad(c.water_level_m, -50.0, 50.0)) return "water_level_m must be in [-50, 50] m (chart datum)";
-  if (bad(c.loading_pct, 0.0, 100.0)) return "loading_pct must be in [0, 100] %";
+  if (c.water_level_m && bad(*c.water_level_m, -50.0, 50.0)) return "water_level_m must be in [-50, 50] m (chart datum)";
+  if (c.loading_pct && bad(*c.loading_pct, 0.0, 100.0)) return "loading_pct must be in [0, 100] %";
   if (bad(c.weight, 0.0, 1e12)) return "weight must be finite and >= 0";
   if (c.month < 0 || c.month > 12) return "month must be 1..12";
   try {

@@ -1,6 +1,8 @@
 // Downtime per criterion, direction sector and month from batch outcomes (see operability.hpp).
 #include "moorspec/batch/operability.hpp"
 
+#include "moorspec/batch/results.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -90,12 +92,15 @@ Operability operability(const BatchRunner& runner, const std::vector<CaseOutcome
 }
 
 nlohmann::json operability_json(const BatchRunner& runner, const Operability& r, const std::string& design_file,
-                                const std::string& input_file) {
+                                const std::string& input_file, const Diagnostics& warnings) {
   nlohmann::json doc;
   doc["kind"] = "operability";
   doc["design"] = design_file;
   doc["input"] = input_file;
   doc["model"] = runner.model_description();
+  doc["conditions"] = conditions_json(runner);
+  doc["warnings"] = messages(warnings);
+  doc["diagnostics"] = diagnostics_json(warnings);
   doc["definition"] = "downtime = weight of analysed cases exceeding the criterion / weight of all analysed cases [%]; "
                       "overall = any criterion exceeded; no persistence analysis";
   nlohmann::json crit = nlohmann::json::array();

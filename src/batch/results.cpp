@@ -60,7 +60,8 @@ std::string case_csv(const BatchRunner& runner, const CaseOutcome& o) {
   const Design& d = runner.design();
   std::vector<std::string> cells = {std::to_string(c.row), csv_cell(c.id), status_of(o), csv_cell(o.reason),
                                     g9(c.hs_m), g9(c.tp_s), g9(c.gamma), g9(c.direction_deg), csv_cell(c.spreading),
-                                    g9(c.water_level_m), g9(c.loading_pct), g9(c.weight), std::to_string(c.month)};
+                                    g9(runner.condition_of(c).water_level_m), g9(runner.condition_of(c).loading_pct),
+                                    g9(c.weight), std::to_string(c.month)};
   const bool ok = o.ok;
   cells.push_back(ok && o.measures.worst_line >= 0 ? std::to_string(d.lines[static_cast<std::size_t>(o.measures.worst_line)].id) : "");
   cells.push_back(ok && o.measures.worst_fender >= 0 ? d.jetty.fenders[static_cast<std::size_t>(o.measures.worst_fender)].id : "");
@@ -110,7 +111,8 @@ nlohmann::json case_json(const BatchRunner& runner, const CaseOutcome& o) {
   j["status"] = status_of(o);
   if (!o.ok) j["reason"] = o.reason;
   j["input"] = {{"hs_m", c.hs_m}, {"tp_s", c.tp_s}, {"gamma", c.gamma}, {"direction_deg", c.direction_deg},
-                {"spreading", c.spreading}, {"water_level_m", c.water_level_m}, {"loading_pct", c.loading_pct},
+                {"spreading", c.spreading}, {"water_level_m", runner.condition_of(c).water_level_m},
+                {"loading_pct", runner.condition_of(c).loading_pct},
                 {"weight", c.weight}, {"month", c.month}};
   if (!o.ok) return j;
   nlohmann::json m;
@@ -148,6 +150,20 @@ void update_summary(nlohmann::json& doc) {
   doc["summary"] = {{"cases", n}, {"failed", failed}, {"passed_all_criteria", passed}};
 }
 
+nlohmann::json conditions_json(const BatchRunner& runner) {
+  nlohmann::json conds = nlohmann::json::array();
+  for (const ConditionModel* m : runner.conditions()) {
+    nlohmann::json c = {{"water_level_m", m->water_level_m}, {"loading_pct", m->loading_pct},
+                        {"line_tending", response::to_string(runner.options().tending)},
+                        {"database", m->database_description}};
+    if (!m->error.empty()) c["error"] = m->error;
+    c["warnings"] = messages(m->warnings);
+    c["diagnostics"] = diagnostics_json(m->warnings);
+    conds.push_back(c);
+  }
+  return conds;
+}
+
 nlohmann::json results_json(const BatchRunner& runner, const ResultContext& ctx, const std::vector<CaseOutcome>& outcomes) {
   const Design& d = runner.design();
   nlohmann::json doc;
@@ -177,15 +193,9 @@ nlohmann::json results_json(const BatchRunner& runner, const ResultContext& ctx,
   nlohmann::json fenders = nlohmann::json::array();
   for (const auto& f : d.jetty.fenders) fenders.push_back({{"id", f.id}, {"rated_reaction_kN", f.units * f.type->rated_reaction_N / units::kN}});
   doc["fenders"] = fenders;
-  nlohmann::json conds = nlohmann::json::array();
-  for (const ConditionModel* m : runner.conditions()) {
-    nlohmann::json c = {{"water_level_m", m->water_level_m}, {"loading_pct", m->loading_pct}, {"database", m->database_description}};
-    if (!m->error.empty()) c["error"] = m->error;
-    c["warnings"] = messages(m->warnings);
-    c["diagnostics"] = diagnostics_json(m->warnings);
-    conds.push_back(c);
-  }
-  doc["conditions"] = conds;
+  doc["conditions"] = conditions_json(runner);
+  doc["warnings"] = messages(ctx.warnings);
+  doc["diagnostics"] = diagnostics_json(ctx.warnings);
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& o : outcomes) cases.push_back(case_json(runner, o));
   doc["cases"] = cases;

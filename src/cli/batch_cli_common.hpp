@@ -1,28 +1,36 @@
 // Options shared by `moorspec batch`, `moorspec operability` and `moorspec report --design`:
-// the database, the fast/full path, threads, progress.
+// the database (the search path of every command), line tending, the fast/full path, threads,
+// progress.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
 #include <memory>
 #include <string>
 
 #include "case_args.hpp"
 #include "moorspec/batch/session.hpp"
-#include "source_dir.hpp"
+#include "case_request.hpp"
 
 namespace moorspec::cli::batchcli {
 
 struct RunArgs {
   std::string design, hydro, criteria, shard = "1/1";
   int threads = 1;
-  bool full = false, quiet = false, progress = false, no_drift = false;
+  bool full = false, quiet = false, progress = false, no_drift = false, force_hydro = false;
+  std::string tending;  ///< held | retensioned; empty: held
   double omega_step_rad_s = 0.01;
   std::string linearisation, maxima;  ///< case_args.hpp; empty: response's default (linearisation: --full only)
 };
 
 inline void add_run_options(CLI::App* sub, const std::shared_ptr<RunArgs>& a) {
   sub->add_option("design", a->design, "berth design file (JSON)")->required();
-  sub->add_option("--hydro", a->hydro, "hydro database stem or directory of databases with sidecars (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a->hydro, kHydroHelp);
+  sub->add_flag("--force-hydro", a->force_hydro, kForceHydroHelp);
+  sub->add_option("--tending", a->tending,
+                  "held | retensioned: the lines keep the lengths set at the design's pretension_reference in every "
+                  "condition (default) or are re-tensioned to their pretensions at each case's water level and loading");
   sub->add_option("--threads", a->threads, "worker threads (default 1)");
   sub->add_option("--omega-step", a->omega_step_rad_s, "fast path: uniform frequency step [rad/s] (default 0.01)");
   sub->add_flag("--full", a->full, "run the full response per case (slow drift included; about 1000x slower)");
@@ -42,7 +50,11 @@ inline batch::BatchJob make_job(const RunArgs& a, const std::string& cases_file)
   job.cases_file = cases_file;
   job.criteria_file = a.criteria;
   job.shard = batch::parse_shard(a.shard);
-  job.options.hydro = a.hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a.hydro;
+  job.options.hydro = a.hydro;  // empty: the search path (BatchJob::options)
+  job.options.match.force = a.force_hydro;
+  if (a.tending == "retensioned") job.options.tending = response::LineTending::retensioned;
+  else if (!a.tending.empty() && a.tending != "held")
+    throw InputError("<command line>", "--tending", "expected held or retensioned, got \"" + a.tending + "\"");
   job.options.threads = a.threads;
   job.options.full_response = a.full;
   job.options.slow_drift = !a.no_drift;
@@ -58,6 +70,36 @@ inline batch::BatchJob make_job(const RunArgs& a, const std::string& cases_file)
                      "needs --full (the fast path keeps one tangent system per condition)");
   set_linearisation_options(lin, job.options.response.linearisation);
   return job;
+}
+
+/// "hydro database: PATH (found by ...)" (the line the text outputs end with).
+inline std::string database_line(const batch::BatchSession& session) {
+  return "hydro database: " + session.hydro() + " (found by " + session.hydro_found_by() + ")";
+}
+
+/// On stderr: each condition that could not be set up (once: its cases fail with it), then the
+/// other failed cases (the first 20, then a count).
+inline void report_failures(const char* command, const batch::BatchSession& session,
+                            const std::vector<batch::CaseOutcome>& outcomes) {
+  std::vector<std::string> condition_errors;
+  for (const batch::ConditionModel* m : session.runner().conditions())
+    if (!m->error.empty()) {
+      condition_errors.push_back(m->error);
+      std::cerr << "moorspec " << command << ": every case of this condition fails: " << m->error << "\n";
+    }
+  std::size_t shown = 0, more = 0;
+  for (const auto& o : outcomes) {
+    if (o.ok || std::any_of(condition_errors.begin(), condition_errors.end(),
+                            [&](const std::string& e) { return o.reason.find(e) != std::string::npos; }))
+      continue;
+    if (shown < 20) {
+      std::cerr << "moorspec " << command << ": failed case: " << o.reason << "\n";
+      ++shown;
+    } else {
+      ++more;
+    }
+  }
+  if (more > 0) std::cerr << "moorspec " << command << ": ... and " << more << " more failed cases (reasons in the result file)\n";
 }
 
 }  // namespace moorspec::cli::batchcli

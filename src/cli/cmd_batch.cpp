@@ -34,10 +34,8 @@ CommandRegistration reg([](CLI::App& app) {
     }
     std::cout << outcomes.size() << " cases (shard " << a->shard << "), " << failed << " failed";
     if (session.runner().criteria()) std::cout << ", " << passed << " pass every criterion";
-    std::cout << "; results in " << a->out << "\n";
-    if (!a->quiet)
-      for (const auto& o : outcomes)
-        if (!o.ok) std::cerr << "moorspec batch: failed case: " << o.reason << "\n";
+    std::cout << "; results in " << a->out << "\n" << batchcli::database_line(session) << "\n";
+    if (!a->quiet) batchcli::report_failures("batch", session, outcomes);
   });
 });
 

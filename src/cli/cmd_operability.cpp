@@ -55,10 +55,14 @@ CommandRegistration reg([](CLI::App& app) {
     batch::OperabilityOptions o;
     o.direction_sectors = a->sectors;
     const batch::Operability r = batch::operability(session.runner(), outcomes, o);
-    const nlohmann::json doc = batch::operability_json(session.runner(), r, a->design, input);
+    const nlohmann::json doc = batch::operability_json(session.runner(), r, a->design, input, session.warnings());
+    if (!a->quiet) batchcli::report_failures("operability", session, outcomes);
     if (!a->out.empty()) batch::write_text_file(a->out, batch::json_text(doc));
     if (a->json) print_json(doc);
-    else print_table(r);
+    else {
+      print_table(r);
+      std::cout << batchcli::database_line(session) << "\n";
+    }
   });
 });
 

@@ -13,7 +13,6 @@
 
 #include "moorspec/batch/results.hpp"
 #include "moorspec/batch/session.hpp"
-#include "source_dir.hpp"
 
 using namespace moorspec;
 
@@ -48,7 +47,9 @@ int run(int argc, char** argv, int rank, int size) {
   app.add_option("design", design, "berth design file (JSON)")->required();
   app.add_option("--cases", cases, "case file .csv or .json")->required();
   app.add_option("--out", out, "result file .csv or .json (written by rank 0)")->required();
-  app.add_option("--hydro", hydro, "hydro database stem or directory (default: hydro/ in the repository)");
+  app.add_option("--hydro", hydro,
+                 "hydro database stem or directory (default: MOORSPEC_HYDRO, else the design file's \"hydro\" field, "
+                 "else <prefix>/share/moorspec/hydro, as `moorspec batch`)");
   app.add_option("--criteria", criteria, "criteria file");
   app.add_option("--threads", threads, "threads per rank");
   try {
@@ -62,7 +63,7 @@ int run(int argc, char** argv, int rank, int size) {
   job.cases_file = cases;
   job.criteria_file = criteria;
   job.shard = {rank + 1, size};
-  job.options.hydro = hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : hydro;
+  job.options.hydro = hydro;  // empty: the search path of every command (BatchJob::options)
   job.options.threads = threads;
   const bool csv = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0;
   if (!csv && !(out.size() > 5 && out.compare(out.size() - 5, 5, ".json") == 0))

@@ -73,10 +73,7 @@ constexpr double kLowFrequencyComparedAbove = 0.05;
 // reference the fast path is compared with.
 response::ResponseResult analyse_case(const batch::BatchSession& s, const batch::ConditionModel& m,
                                       const batch::SeaCase& c, const response::ResponseOptions& o) {
-  BerthCondition bc;
-  bc.water_level_m = c.water_level_m;
-  bc.loading_pct = c.loading_pct;
-  return response::analyse(s.design(), bc, *m.database,
+  return response::analyse(*m.design, s.runner().condition_of(c), *m.database,
                            waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), o);
 }
 
@@ -112,7 +109,7 @@ TEST_CASE("fast path equals response::analyse without drift for the same case") 
   for (int i : {0, 1, 3}) {
     const batch::SeaCase& c = s.cases()[static_cast<std::size_t>(i)];
     const auto fast = s.runner().statistics(c, ws);
-    const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+    const batch::ConditionModel& m = s.runner().condition(c);
     response::ResponseOptions o;
     o.low_frequency = false;
     const auto r = analyse_case(s, m, c, o);
@@ -148,7 +145,7 @@ TEST_CASE("fast path algebra equals the library's spectra on the batch's own gri
   batch::CaseWorkspace ws;
   const batch::SeaCase& c = s.cases()[1];
   const auto fast = s.runner().statistics(c, ws);
-  const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+  const batch::ConditionModel& m = s.runner().condition(c);
   const auto table = response::compute_transfer(*m.database, m.system, m.headings.omega_rad_s, response::quantity_rows(m.quantities));
   response::SpectrumWorkspace sw;
   response::response_spectra(table, waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), sw);
@@ -254,7 +251,7 @@ TEST_CASE("fast path with slow drift equals response::analyse (Newman) for the s
       Worst& w = c.id == "edge" ? edge : regular;
       const auto fast = s.runner().statistics(c, ws);
       const auto fast_wave = wave_only.runner().statistics(c, ws_wave);
-      const batch::ConditionModel& m = s.runner().condition(c.water_level_m, c.loading_pct);
+      const batch::ConditionModel& m = s.runner().condition(c);
       REQUIRE(m.drift.enabled);
       response::ResponseOptions o;
       o.drift.slow_drift_method = response::SlowDriftMethod::newman;
@@ -344,7 +341,7 @@ TEST_CASE("without interval maxima the lines' and fenders' 3-hour maxima are the
   for (const auto& c : both.cases()) {
     const auto a = both.runner().statistics(c, ws_both);
     const auto b = duration_only.runner().statistics(c, ws_duration);
-    const auto& quantities = both.runner().condition(c.water_level_m, c.loading_pct).quantities;
+    const auto& quantities = both.runner().condition(c).quantities;
     for (std::size_t q = 0; q < a.size(); ++q) {
       const bool element = quantities[q].kind == response::QuantityKind::line || quantities[q].kind == response::QuantityKind::fender;
       CHECK(b[q].max_duration == a[q].max_duration);
@@ -361,4 +358,94 @@ TEST_CASE("without interval maxima the lines' and fenders' 3-hour maxima are the
     }
   }
   CHECK(elements > 0);
+}
+
+TEST_CASE("re-tensioned lines: the condition's own lengths, as `response --tending retensioned`") {
+  // BatchOptions::tending retensioned: per condition the free lengths from the pretension targets
+  // at that water level and loading (the inverse problem of prepare_case), its own statics and
+  // line laws. Reference: the same case set up by response::prepare_case with the same tending and
+  // run by response::analyse (no drift on both sides). Same lengths, so the same statics (means to
+  // round-off); std and maxima within the two grids' difference, as the held test above.
+  batch::BatchJob j = job();
+  j.options.tending = response::LineTending::retensioned;
+  const std::string csv =
+      "id,hs_m,tp_s,gamma,direction_deg,spreading,water_level_m,loading_pct\n"
+      "high,1.0,14,3.3,190,none,1.2,100\n"
+      "low,0.8,16,3.3,200,none,-1.0,20\n";
+  const batch::BatchSession retensioned(j, batch::read_cases_csv(csv, "cases.csv"));
+  j.options.tending = response::LineTending::held;
+  const batch::BatchSession held(j, batch::read_cases_csv(csv, "cases.csv"));
+  batch::CaseWorkspace ws, ws_held;
+  double worst_std = 0, worst_held_mean_change = 0;
+  for (const auto& c : retensioned.cases()) {
+    const auto fast = retensioned.runner().statistics(c, ws);
+    const auto& fast_held = held.runner().statistics(c, ws_held);
+    response::CaseRequest request;
+    request.design_path = j.design_file;
+    request.water_level_m = *c.water_level_m;
+    request.loading_pct = *c.loading_pct;
+    request.hydro = j.options.hydro;
+    request.tending = response::LineTending::retensioned;
+    const response::BerthCase bc = response::prepare_case(request);
+    REQUIRE(bc.database);
+    response::ResponseOptions o;
+    o.low_frequency = false;
+    const auto r = response::analyse(bc.design, bc.condition, bc.database->database,
+                                     waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), o);
+    REQUIRE(r.quantities.size() == fast.size());
+    for (std::size_t q = 0; q < fast.size(); ++q) {
+      CHECK(fast[q].mean == Approx(r.quantities[q].quantity.mean).epsilon(kSameStaticsMeanRelTol));
+      if (r.quantities[q].combined.std > 0) worst_std = std::max(worst_std, rel(fast[q].std, r.quantities[q].combined.std));
+      if (r.quantities[q].quantity.kind == response::QuantityKind::line)
+        worst_held_mean_change = std::max(worst_held_mean_change, rel(fast_held[q].mean, fast[q].mean));
+    }
+  }
+  WARN("re-tensioned batch vs response: worst relative std " << worst_std << "; held vs re-tensioned line means differ by up to "
+       << worst_held_mean_change);
+  CHECK(worst_std < kGridConvergenceRelTol);
+  // The test can tell the two apart: held lines at 1.2 m / -1.0 m are off their targets by far
+  // more than the grid tolerance (measured 0.21 on 2026-12-25).
+  CHECK(worst_held_mean_change > 100 * kGridConvergenceRelTol);
+  const std::string model = retensioned.runner().model_description();
+  CHECK(model.find("re-tensioned") != std::string::npos);
+}
+
+TEST_CASE("a case without water level or loading runs at the design's pretension reference") {
+  // The product tanker's pretension reference is laden (100 %), not the former fixed 50 %.
+  batch::BatchJob j;
+  j.design_file = test::source_path("designs/product-tanker/design.json");
+  j.options.hydro = test::source_path("designs/product-tanker/hydro");
+  j.options.slow_drift = false;
+  const batch::BatchSession s(j, batch::read_cases_csv("id,hs_m,tp_s,direction_deg\nswell,0.8,13,200\n", "cases.csv"));
+  const batch::SeaCase& c = s.cases().front();
+  CHECK_FALSE(c.water_level_m.has_value());
+  CHECK_FALSE(c.loading_pct.has_value());
+  const BerthCondition bc = s.runner().condition_of(c);
+  CHECK(bc.loading_pct == s.design().pretension_reference.loading_pct);
+  CHECK(bc.water_level_m == s.design().pretension_reference.water_level_m);
+  CHECK(bc.loading_pct == 100.0);
+  batch::CaseWorkspace ws;
+  const batch::CaseOutcome o = s.runner().run_case(c, ws);
+  CHECK(o.ok);
+  REQUIRE(o.input.loading_pct.has_value());
+  CHECK(*o.input.loading_pct == 100.0);
+}
+
+TEST_CASE("a database of another ship fails its condition's cases with the reason, unless forced") {
+  // The product tanker (52 280 t laden) on the Withnell Bay LNG carrier's databases: refused as
+  // every command refuses it (response/berth_case.hpp), kept as failed cases; forced: analysed.
+  batch::BatchJob j;
+  j.design_file = test::source_path("designs/product-tanker/design.json");
+  j.options.hydro = test::source_path("hydro");
+  j.options.slow_drift = false;
+  const std::string csv = "id,hs_m,tp_s,direction_deg\nswell,0.8,13,200\n";
+  const batch::BatchSession refused(j, batch::read_cases_csv(csv, "cases.csv"));
+  batch::CaseWorkspace ws;
+  const batch::CaseOutcome o = refused.runner().run_case(refused.cases().front(), ws);
+  CHECK_FALSE(o.ok);
+  CHECK(o.reason.find("differs from the design") != std::string::npos);
+  CHECK(o.reason.find("--force-hydro") != std::string::npos);
+  j.options.match.force = true;
+  const batch::BatchSession forced(j, batch::read_cases_csv(csv, "cases.csv"));
+  CHECK(forced.runner().run_case(forced.cases().front(), ws).ok);
 }

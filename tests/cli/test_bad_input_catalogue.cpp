@@ -197,6 +197,11 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"response " + d + " --hs 1 --tp 12 --tending retension", {"--tending", "held or retensioned"}},
       {"simulate " + d + " --hs 1 --tp 12 --duration 1200 --tending 1", {"--tending", "held or retensioned"}},
       {"ocimf " + d + " --tending both", {"--tending", "held or retensioned"}},
+      {"batch " + d + " --cases " + write_file("lin_cases.json", R"({"cases": []})") + " --tending always --out " + out +
+           "/never.json", {"--tending", "held or retensioned"}},
+      {"operability " + d + " --hindcast " + write_file("lin_hindcast.csv", "id,hs_m,tp_s\n") + " --criteria " +
+           moorspec::test::source_path("designs/withnell-bay/criteria.json") + " --tending Retensioned",
+       {"--tending", "held or retensioned"}},
       // Re-tensioned at a level where a line cannot reach its hook: the reach check names this condition.
       {"static " + d + " --water-level 30 --tending retensioned", {"hook", "30"}},
       {"rao " + d + " --heading 1e300", {"--heading", "720"}},

@@ -41,6 +41,7 @@
 #include "moorspec/batch/motion_pairs.hpp"
 #include "moorspec/criteria/criteria.hpp"
 #include "moorspec/mooring/line_law_table.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/response/element_maxima.hpp"
 #include "moorspec/response/response.hpp"
 
@@ -80,6 +81,13 @@ struct BatchOptions {
   /// through their laws. The batch writes only 3-hour maxima, so by default they are not
   /// integrated (half the law evaluations) and are NaN in statistics() for those rows.
   bool element_interval_maxima = false;
+  /// Lines held at the lengths of the design's pretension reference in every condition (the
+  /// default, as every command) or re-tensioned to their pretensions at each case's water level
+  /// and loading (one set of lengths, statics and line laws per condition).
+  response::LineTending tending = response::LineTending::held;
+  /// The database-to-ship comparison per condition (response/berth_case.hpp): a database of
+  /// another ship fails that condition's cases with the reason, unless forced.
+  response::DatabaseMatchOptions match;
   int threads = 1;                     ///< worker threads (>= 1)
 };
 
@@ -87,6 +95,12 @@ struct BatchOptions {
 struct ConditionModel {
   double water_level_m = 0.0;
   double loading_pct = 50.0;
+  /// The design of this condition: the runner's (lines held) or a copy with the line lengths set
+  /// from the pretensions at this condition (BatchOptions::tending retensioned).
+  std::shared_ptr<const Design> design;
+  /// Its lines' tension laws tabulated (fast path with element-law maxima; shared by every
+  /// condition when the lines are held).
+  std::shared_ptr<const std::vector<LineLawTable>> line_laws;
   std::string error;  ///< non-empty: the set-up failed; every case of this condition fails with it
   std::string database_description;
   Diagnostics warnings;  ///< database choice, statics ("statics: " prefix), system
@@ -145,8 +159,11 @@ class BatchRunner {
   /// nodes and spreading weights they need. Set-up failures are kept per condition, not thrown.
   void prepare(const std::vector<SeaCase>& cases);
 
+  /// The water level and loading of a case: its own, else the design's pretension reference.
+  BerthCondition condition_of(const SeaCase& c) const;
   /// The condition of a case (prepare() must have seen it; ModelError otherwise).
   const ConditionModel& condition(double water_level_m, double loading_pct) const;
+  const ConditionModel& condition(const SeaCase& c) const;
 
   /// Statistics of every quantity for one valid case (fast or full path), in the order of the
   /// condition's quantities, written to ws.statistics (fast path with element-law maxima: the
@@ -154,7 +171,8 @@ class BatchRunner {
   /// Throws ModelError or InputError for a case that cannot be analysed.
   const std::vector<response::QuantityStatistics>& statistics(const SeaCase& c, CaseWorkspace& ws) const;
 
-  /// One case; never throws (failures become ok = false with the reason).
+  /// One case; never throws (failures become ok = false with the reason). The outcome's input
+  /// carries the water level and loading used (condition_of).
   CaseOutcome run_case(const SeaCase& c, CaseWorkspace& ws) const;
 
   /// The cases of `shard` (in file order), on options.threads threads; results in case order and
@@ -183,9 +201,9 @@ class BatchRunner {
   std::map<std::pair<double, double>, std::unique_ptr<ConditionModel>> conditions_;
   JonswapScaleTable scale_;
   SpreadingTable spreading_;
-  /// The lines' tension laws tabulated once (fast path with element-law maxima): the line lengths
-  /// are held in every condition, so one table per line serves them all.
-  std::vector<LineLawTable> line_laws_;
+  /// The lines' tension laws tabulated once (fast path with element-law maxima, lines held: one
+  /// table per line serves every condition).
+  std::shared_ptr<const std::vector<LineLawTable>> line_laws_;
 };
 
 /// The fixed frequency grid of a condition: uniform step over [omega_min, omega_max] plus the

@@ -6,6 +6,7 @@
 // unknown column, not JSON) is an InputError. Format: docs/batch.md.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ struct SeaCase {
   double gamma = 3.3;            ///< JONSWAP peak enhancement [-], [1, 20]
   double direction_deg = 180.0;  ///< mean direction waves travel to [deg], [-360, 360]
   std::string spreading = "none";///< as --spreading: none | two-direction:D | cos2s:S[:N] | ...
-  double water_level_m = 0.0;    ///< relative to chart datum [m]
-  double loading_pct = 50.0;     ///< 0 ballast .. 100 laden [%]
+  /// Relative to chart datum [m]; empty (no such column or JSON key): the design's pretension
+  /// reference, as every other command (BatchRunner::condition_of).
+  std::optional<double> water_level_m;
+  /// 0 ballast .. 100 laden [%]; empty: the design's pretension reference.
+  std::optional<double> loading_pct;
   double weight = 1.0;           ///< occurrence: hours (hindcast) or probability (scatter) [-], >= 0
   int month = 0;                 ///< 1..12 when the input has a time or month, else 0
   std::string error;             ///< non-empty: the row is bad (kept as a failed case)

@@ -49,6 +49,7 @@ Operability operability(const BatchRunner& runner, const std::vector<CaseOutcome
 
 /// The JSON document (kind "operability") with the criteria and their sources.
 nlohmann::json operability_json(const BatchRunner& runner, const Operability& result, const std::string& design_file,
-                                const std::string& input_file);
+                                const std::string& input_file,
+                                const Diagnostics& warnings = {});
 
 }  // namespace moorspec::batch

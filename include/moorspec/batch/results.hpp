@@ -17,7 +17,12 @@ struct ResultContext {
   std::string design_file;
   std::string cases_file;
   Shard shard;
+  Diagnostics warnings;  ///< the session's: pretension, the database found
 };
+
+/// The berth conditions of a run: water level, loading, line tending, database, the set-up
+/// failure of a condition ("error", its cases fail with it) and its warnings.
+nlohmann::json conditions_json(const BatchRunner& runner);
 
 /// The CSV text: a header line, then one line per outcome (in the given order).
 std::string results_csv(const BatchRunner& runner, const std::vector<CaseOutcome>& outcomes);

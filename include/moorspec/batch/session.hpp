@@ -17,7 +17,9 @@ struct BatchJob {
   std::string cases_file;      ///< .csv or .json (may be empty when cases are given directly)
   std::string criteria_file;   ///< optional
   Shard shard;
-  BatchOptions options;        ///< options.hydro must be set
+  /// options.hydro empty: the database search path of every command (MOORSPEC_HYDRO, the design's
+  /// "hydro" field, the installed share/moorspec/hydro; response/berth_case.hpp).
+  BatchOptions options;
 };
 
 /// The design read from `path` with the free segment lengths set from the pretension targets;
@@ -38,8 +40,11 @@ class BatchSession {
   const BatchRunner& runner() const { return *runner_; }
   const std::vector<SeaCase>& cases() const { return cases_; }
   const Design& design() const { return design_; }
-  ResultContext context() const { return {job_.design_file, job_.cases_file, job_.shard}; }
-  const Diagnostics& warnings() const { return warnings_; }  ///< the pretension's
+  ResultContext context() const { return {job_.design_file, job_.cases_file, job_.shard, warnings_}; }
+  const Diagnostics& warnings() const { return warnings_; }  ///< the pretension's and the database found
+  /// The database stem or directory used and how it was found ("--hydro", "MOORSPEC_HYDRO", ...).
+  const std::string& hydro() const { return job_.options.hydro; }
+  const std::string& hydro_found_by() const { return hydro_found_by_; }
 
  private:
   void start();
@@ -49,6 +54,7 @@ class BatchSession {
   std::vector<SeaCase> cases_;
   std::unique_ptr<BatchRunner> runner_;
   Diagnostics warnings_;
+  std::string hydro_found_by_;
 };
 
 }  // namespace moorspec::batch
