@@ -7,7 +7,6 @@
 #include "common.hpp"
 #include "moorspec/validation/synthetic.hpp"
 #include "registry.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
@@ -67,7 +66,7 @@ CommandRegistration reg([](CLI::App& app) {
     o.repeats = a->repeats;
     o.include_wind_periods = a->include_wind;
     const Campaign base = read_campaign(a->base);
-    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
+    const std::string hydro = a->hydro;  // empty: the campaign's, else the search path (CampaignModel)
     PredictionOptions po;
     po.response.linearisation.maxima = element_maxima_option(a->maxima);
     const CampaignModel model(base, hydro, po);

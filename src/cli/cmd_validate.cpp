@@ -6,7 +6,6 @@
 #include "common.hpp"
 #include "moorspec/validation/diagnosis.hpp"
 #include "registry.hpp"
-#include "source_dir.hpp"
 
 namespace moorspec::cli {
 namespace {
@@ -57,7 +56,7 @@ CommandRegistration reg([](CLI::App& app) {
   CLI::App* sub = app.add_subcommand("validate", "Compare with a measured campaign, diagnose the cause, fit and score a model extension");
   sub->add_option("campaign", a->campaign, "campaign file (JSON, docs/validation.md)")->required();
   sub->add_option("--predict", a->predict, "apply the fitted extension to the periods of another campaign file");
-  sub->add_option("--hydro", a->hydro, "hydro database directory when the campaign names none (default: hydro/ in the repository)");
+  sub->add_option("--hydro", a->hydro, "hydro database directory when the campaign names none (default: MOORSPEC_HYDRO, else the design file's \"hydro\" field, else <prefix>/share/moorspec/hydro)");
   sub->add_option("--alpha", a->alpha, "family-wise significance level (default 0.05)");
   sub->add_flag("--include-wind-periods", a->include_wind, "diagnose periods marked dominant_load wind too");
   sub->add_option("--maxima", a->maxima, kValidationMaximaHelp);
@@ -68,7 +67,7 @@ CommandRegistration reg([](CLI::App& app) {
     const Campaign c = read_campaign(a->campaign);
     std::optional<Campaign> other;
     if (!a->predict.empty()) other = read_campaign(a->predict);
-    const std::string hydro = a->hydro.empty() ? std::string(moorspec::configured_source_dir()) + "/hydro" : a->hydro;
+    const std::string hydro = a->hydro;  // empty: the campaign's, else the search path (CampaignModel)
     ValidationOptions o;
     o.alpha = a->alpha;
     o.include_wind_periods = a->include_wind;

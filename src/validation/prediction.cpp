@@ -10,6 +10,7 @@
 
 #include "moorspec/core/json_input.hpp"
 #include "moorspec/mooring/statics.hpp"
+#include "moorspec/response/berth_case.hpp"
 #include "moorspec/response/element_maxima.hpp"
 #include "moorspec/waves/spectrum.hpp"
 
@@ -162,10 +163,15 @@ CampaignModel::CampaignModel(const Campaign& campaign, const std::string& defaul
   if (design_file_.empty() || !fs::exists(design_file_))
     throw InputError(campaign.file, "/design", "design file \"" + design_file_ + "\" not found");
   design_json_ = parse_json_file(design_file_);
+  const std::shared_ptr<const Design> design = design_for(ModelAdjustment{});  // validates the design once, up front
+  // The campaign's database, else the caller's, else the search path of every command
+  // (MOORSPEC_HYDRO, the design file's "hydro" field, the installed share/moorspec/hydro).
   hydro_ = campaign.hydro_path.empty() ? default_hydro : campaign.hydro_path;
+  if (hydro_.empty()) hydro_ = response::default_hydro_path(design_file_, design->hydro_path);
   if (hydro_.empty() || !fs::exists(hydro_))
-    throw InputError(campaign.file, "/hydro", "hydro database \"" + hydro_ + "\" not found");
-  design_for(ModelAdjustment{});  // validates the design once, up front
+    throw InputError(campaign.file, "/hydro",
+                     "hydro database \"" + hydro_ + "\" not found (the campaign's \"hydro\", --hydro, MOORSPEC_HYDRO, "
+                     "the design file's \"hydro\", share/moorspec/hydro)");
   for (const auto& g : campaign.groups)
     if (g.name.find("spring") != std::string::npos) spring_lines_.insert(spring_lines_.end(), g.lines.begin(), g.lines.end());
 }
