@@ -57,21 +57,35 @@ std::string spectra_csv(const BerthCase& c, const ResponseResult& r) {
   o << "# band wave_frequency: first-order response on the integration grid; band low_frequency: slow drift"
        " (and wind gusts) on the difference-frequency grid\n";
   o << "band,omega_rad_s";
-  for (const auto& qr : r.quantities) {
-    const Quantity& q = qr.quantity;
-    o << "," << column_stem(q.name) << (is_rotation(q) ? "_rad2_s_per_rad" : is_force(q) ? "_N2_s_per_rad" : "_m2_s_per_rad");
-  }
+  auto unit_of = [](const Quantity& q) {
+    return is_rotation(q) ? "_rad2_s_per_rad" : is_force(q) ? "_N2_s_per_rad" : "_m2_s_per_rad";
+  };
+  for (const auto& qr : r.quantities) o << "," << column_stem(qr.quantity.name) << unit_of(qr.quantity);
+  // Per wave system (several systems only): its own wave-frequency spectra, same grid.
+  std::vector<const SystemContribution*> systems;
+  if (r.systems.size() > 1)
+    for (const auto& s : r.systems)
+      if (s.wave_frequency_spectra.rows() == r.wave_spectra.rows() && s.wave_frequency_spectra.cols() == r.wave_spectra.cols())
+        systems.push_back(&s);
+  for (const SystemContribution* s : systems)
+    for (const auto& qr : r.quantities)
+      o << "," << column_stem(qr.quantity.name) << "_" << column_stem(s->label) << unit_of(qr.quantity);
   o << "\n";
-  auto rows = [&](const char* band, const Eigen::VectorXd& w, const Eigen::MatrixXd& s) {
+  auto rows = [&](const char* band, const Eigen::VectorXd& w, const Eigen::MatrixXd& s, bool with_systems) {
     for (Eigen::Index f = 0; f < w.size(); ++f) {
       o << band << "," << number(w[f]);
       for (Eigen::Index q = 0; q < s.rows(); ++q) o << "," << number(s(q, f));
+      for (const SystemContribution* sys : systems)
+        for (Eigen::Index q = 0; q < s.rows(); ++q) {
+          o << ",";
+          if (with_systems) o << number(sys->wave_frequency_spectra(q, f));
+        }
       o << "\n";
     }
   };
-  rows("wave_frequency", r.omega_rad_s, r.wave_spectra);
+  rows("wave_frequency", r.omega_rad_s, r.wave_spectra, true);
   if (r.mu_rad_s.size() > 0 && r.low_frequency_spectra.cols() == r.mu_rad_s.size())
-    rows("low_frequency", r.mu_rad_s, r.low_frequency_spectra);
+    rows("low_frequency", r.mu_rad_s, r.low_frequency_spectra, false);
   return o.str();
 }
 

@@ -72,6 +72,7 @@ void system_contributions(const HydroDatabase& db, const waves::DirectionalSeaSt
     auto& v = r.systems[s].wave_frequency_variance;
     v.resize(static_cast<std::size_t>(nq));
     for (Eigen::Index q = 0; q < nq; ++q) v[static_cast<std::size_t>(q)] = row_moments(r.omega_rad_s, ws.spectra, q).m0;
+    r.systems[s].wave_frequency_spectra = ws.spectra.topRows(nq);  // the table may carry element rows too
   }
   if (!(mu_max_rad_s > 0) || parts.size() < 2 || r.mu_rad_s.size() < 2) return;
 

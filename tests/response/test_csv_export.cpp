@@ -117,3 +117,43 @@ TEST_CASE("spectra CSV: both bands, SI units, and the trapezoidal m0 of each col
       CHECK(std::sqrt(m0) == Approx(sigma).epsilon(1e-6));
     }
 }
+
+TEST_CASE("spectra CSV of a swell and a wind sea: each system's columns, and they sum to the total") {
+  // Independent wave systems: S_q = sum_s S_q,s at every frequency (SystemContribution), so the
+  // per-system columns add up to the total column to the file's 9 significant digits.
+  constexpr double kNineDigitSumRel = 1e-8;  // 9 significant digits per cell, two or three cells
+  CaseRequest q;
+  q.design_path = test::source_path("designs/product-tanker/design.json");
+  q.hydro = test::source_path("designs/product-tanker/hydro");
+  q.require_database = true;
+  const BerthCase c = prepare_case(q);
+  const auto sea = waves::read_sea_state_file(test::source_path("designs/product-tanker/sea-swell-windsea.json"));
+  const ResponseResult r = run_response_case(c, sea);
+  REQUIRE(r.systems.size() == 2);
+  const auto [header, rows] = read_csv(spectra_csv(c, r));
+  REQUIRE(header.size() == 2 + 3 * r.quantities.size());
+  const std::size_t total = column(header, "sway_m2_s_per_rad");
+  std::vector<std::size_t> parts;
+  for (const auto& s : r.systems) {
+    std::string stem = s.label;
+    for (char& ch : stem)
+      if (ch == ' ' || ch == '.') ch = '_';
+    parts.push_back(column(header, "sway_" + stem + "_m2_s_per_rad"));
+  }
+  int compared = 0;
+  double worst = 0;
+  for (const auto& row : rows) {
+    if (row[0] != "wave_frequency") {
+      for (std::size_t p : parts) CHECK((p >= row.size() || row[p].empty()));  // empty in the LF band
+      continue;
+    }
+    const double t = value(row[total]);
+    if (!(t > 0)) continue;
+    const double sum = value(row[parts[0]]) + value(row[parts[1]]);
+    worst = std::max(worst, std::abs(sum - t) / t);
+    ++compared;
+  }
+  INFO("worst relative |swell + wind sea - total| " << worst);
+  CHECK(compared > 50);
+  CHECK(worst < kNineDigitSumRel);
+}

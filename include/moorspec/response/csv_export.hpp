@@ -19,7 +19,10 @@ std::string rao_csv(const BerthCase& c, const MooredRaos& r);
 /// Response spectra: columns band (wave_frequency | low_frequency), omega_rad_s, then per quantity
 /// "<name>_<unit>" in SI (m2_s_per_rad, rad2_s_per_rad, N2_s_per_rad); the wave-frequency rows on
 /// the integration grid, then the low-frequency (slow drift + gusts) rows on the difference-
-/// frequency grid (none with --no-drift).
+/// frequency grid (none with --no-drift). A sea of several wave systems (swell and wind sea) adds,
+/// per system and quantity, "<name>_<system>_<unit>": the wave-frequency spectrum to that system
+/// alone (they sum to the total column); empty in the low-frequency rows (each system's slow drift
+/// alone is in the JSON's wave_systems as a variance).
 std::string spectra_csv(const BerthCase& c, const ResponseResult& r);
 
 }  // namespace moorspec::response

@@ -510,6 +510,9 @@ struct SystemContribution {
   /// Per quantity (ResponseResult::quantities order): m0 of the wave-frequency response to this
   /// system alone [unit^2].
   std::vector<double> wave_frequency_variance;
+  /// n_q x n_omega: the wave-frequency response spectra to this system alone on
+  /// ResponseResult::omega_rad_s [unit^2 s/rad]; the systems' spectra sum to wave_spectra.
+  Eigen::MatrixXd wave_frequency_spectra;
   /// Per quantity: m0 of the slow drift of this system alone [unit^2]; empty without slow drift
   /// or with a single system (then it is the total).
   std::vector<double> slow_drift_variance;
