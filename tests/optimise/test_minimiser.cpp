@@ -26,6 +26,24 @@ constexpr double kR = kInertia * kOmega * kOmega;
 constexpr double kD = 0.2;           // c w0 / k_r (10 % critical at resonance)
 constexpr double kBeta = 0.2;
 
+// Tolerances, each with where it comes from (measured: build/test_minimiser -s, 2026-12-25, worst
+// over the algorithms). The runs ask NLopt for xtol_rel = 1e-8; the bounds below are the
+// requirements the test names state, not derived from it.
+/// The bisection reference (200 halvings of [1, 10] in u) is a stationary point: |df/dk| k_r is
+/// round-off of the objective's slope (measured 3e-17).
+constexpr double kReferenceStationarityAbs = 1e-10;
+/// A global stage alone (400 evaluations) in k: the requirement "within 0.5 %" (measured 1.2e-3, the
+/// worst of DIRECT-L, CRS2, ISRES).
+constexpr double kGlobalStageRel = 5e-3;
+/// A local algorithm, a global + local pipeline, SLSQP on finite differences, a run with failed
+/// points: "reach 1e-4 in k" (measured 1.1e-8 at worst).
+constexpr double kLocalStageRel = 1e-4;
+/// SLSQP with the analytic gradient: no difference quotients, so tighter (measured 2e-11).
+constexpr double kAnalyticGradientRel = 1e-6;
+/// With k <= k_max active, the distance below the limit (measured 6.9e-6 at worst over the nine
+/// pipelines); 1e-3 not derived.
+constexpr double kActiveLimitRel = 1e-3;
+
 double f_of_k(double k) {
   const double u = (k - kR) / kR;
   return 1.0 / std::sqrt(u * u + kD * kD) + kBeta * k / kR;
@@ -77,7 +95,7 @@ AlgorithmSpec spec(GlobalAlgorithm g, LocalAlgorithm l) {
 
 TEST_CASE("the reference optimum is a stationary point of the objective and beats the soft-side minimum") {
   const double k = analytic_optimum();
-  CHECK(std::abs(df_dk(k) * kR) < 1e-10);
+  CHECK(std::abs(df_dk(k) * kR) < kReferenceStationarityAbs);
   CHECK(k > kR);
   CHECK(k < 4.0 * kR);
   CHECK(f_of_k(k) < f_of_k(0.2 * kR));  // the soft-side local minimum (lower bound) is worse
@@ -90,7 +108,7 @@ TEST_CASE("each global algorithm alone finds the interior optimum within 0.5 % i
     const MinimisationResult r = minimise(problem(0.2 * kR, 0), spec(g, LocalAlgorithm::none), 400, 30);
     INFO(to_string(g) << ": k = " << r.x[0] / kR << " k_r, reference " << k_star / kR << " k_r, " << r.evaluations << " evaluations");
     CHECK(r.feasible);
-    CHECK(std::abs(r.x[0] - k_star) / k_star < 5e-3);
+    CHECK(std::abs(r.x[0] - k_star) / k_star < kGlobalStageRel);
   }
 }
 
@@ -99,11 +117,11 @@ TEST_CASE("each local algorithm from the stiff basin, and each global + local pi
   for (LocalAlgorithm l : {LocalAlgorithm::cobyla, LocalAlgorithm::bobyqa, LocalAlgorithm::slsqp}) {
     const MinimisationResult r = minimise(problem(1.5 * kR, 0), spec(GlobalAlgorithm::none, l), 300, 30);
     INFO(to_string(l) << ": k = " << r.x[0] / kR << " k_r, reference " << k_star / kR << ", " << r.evaluations << " evaluations");
-    CHECK(std::abs(r.x[0] - k_star) / k_star < 1e-4);
+    CHECK(std::abs(r.x[0] - k_star) / k_star < kLocalStageRel);
     for (GlobalAlgorithm g : {GlobalAlgorithm::direct_l, GlobalAlgorithm::crs2, GlobalAlgorithm::isres}) {
       const MinimisationResult rp = minimise(problem(0.2 * kR, 0), spec(g, l), 400, 30);
       INFO(to_string(g) << " + " << to_string(l) << ": k = " << rp.x[0] / kR << " k_r");
-      CHECK(std::abs(rp.x[0] - k_star) / k_star < 1e-4);
+      CHECK(std::abs(rp.x[0] - k_star) / k_star < kLocalStageRel);
     }
   }
 }
@@ -114,8 +132,8 @@ TEST_CASE("SLSQP with the analytic gradient agrees with SLSQP on finite differen
   add_gradient(p, 0);
   const MinimisationResult ra = minimise(p, spec(GlobalAlgorithm::none, LocalAlgorithm::slsqp), 200, 30);
   const MinimisationResult rf = minimise(problem(1.5 * kR, 0), spec(GlobalAlgorithm::none, LocalAlgorithm::slsqp), 200, 30);
-  CHECK(std::abs(ra.x[0] - k_star) / k_star < 1e-6);
-  CHECK(std::abs(rf.x[0] - k_star) / k_star < 1e-4);
+  CHECK(std::abs(ra.x[0] - k_star) / k_star < kAnalyticGradientRel);
+  CHECK(std::abs(rf.x[0] - k_star) / k_star < kLocalStageRel);
   CHECK(ra.evaluations < rf.evaluations);  // no difference quotients
 }
 
@@ -129,7 +147,7 @@ TEST_CASE("with a stiffness limit below the interior optimum every pipeline ends
       INFO(to_string(g) << " + " << to_string(l) << ": k = " << r.x[0] / kR << " k_r (limit 2.5)");
       CHECK(r.feasible);
       CHECK(r.x[0] <= k_max);
-      CHECK((k_max - r.x[0]) / k_max < 1e-3);
+      CHECK((k_max - r.x[0]) / k_max < kActiveLimitRel);
     }
 }
 
@@ -156,5 +174,5 @@ TEST_CASE("a point whose model fails counts as failed, not as a result") {
   for (const auto& h : r.history) some_failed = some_failed || h.failed;
   CHECK(some_failed);
   CHECK(r.x[0] >= 1.2 * kR);
-  CHECK(std::abs(r.x[0] - analytic_optimum()) / analytic_optimum() < 1e-4);
+  CHECK(std::abs(r.x[0] - analytic_optimum()) / analytic_optimum() < kLocalStageRel);
 }

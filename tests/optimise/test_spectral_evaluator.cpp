@@ -29,6 +29,15 @@ double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs
 // The fixed grid against response::analyse's refined grid: the sigma bound asserted below for the
 // design and a softer mooring (measured 1.8e-4 and 0.9e-4), no derivation beyond "measured x5".
 constexpr double kGridSigmaRelTol = 1e-3;
+/// Force quantities below this fraction of the largest force sigma are left out of the comparison:
+/// a relative difference of a near-zero sigma says nothing (a choice, not an error bound).
+constexpr double kNegligibleForceFraction = 1e-3;
+/// The evaluator's natural periods are response::natural_modes on the same system: round-off only
+/// (measured exactly 0, build/test_spectral_evaluator -s, 2026-12-25).
+constexpr double kSameModesRoundOffRel = 1e-9;
+/// The fixed grid's step 0.004 -> 0.002 rad/s: the change in sigma, the requirement "< 0.1 %" of
+/// the test's name (measured 6.4e-5).
+constexpr double kStepHalvingSigmaRel = 1e-3;
 
 /// Largest relative difference in sigma between the evaluator and analyse over motions, manifold,
 /// lines and fenders with a non-negligible response.
@@ -46,7 +55,7 @@ double max_sigma_difference(const MooringEvaluation& e, const std::vector<Design
       if (r.quantities[q].quantity.unit == "N") largest = std::max(largest, r.quantities[q].wave_frequency.std);
     for (std::size_t q = 0; q < r.quantities.size(); ++q) {
       const double ref = r.quantities[q].wave_frequency.std;
-      if (r.quantities[q].quantity.unit == "N" && ref < 1e-3 * largest) continue;
+      if (r.quantities[q].quantity.unit == "N" && ref < kNegligibleForceFraction * largest) continue;
       if (ref == 0) continue;
       if (std::getenv("MOORSPEC_DEBUG_EVALUATOR"))
         std::printf("%zu %s %.6g %.6g %.3g\n", s, r.quantities[q].quantity.name.c_str(), e.stats[s][q].std, ref,
@@ -103,7 +112,7 @@ TEST_CASE("the fixed-grid re-solve matches response::analyse for the design and 
   o.low_frequency = false;
   o.mean_drift_in_statics = false;
   const auto r = response::analyse(soft, c, bc.database->database, seas[0].sea, o);
-  for (int i : {0, 1, 5}) CHECK(relative(es.modes.period_s[i], r.modes.period_s[i]) < 1e-9);
+  for (int i : {0, 1, 5}) CHECK(relative(es.modes.period_s[i], r.modes.period_s[i]) < kSameModesRoundOffRel);
 }
 
 TEST_CASE("the fixed frequency grid is converged: halving the step changes sigma by < 0.1 %") {
@@ -120,7 +129,7 @@ TEST_CASE("the fixed frequency grid is converged: halving the step changes sigma
     for (std::size_t q = 0; q < a.quantities.size(); ++q)
       if (b.stats[s][q].std > 0) worst = std::max(worst, relative(a.stats[s][q].std, b.stats[s][q].std));
   INFO("largest change in sigma, step 0.004 -> 0.002 rad/s: " << worst);
-  CHECK(worst < 1e-3);
+  CHECK(worst < kStepHalvingSigmaRel);
 }
 
 TEST_CASE("an empty sea-state set is bad input") {
