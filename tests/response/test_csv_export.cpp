@@ -13,6 +13,20 @@ using namespace moorspec::response;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_csv_export -s, 2026-12-25).
+/// The CSV prints 9 significant digits: a value read back is within 5e-9 of the number it
+/// printed; a product of two such values within 1e-8 (measured 2.0e-9 for T omega = 2 pi, 4.7e-9
+/// against the JSON's amplitudes).
+constexpr double kNineDigitsRel = 1e-8;
+/// Absolute floors for amplitudes that vanish (roll in head seas), at which the 9 digits say
+/// nothing relative: deg/m and kN/m. Origin not recorded; in this case no amplitude is below 1e-6,
+/// so the floors do not bind (measured 2026-12-25).
+constexpr double kRollAmplitudeFloor_deg_per_m = 1e-12;
+constexpr double kLineAmplitudeFloor_kN_per_m = 1e-9;
+/// The trapezoidal m0 of a printed column against the library's trapezoidal moment on the same grid:
+/// 9 printed digits per ordinate (measured 2.0e-10); 1e-6 not derived.
+constexpr double kPrintedSpectrumMomentRel = 1e-6;
+
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
   std::stringstream s(line);
@@ -76,9 +90,9 @@ TEST_CASE("RAO CSV: units in the header, one row per heading and frequency, the 
     const std::size_t h = k / static_cast<std::size_t>(r.omega_rad_s.size()), f = k % static_cast<std::size_t>(r.omega_rad_s.size());
     REQUIRE(rows[k].size() == header.size());
     CHECK(value(rows[k][0]) == Approx(h == 0 ? 180.0 : 200.0));
-    CHECK(value(rows[k][2]) * value(rows[k][1]) == Approx(2 * units::pi).epsilon(1e-8));
-    CHECK(value(rows[k][roll]) == Approx(j["headings"][h]["roll"]["amplitude"][f].get<double>()).epsilon(1e-8).margin(1e-12));
-    CHECK(value(rows[k][line1]) == Approx(j["headings"][h]["line 1"]["amplitude"][f].get<double>()).epsilon(1e-8).margin(1e-9));
+    CHECK(value(rows[k][2]) * value(rows[k][1]) == Approx(2 * units::pi).epsilon(kNineDigitsRel));
+    CHECK(value(rows[k][roll]) == Approx(j["headings"][h]["roll"]["amplitude"][f].get<double>()).epsilon(kNineDigitsRel).margin(kRollAmplitudeFloor_deg_per_m));
+    CHECK(value(rows[k][line1]) == Approx(j["headings"][h]["line 1"]["amplitude"][f].get<double>()).epsilon(kNineDigitsRel).margin(kLineAmplitudeFloor_kN_per_m));
   }
 }
 
@@ -114,6 +128,6 @@ TEST_CASE("spectra CSV: both bands, SI units, and the trapezoidal m0 of each col
       INFO(band << " " << q);
       REQUIRE(sigma > 0);
       // 9 significant digits in the file; the library's moments are trapezoidal on the same grid.
-      CHECK(std::sqrt(m0) == Approx(sigma).epsilon(1e-6));
+      CHECK(std::sqrt(m0) == Approx(sigma).epsilon(kPrintedSpectrumMomentRel));
     }
 }

@@ -22,6 +22,18 @@ namespace {
 constexpr double kRoundOffRelTol = 1e-12;
 /// maxima_moments is a table of the exact eq. 6.3 moments with relative error < 1e-5 (response.hpp).
 constexpr double kTableRelTol = 2e-5;
+/// Monte-Carlo interval maxima (measured: build/test_element_maxima -s, 2026-12-25): the mean
+/// within 4 standard errors (two-sided 6e-5 under a normal mean; measured 0.44 standard errors on
+/// the stiffening law, 2 % of the whole bound on the law with a dip); the std within 8
+/// normal-theory standard errors std / sqrt(2 n), the 8 allowing for the kurtosis of the maxima
+/// (measured 1.0).
+constexpr double kMonteCarloMeanStandardErrors = 4.0;
+constexpr double kMonteCarloStdStandardErrors = 8.0;
+/// The law with a dip: its maximum over [x0, x0 + A] on 400 steps misses up to 1e-4 of the mean
+/// (not derived); the std within 5 %, about 14 relative standard errors of a 40 000-sample std, a
+/// margin, not derived (measured 0.67 %).
+constexpr double kMaximumGridRel = 1e-4;
+constexpr double kMonteCarloStdRel = 0.05;
 
 /// Moments of a coordinate with std sigma [m], zero-upcrossing period tz [s] and bandwidth eps.
 statistics::SpectralMoments moments(double sigma, double tz_s, double eps) {
@@ -108,8 +120,8 @@ TEST_CASE("element-law maxima of a curved law against eq. 6.3 moments and a samp
     }
     const double mean = s1 / samples, std = std::sqrt(s2 / samples - mean * mean);
     // Sampling errors: std / sqrt(n) on the mean, ~std / sqrt(2 n) (x a kurtosis factor) on the std.
-    CHECK(std::abs(m.mean_max_interval_N - mean) < 4 * std / std::sqrt(samples));
-    CHECK(std::abs(m.std_max_interval_N - std) < 8 * std / std::sqrt(2.0 * samples));
+    CHECK(std::abs(m.mean_max_interval_N - mean) < kMonteCarloMeanStandardErrors * std / std::sqrt(samples));
+    CHECK(std::abs(m.std_max_interval_N - std) < kMonteCarloStdStandardErrors * std / std::sqrt(2.0 * samples));
     // And the curvature matters: E[F(x0 + A)] > F(x0 + E[A]) for a convex law (Jensen).
     CHECK(m.mean_max_interval_N > law(x0 + xs.mean_max_interval));
   }
@@ -141,8 +153,8 @@ TEST_CASE("a buckling law is mapped through its running maximum", "[element_maxi
     raw += law(x0 + amp);
   }
   const double mean = s1 / samples, std = std::sqrt(s2 / samples - mean * mean);
-  CHECK(std::abs(m.mean_max_interval_N - mean) < 4 * std / std::sqrt(samples) + 1e-4 * mean);
-  CHECK(m.std_max_interval_N == Approx(std).epsilon(0.05));
+  CHECK(std::abs(m.mean_max_interval_N - mean) < kMonteCarloMeanStandardErrors * std / std::sqrt(samples) + kMaximumGridRel * mean);
+  CHECK(m.std_max_interval_N == Approx(std).epsilon(kMonteCarloStdRel));
   CHECK(m.mean_max_interval_N > raw / samples * 1.01);  // the raw law at x0 + A would be lower (the dip)
 }
 

@@ -16,6 +16,23 @@ using namespace moorspec::response;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_equivalent_linearisation -s,
+// 2026-12-25).
+/// Force std against k_eq times the deflection std it was linearised with: the fixed point stops
+/// at a change below relative_tolerance 0.5 % S + 1e-4 m (LinearisationOptions), so k_eq lags the
+/// final std by up to that; measured 0.37 %; 2 % is four stopping steps, not derived.
+constexpr double kFixedPointSelfConsistencyRel = 0.02;
+/// The contact-probability bounds of k_eq, with a 0.1 % margin for the Gaussian quadrature of
+/// E[k(x)] (not derived; measured: k_eq at least 1.32 times the lower bound, at most 0.60 times the
+/// upper, so the margin does not bind).
+constexpr double kContactBoundLowerFactor = 0.999;
+constexpr double kContactBoundUpperFactor = 1.001;
+/// Hs 0.05 m: the equivalent linearisation tends to the tangent one; what is left is the
+/// curvature of the laws over the small element stds (measured std 0.14 %, mean 0.062 %). 2 % and
+/// 1 % not derived.
+constexpr double kSmallSeaTangentStdRel = 0.02;
+constexpr double kSmallSeaTangentMeanRel = 0.01;
+
 struct Case {
   Design design;
   HydroDatabase db;
@@ -68,15 +85,15 @@ TEST_CASE("equivalent linearisation: converges to a self-consistent fixed point"
       if (q.quantity.kind == QuantityKind::fender && q.quantity.index == static_cast<int>(k)) {
         CHECK(q.quantity.mean == Approx(f.force_N));
         // Self-consistency: the force std is k_eq times the deflection std it was linearised with.
-        CHECK(q.combined.std == Approx(std::abs(f.stiffness_N_m) * s).epsilon(0.02));
+        CHECK(q.combined.std == Approx(std::abs(f.stiffness_N_m) * s).epsilon(kFixedPointSelfConsistencyRel));
       }
     // The contact probability bounds the softening: the fender curve stiffens with deflection
     // (convex), so k_eq >= k(0+) P(contact) and <= k(mean + 8 std) P(contact).
     const double p = normal_cdf(f.deflection_m / s);
     const MonotoneCurve& curve = laden().design.jetty.fenders[k].type->reaction_of_deflection;
     const double units = laden().design.jetty.fenders[k].units;
-    CHECK(f.stiffness_N_m >= 0.999 * units * curve.slope(0.0) * p);
-    CHECK(f.stiffness_N_m <= 1.001 * units * curve.slope(f.deflection_m + 8 * s) * p);
+    CHECK(f.stiffness_N_m >= kContactBoundLowerFactor * units * curve.slope(0.0) * p);
+    CHECK(f.stiffness_N_m <= kContactBoundUpperFactor * units * curve.slope(f.deflection_m + 8 * s) * p);
     if (f.stiffness_N_m < 0.9 * eq.linearisation.fender_tangent_stiffness_N_m[k]) ++softened;
   }
   CHECK(softened >= 1);  // at Hs 1 m the fenders are open in most cycles (docs/linearisation.md)
@@ -91,8 +108,8 @@ TEST_CASE("equivalent linearisation: the tangent limit in a small sea, a named w
   for (std::size_t q = 0; q < tan.quantities.size(); ++q) {
     if (tan.quantities[q].quantity.kind != QuantityKind::line) continue;
     INFO(tan.quantities[q].quantity.name);
-    CHECK(eq.quantities[q].combined.std == Approx(tan.quantities[q].combined.std).epsilon(0.02));
-    CHECK(eq.quantities[q].quantity.mean == Approx(tan.quantities[q].quantity.mean).epsilon(0.01));
+    CHECK(eq.quantities[q].combined.std == Approx(tan.quantities[q].combined.std).epsilon(kSmallSeaTangentStdRel));
+    CHECK(eq.quantities[q].quantity.mean == Approx(tan.quantities[q].quantity.mean).epsilon(kSmallSeaTangentMeanRel));
   }
   const ResponseResult capped = run(1.0, MooringLinearisation::equivalent, 1);
   CHECK_FALSE(capped.linearisation.converged);

@@ -18,6 +18,40 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_points -s, 2026-12-25).
+/// Point RAOs against a central difference (eps = 1e-6) of the rotated hull: the difference's
+/// round-off ~1e-16 / 1e-6 of the lever arm plus O(eps^2) truncation (measured 3.6e-15 m/m of the
+/// largest |H| 22.4 m/m, printed by the test's WARN); 1e-6 not derived.
+constexpr double kPointFiniteDifferenceRel = 1e-6;
+/// A point at the CoG has the surge/sway/heave transfer functions: the same rows, round-off only
+/// (measured exactly 0).
+constexpr double kCogPointRoundOffRel = 1e-9;
+/// "Differs": the bow sways more than the CoG by more than this (measured: 4.2 times the CoG's sway
+/// std); a threshold, not an error bound.
+constexpr double kBowDiffersRel = 0.01;
+/// Tp echoed as 2 pi / wp of the system's own JONSWAP: round-off (measured exactly 0).
+constexpr double kPeakPeriodRoundOffRel = 1e-6;
+/// Exact wave-frequency shares of the systems (system_contributions.cpp): they sum to the total up
+/// to round-off (measured 2.7e-15, printed by the test's WARN); same origin for one system alone
+/// against the total (measured exactly 0).
+constexpr double kSystemSharesRoundOffRel = 1e-10;
+constexpr double kSingleSystemRoundOffRel = 1e-12;
+/// total = systems alone + remainder, against the low-frequency m0: the same sum regrouped,
+/// round-off (measured exactly 0).
+constexpr double kSlowDriftSumRoundOffRel = 1e-9;
+/// The slow-drift remainder (no inter-system cross terms) is only the difference of the systems'
+/// integration grids (measured 2.9e-5 of the total, yaw, printed by the test's WARN); 0.1 % not
+/// derived.
+constexpr double kSlowDriftGridRemainderRel = 1e-3;
+/// Swapping the systems' order swaps the rows: the same sums, round-off (measured 1.2e-14); the
+/// absolute floor lets exact zeros (a system that does not excite a mode) compare equal.
+constexpr double kSwappedOrderRoundOffRel = 1e-9;
+constexpr double kZeroVarianceFloor = 1e-300;
+/// The horizontal bounds must bracket the records' mean 3-h maximum beyond its sampling error: two
+/// standard errors each side (one-sided 2.3 % under a normal mean; measured: the lower bound 11
+/// standard errors below the records' mean, the upper 13 above).
+constexpr double kBoundsBracketStandardErrors = 2.0;
+
 nlohmann::json withnell_bay_json() { return parse_json_file(test::source_path("designs/withnell-bay/design.json")); }
 
 response::BerthCase withnell_bay_case(const nlohmann::json& design) {
@@ -117,7 +151,7 @@ TEST_CASE("a point's RAO is x_G + theta x r: finite difference of the rotated hu
       }
   WARN("point RAOs: largest |H_point - finite difference| " << worst << " m/m of " << scale);
   CHECK(scale > 0.1);
-  CHECK(worst < 1e-6 * scale);
+  CHECK(worst < kPointFiniteDifferenceRel * scale);
 }
 
 TEST_CASE("points in the response: at the CoG = surge/sway/heave; criteria at and beyond the limit",
@@ -129,11 +163,11 @@ TEST_CASE("points in the response: at the CoG = surge/sway/heave; criteria at an
   const char* axis[3] = {"cog.x", "cog.y", "cog.z"};
   for (int k = 0; k < 3; ++k) {
     INFO(axis[k]);
-    CHECK(find(r, axis[k]).combined.std == Approx(find(r, dof[k]).combined.std).epsilon(1e-9));
-    CHECK(find(r, axis[k]).combined.max_duration == Approx(find(r, dof[k]).combined.max_duration).epsilon(1e-9));
+    CHECK(find(r, axis[k]).combined.std == Approx(find(r, dof[k]).combined.std).epsilon(kCogPointRoundOffRel));
+    CHECK(find(r, axis[k]).combined.max_duration == Approx(find(r, dof[k]).combined.max_duration).epsilon(kCogPointRoundOffRel));
   }
   // The bow, a lever arm of Lpp/2, sways more than the CoG in a bow-quartering sea (yaw).
-  CHECK(find(r, "bow.y").combined.std != Approx(find(r, "sway").combined.std).epsilon(0.01));
+  CHECK(find(r, "bow.y").combined.std != Approx(find(r, "sway").combined.std).epsilon(kBowDiffersRel));
 
   // JSON: every point by axis, units in the keys, deviations from the mean.
   const nlohmann::json j = response::to_json(c, sea, r);
@@ -249,8 +283,8 @@ TEST_CASE("horizontal resultant: the bounds bracket the mean 3-h maximum of rand
                 << sy.max_duration);
   WARN("horizontal bounds: lower " << lower << " m, records " << mean << " +- " << standard_error << " m, upper " << upper
                                    << " m");
-  CHECK(lower < mean - 2 * standard_error);
-  CHECK(mean + 2 * standard_error < upper);
+  CHECK(lower < mean - kBoundsBracketStandardErrors * standard_error);
+  CHECK(mean + kBoundsBracketStandardErrors * standard_error < upper);
 }
 
 TEST_CASE("wave systems: variances sum to the total; one system is 100 %; order swaps rows", "[response][components]") {
@@ -260,7 +294,7 @@ TEST_CASE("wave systems: variances sum to the total; one system is 100 %; order 
   REQUIRE(two.systems.size() == 2);
   CHECK(two.systems[0].label == "swell");
   CHECK(two.systems[0].hs_m == Approx(0.8));
-  CHECK(two.systems[1].tp_s == Approx(7.0).epsilon(1e-6));
+  CHECK(two.systems[1].tp_s == Approx(7.0).epsilon(kPeakPeriodRoundOffRel));
   CHECK(two.systems[1].direction_deg == Approx(90.0));
   double worst = 0;
   int shared = 0;
@@ -272,7 +306,7 @@ TEST_CASE("wave systems: variances sum to the total; one system is 100 %; order 
     if (a > 0.05 * total && b > 0.05 * total) ++shared;
   }
   WARN("wave systems: largest relative |sum of the systems' m0 - total m0| " << worst);
-  CHECK(worst < 1e-10);
+  CHECK(worst < kSystemSharesRoundOffRel);
   CHECK(shared > 3);  // both systems matter for several quantities (the test is not one-sided)
 
   // Slow drift of each system alone (no inter-system cross terms in the model): the remainder is
@@ -285,8 +319,8 @@ TEST_CASE("wave systems: variances sum to the total; one system is 100 %; order 
     const double total = alone + two.slow_drift_remainder_variance[q];
     WARN(name << ": slow drift m0 of the systems alone " << alone << ", whole sea " << total << ", remainder "
               << 100 * two.slow_drift_remainder_variance[q] / total << " %");
-    CHECK(total == Approx(two.quantities[q].low_frequency.moments.m0).epsilon(1e-9));
-    CHECK(std::abs(two.slow_drift_remainder_variance[q]) < 1e-3 * total);
+    CHECK(total == Approx(two.quantities[q].low_frequency.moments.m0).epsilon(kSlowDriftSumRoundOffRel));
+    CHECK(std::abs(two.slow_drift_remainder_variance[q]) < kSlowDriftGridRemainderRel * total);
   }
 
   const response::ResponseResult swapped = response::run_response_case(c, waves::make_sea_state({sea, swell}, "swapped"));
@@ -296,14 +330,14 @@ TEST_CASE("wave systems: variances sum to the total; one system is 100 %; order 
     for (int s = 0; s < 2; ++s) {
       const double a = two.systems[static_cast<std::size_t>(s)].wave_frequency_variance[q];
       const double b = swapped.systems[static_cast<std::size_t>(1 - s)].wave_frequency_variance[q];
-      CHECK(b == Approx(a).epsilon(1e-9).margin(1e-300));
+      CHECK(b == Approx(a).epsilon(kSwappedOrderRoundOffRel).margin(kZeroVarianceFloor));
     }
 
   const response::ResponseResult one = response::run_response_case(c, waves::make_sea_state({swell}, "one"));
   REQUIRE(one.systems.size() == 1);
   CHECK(one.systems[0].slow_drift_variance.empty());
   for (std::size_t q = 0; q < one.quantities.size(); ++q)
-    CHECK(one.systems[0].wave_frequency_variance[q] == Approx(one.quantities[q].wave_frequency.moments.m0).epsilon(1e-12));
+    CHECK(one.systems[0].wave_frequency_variance[q] == Approx(one.quantities[q].wave_frequency.moments.m0).epsilon(kSingleSystemRoundOffRel));
   const nlohmann::json j = response::to_json(c, waves::make_sea_state({swell}, "one"), one);
   CHECK(j["components"][0]["quantities"]["surge"]["share_wave_frequency_variance_pct"].get<double>() == Approx(100.0));
 }

@@ -41,6 +41,32 @@ constexpr double kQuadraticFormRelTol = 1e-9;
 /// Fixed-point natural periods: the iteration stops at a relative period change below 1e-7
 /// (natural_modes), an order of magnitude inside this.
 constexpr double kFixedPointPeriodRelTol = 1e-6;
+/// The CoG mass matrix's static-moment couplings m zG, m xG after the exact transport: they cancel
+/// to round-off of m zG (measured exactly 0, -s on 2026-12-25); 1e-6 of m is a margin, not derived.
+constexpr double kCogCouplingRoundOffRel = 1e-6;
+/// natural_modes (stops at 1e-7 period change) against hydro's natural_periods (stops at 1e-9) on
+/// the same decoupled fixed point: measured 3.3e-9 (-s, 2026-12-25); no derivation of 1e-4.
+constexpr double kDecoupledFixedPointRel = 1e-4;
+/// Coupled CoG eigen-periods against the uncoupled estimates: the physical coupling effect, not an
+/// error. Measured heave 1.6 %, roll 3.1 % (-s, 2026-12-25); the 3 % and 5 % are not derived.
+constexpr double kHeaveCouplingShiftRel = 0.03;
+constexpr double kRollCouplingShiftRel = 0.05;
+/// Head and following seas: sway, roll, yaw vanish by symmetry; what remains is the WAMIT file's
+/// small antisymmetric excitation at 0 and 180 deg (measured 1.1e-7 of the symmetric motions, -s,
+/// 2026-12-25); 1e-3 not derived.
+constexpr double kHeadSeaAntisymmetricRel = 1e-3;
+/// Monte-Carlo 10-minute maxima (144 intervals): the mean within 3.5 standard errors (two-sided
+/// 5e-4 under a normal sample mean) plus 1 % for eq. 6.3's independent-amplitude idealisation;
+/// measured 1.0 standard error (1.2 %). The sample std of 144 maxima has a relative standard error
+/// ~1/sqrt(2*143) = 6 % for a normal sample (more for the skewed maxima), so 20 % is about 3
+/// standard errors; measured 2.9 % (-s, 2026-12-25).
+constexpr double kMonteCarloMeanStandardErrors = 3.5;
+constexpr double kMaximaIndependenceBiasRel = 0.01;
+constexpr double kMonteCarloStdRel = 0.2;
+/// A labelled coupled period against its own eigen-problem at A(2 pi / T): the fixed point stops at
+/// a 1e-7 relative change per iteration (natural_modes), measured 2.9e-9 (-s, 2026-12-25); 1e-5 not
+/// derived.
+constexpr double kCoupledFixedPointRel = 1e-5;
 
 // A body with no hydrodynamics: constant mass, stiffness, damping per mode; excitation F0 in one
 // mode only (the same for every heading unless `heading_dependent`).
@@ -177,9 +203,9 @@ TEST_CASE("tanker: WAMIT .4 RAOs through the solver, transport to the origin", "
   // The CoG system is the database system moved by T: the static-moment couplings m zG (surge-pitch,
   // sway-roll) and m xG (heave-pitch) vanish. (The tanker .frc omits the sway-yaw term m xG, so
   // M_G(1,5) = -m xG remains: the .4 was computed with that matrix, so it is used as read.)
-  CHECK(std::abs(s.mass(0, 4)) < 1e-6 * s.mass(0, 0));
-  CHECK(std::abs(s.mass(1, 3)) < 1e-6 * s.mass(0, 0));
-  CHECK(std::abs(s.mass(2, 4)) < 1e-6 * s.mass(0, 0));
+  CHECK(std::abs(s.mass(0, 4)) < kCogCouplingRoundOffRel * s.mass(0, 0));
+  CHECK(std::abs(s.mass(1, 3)) < kCogCouplingRoundOffRel * s.mass(0, 0));
+  CHECK(std::abs(s.mass(2, 4)) < kCogCouplingRoundOffRel * s.mass(0, 0));
   const Eigen::VectorXd w = Eigen::Map<const Eigen::VectorXd>(db.omega_rad_s.data(), db.frequency_count());
   const TransferTable t = compute_transfer(db, s, w, Eigen::MatrixXd::Zero(0, 6));
   // The solver completes the 19 stored headings (0..180) by symmetry; map back to the .4 grid.
@@ -253,7 +279,7 @@ TEST_CASE("tanker: free-floating heave and roll periods match the database's own
     s.mass = Mat6(db.mass_matrix->diagonal().asDiagonal());
     s.hydrostatic_stiffness = Mat6(db.hydrostatic_stiffness.diagonal().asDiagonal());
     const NaturalModes modes = natural_modes(diag, s);
-    for (int i : {2, 3, 4}) CHECK(modes.period_s[i] == Approx(own[i].period_s).epsilon(1e-4));
+    for (int i : {2, 3, 4}) CHECK(modes.period_s[i] == Approx(own[i].period_s).epsilon(kDecoupledFixedPointRel));
   }
   SECTION("coupled periods about the CoG: heave and roll within the coupling effect") {
     const MotionSystem s = database_motion_system(db);
@@ -262,8 +288,8 @@ TEST_CASE("tanker: free-floating heave and roll periods match the database's own
                   << own[3].period_s << ", pitch " << modes.period_s[4] << " vs " << own[4].period_s);
     // Heave-pitch and sway-roll-yaw coupling (A, C off-diagonals, free sway and yaw) shift the
     // eigen-periods from the uncoupled estimates by a few percent.
-    CHECK(modes.period_s[2] == Approx(own[2].period_s).epsilon(0.03));
-    CHECK(modes.period_s[3] == Approx(own[3].period_s).epsilon(0.05));
+    CHECK(modes.period_s[2] == Approx(own[2].period_s).epsilon(kHeaveCouplingShiftRel));
+    CHECK(modes.period_s[3] == Approx(own[3].period_s).epsilon(kRollCouplingShiftRel));
     CHECK(!std::isfinite(modes.period_s[0]));  // free floating: no surge, sway, yaw restoring
     CHECK(!std::isfinite(modes.period_s[5]));
   }
@@ -289,7 +315,7 @@ TEST_CASE("tanker: head and following seas give no sway, roll, yaw", "[response]
       sym = std::max({sym, std::abs(xi[0]), std::abs(xi[2]), std::abs(xi[4]) * 100});
     }
     INFO("beta " << beta << ": antisymmetric " << anti << " symmetric " << sym);
-    CHECK(anti < 1e-3 * sym);
+    CHECK(anti < kHeadSeaAntisymmetricRel * sym);
   }
 }
 
@@ -388,8 +414,8 @@ TEST_CASE("10-minute maxima of a synthesised record match eq. 6.3", "[response][
   const double se = std::sqrt(var / maxima.size());
   INFO("MC mean of 10-min maxima " << mean << " +- " << se << ", eq. 6.3 " << st.mean_max_interval
                                    << "; MC std " << std::sqrt(var) << " eq. 6.3 " << st.std_max_interval);
-  CHECK(std::abs(mean - st.mean_max_interval) < 3.5 * se + 0.01 * st.mean_max_interval);
-  CHECK(std::sqrt(var) == Approx(st.std_max_interval).epsilon(0.2));
+  CHECK(std::abs(mean - st.mean_max_interval) < kMonteCarloMeanStandardErrors * se + kMaximaIndependenceBiasRel * st.mean_max_interval);
+  CHECK(std::sqrt(var) == Approx(st.std_max_interval).epsilon(kMonteCarloStdRel));
 }
 
 TEST_CASE("bad input gives clear errors", "[response][errors]") {
@@ -510,7 +536,7 @@ TEST_CASE("natural modes: labelled by energy, followed by shape through the fixe
       double nearest = 1e300;
       for (int j = 0; j < 6; ++j)
         nearest = std::min(nearest, std::abs(2 * kPi / std::sqrt(ges.eigenvalues()[j].real()) - c.period_s[i]));
-      CHECK(nearest < 1e-5 * c.period_s[i]);
+      CHECK(nearest < kCoupledFixedPointRel * c.period_s[i]);
     }
   }
 }

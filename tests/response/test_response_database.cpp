@@ -31,6 +31,16 @@ constexpr double kContinuityFraction = 1e-5;
 /// Second difference of a response std over +-1 cm of water level, relative to the std: a smooth
 /// curve leaves far less; the old nearest-depth step was 4-9 % (issue 13).
 constexpr double kSmoothnessFraction = 1e-3;
+/// The database's 150 deg heading against to_rad(150): one conversion of a printed integer heading,
+/// round-off only (measured exactly 0, build/test_response_database -s, 2026-12-25).
+constexpr double kHeadingMatch_rad = 1e-9;
+/// A record's period parsed from the file against the period asked for: both from the same printed
+/// text or an exact multiple of 0.5 s, so any round-off match will do; origin not recorded.
+constexpr double kRecordPeriodMatch_s = 1e-9;
+/// 2 pi / omega of a stored row against the grid period: omega comes from the file's period and back,
+/// a few ulps of the period, while the nearest other row is 0.5 s away; 1e-6 s not derived (not
+/// measured: the match is inside a loop, and every period 6..12 s is found).
+constexpr double kStoredPeriodMatch_s = 1e-6;
 
 double max_abs_difference(const HydroDatabase& a, const HydroDatabase& b) {
   double d = 0;
@@ -53,7 +63,7 @@ Eigen::Vector4d sample(const HydroDatabase& db) {
   const double w = 2 * units::pi / 16.0, w10 = 2 * units::pi / 10.0;
   const FrequencyBracket b = db.bracket(w), b10 = db.bracket(w10);
   const std::size_t h150 = 15, h90 = 9;
-  REQUIRE(std::abs(db.heading_rad[h150] - units::to_rad(150.0)) < 1e-9);
+  REQUIRE(std::abs(db.heading_rad[h150] - units::to_rad(150.0)) < kHeadingMatch_rad);
   const auto x = db.excitation.values[db.flat_index(b.lower, h150)][5];
   return {db.added_mass[b.lower](5, 5), x.real(), x.imag(), db.mean_drift_momentum.values[db.flat_index(b10.lower, h90)][1].real()};
 }
@@ -162,7 +172,7 @@ void copy_without_period(const std::string& stem, const std::string& out, double
     const bool records = ext[1] >= '0' && ext[1] <= '9';
     for (std::string line; std::getline(in, line);) {
       double per = 0;
-      if (records && (std::istringstream(line) >> per) && std::abs(per - period_s) < 1e-9) continue;
+      if (records && (std::istringstream(line) >> per) && std::abs(per - period_s) < kRecordPeriodMatch_s) continue;
       o << line << "\n";
     }
   }
@@ -182,7 +192,7 @@ TEST_CASE("period spacing below 12 s: a stored row left out moves line std by le
   // The stored grid is 0.5 s from 6 to 12 s.
   for (double t = 6.0; t <= 12.0 + 1e-9; t += 0.5) {
     bool stored = false;
-    for (double w : full.omega_rad_s) stored |= std::abs(2 * units::pi / w - t) < 1e-6;
+    for (double w : full.omega_rad_s) stored |= std::abs(2 * units::pi / w - t) < kStoredPeriodMatch_s;
     INFO("period " << t << " s");
     CHECK(stored);
   }

@@ -15,6 +15,37 @@ using namespace moorspec::response;
 namespace {
 constexpr double kPi = units::pi;
 
+// Tolerances, each with where it comes from (measured: build/test_response_drift -s, 2026-12-25).
+/// The solver's mean drift against the 150-component record's deterministic part sum a_i^2 D_i: a
+/// 150-interval midpoint rule of 2 int S D dw against the solver's quadrature (measured 1.9e-4);
+/// 5e-3 not derived.
+constexpr double kRecordMeanDriftDiscretisationRel = 5e-3;
+/// The force variance against the 3000-sample ensemble: 3.5 standard errors (two-sided 5e-4
+/// under a normal estimate); measured 0.66 standard errors.
+constexpr double kRecordVarianceStandardErrors = 3.5;
+/// The solver's mean drift against a 20 000-point midpoint rule of 2 int S D dw: the solver's
+/// frequency quadrature (measured 2.6e-4); 2e-3 not derived.
+constexpr double kMeanDriftQuadratureRel = 2e-3;
+/// Heading-independent D or T: the pair sum is (sum_k p_k)^2 = 1 exactly, so any spreading gives
+/// the long-crested variance up to round-off of the weight sums (measured 7.8e-16 at most).
+constexpr double kPairSumRoundOffRel = 1e-9;
+/// Heading-dependent D, cos-2s s = 10 with N directions against N = 121: stated discretisation
+/// tolerances per N (measured 0.54 % at 15, 0.10 % at 31, 0.020 % at 61, worst of surge and sway).
+constexpr double kSpreadingN15ConvergenceRel = 1e-2;
+constexpr double kSpreadingN31ConvergenceRel = 2e-3;
+constexpr double kSpreadingN61ConvergenceRel = 5e-4;
+/// The N-error must fall at least this much per doubling (1/N^2 would give 4; measured 5.4 from 15
+/// to 31).
+constexpr double kSpreadingErrorFallPerDoubling = 3.0;
+/// maxima_moments interpolates a table of the exact eq. 6.3 integrals linearly in ln N (step
+/// 0.02): interpolation error, stated < 1e-5 in response.cpp; measured mean 2.3e-6, std 4.7e-5
+/// (the std, a difference of moments, loses digits to cancellation).
+constexpr double kMaximaTableMeanRel = 1e-5;
+constexpr double kMaximaTableStdRel = 1e-4;
+/// "Changes the answer": the line std with another water level and loading must differ by more
+/// than this (measured: 24 % apart); a threshold well above the CLI's printed digits, not derived.
+constexpr double kAnswerChangedRel = 1e-3;
+
 HydroDatabase drift_database(double d0) {
   // D_surge(w) = d0 w^2 (a smooth rising drift coefficient), heading-independent.
   HydroDatabase db;
@@ -82,15 +113,15 @@ TEST_CASE("Newman slow-drift spectrum: mean and variance against a synthesised f
   const double var_se = std::sqrt((sum4 / samples - mc_var * mc_var) / samples);
   INFO("mean drift " << mean[0] << " vs record " << mc_mean << "; variance " << var << " vs record " << mc_var);
   INFO("record variance standard error " << var_se << ", fluctuating-part mean " << sum / samples);
-  CHECK(mean[0] == Approx(mc_mean).epsilon(5e-3));
-  CHECK(std::abs(var - mc_var) < 3.5 * var_se);  // the factor 8: a factor 2 error is ~ 10 standard errors
+  CHECK(mean[0] == Approx(mc_mean).epsilon(kRecordMeanDriftDiscretisationRel));
+  CHECK(std::abs(var - mc_var) < kRecordVarianceStandardErrors * var_se);  // the factor 8: a factor 2 error is ~ 10 standard errors
   // Exact mean: 2 int S D dw.
   double exact_mean = 0;
   for (int i = 0; i < 20000; ++i) {
     const double x = 0.05 + 3.0 * (i + 0.5) / 20000;
     exact_mean += 2 * sea.density_m2s_rad(x) * d0 * x * x * 3.0 / 20000;
   }
-  CHECK(mean[0] == Approx(exact_mean).epsilon(2e-3));
+  CHECK(mean[0] == Approx(exact_mean).epsilon(kMeanDriftQuadratureRel));
 }
 
 namespace {
@@ -157,12 +188,12 @@ TEST_CASE("slow drift in a spread sea: pairs of directions, independent of the n
     const double v1 = force_variance(drift_force_spectrum(db, r, spread_sea("none")))(0, 0);
     for (const char* sp : {"cos2s:10:15", "cos2s:10:61", "cosn:4:31", "wrapped-normal:25:9"}) {
       INFO(sp);
-      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp)))(0, 0) == Approx(v1).epsilon(1e-9));
+      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp)))(0, 0) == Approx(v1).epsilon(kPairSumRoundOffRel));
     }
     // Two-direction split (report §6.4.4): two independent wave trains, no cross terms, so the
     // variance is (1/2)^2 + (1/2)^2 = 1/2 of the long-crested one (TERMSIM's model, kept).
     CHECK(force_variance(drift_force_spectrum(db, r, spread_sea("two-direction:20")))(0, 0) ==
-          Approx(0.5 * v1).epsilon(1e-9));
+          Approx(0.5 * v1).epsilon(kPairSumRoundOffRel));
   }
   SECTION("heading-independent QTF: the full-QTF spectrum too") {
     const HydroDatabase db = heading_independent_qtf_database(2.0e5);
@@ -174,7 +205,7 @@ TEST_CASE("slow drift in a spread sea: pairs of directions, independent of the n
     REQUIRE(v1 > 0);
     for (const char* sp : {"cos2s:10:15", "cos2s:10:41"}) {
       INFO(sp);
-      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp, 150.0), o))(0, 0) == Approx(v1).epsilon(1e-9));
+      CHECK(force_variance(drift_force_spectrum(db, r, spread_sea(sp, 150.0), o))(0, 0) == Approx(v1).epsilon(kPairSumRoundOffRel));
     }
   }
   SECTION("heading-dependent D: converges in N (cos-2s s = 10, N = 15, 31, 61, 121)") {
@@ -185,10 +216,10 @@ TEST_CASE("slow drift in a spread sea: pairs of directions, independent of the n
       INFO("mode " << p << ": N=15 " << v[0](p, p) << ", 31 " << v[1](p, p) << ", 61 " << v[2](p, p) << ", 121 " << v[3](p, p));
       // Stated tolerances against N = 121: 1 % at 15, 0.2 % at 31, 0.05 % at 61; and the error
       // falls at least ~1/N^2-like (factor 3 per doubling; measured 0.54 / 0.10 / 0.02 % in sway).
-      CHECK(v[0](p, p) == Approx(v[3](p, p)).epsilon(1e-2));
-      CHECK(v[1](p, p) == Approx(v[3](p, p)).epsilon(2e-3));
-      CHECK(v[2](p, p) == Approx(v[3](p, p)).epsilon(5e-4));
-      CHECK(std::abs(v[1](p, p) - v[3](p, p)) < std::abs(v[0](p, p) - v[3](p, p)) / 3.0);
+      CHECK(v[0](p, p) == Approx(v[3](p, p)).epsilon(kSpreadingN15ConvergenceRel));
+      CHECK(v[1](p, p) == Approx(v[3](p, p)).epsilon(kSpreadingN31ConvergenceRel));
+      CHECK(v[2](p, p) == Approx(v[3](p, p)).epsilon(kSpreadingN61ConvergenceRel));
+      CHECK(std::abs(v[1](p, p) - v[3](p, p)) < std::abs(v[0](p, p) - v[3](p, p)) / kSpreadingErrorFallPerDoubling);
     }
     // Without pairs the variance would fall like sum_k p_k^2: check it is far from that scaling.
     const auto sea = spread_sea("cos2s:10:61");
@@ -204,8 +235,8 @@ TEST_CASE("eq. 6.3 maxima table matches the exact integrals", "[response][statis
     const statistics::RayleighMaximaDistribution d(1.7, n);
     double mean = 0, std = 0;
     maxima_moments(1.7, n, mean, std);
-    CHECK(mean == Approx(d.mean_exact()).epsilon(1e-5));
-    CHECK(std == Approx(d.std_exact()).epsilon(1e-4));
+    CHECK(mean == Approx(d.mean_exact()).epsilon(kMaximaTableMeanRel));
+    CHECK(std == Approx(d.std_exact()).epsilon(kMaximaTableStdRel));
   }
 }
 
@@ -238,7 +269,7 @@ TEST_CASE("moorspec response CLI: Withnell design with the tanker database", "[r
     REQUIRE(test::run_cli("response " + base + " --hs 0.3 --tp 14 --gamma 5 --direction 189 --loading 100 --water-level 2 --json",
                           &out2) == 0);
     const auto j2 = nlohmann::json::parse(out2);
-    CHECK(j2["lines"][0]["std_kN"].get<double>() != Approx(j["lines"][0]["std_kN"].get<double>()).epsilon(1e-3));
+    CHECK(j2["lines"][0]["std_kN"].get<double>() != Approx(j["lines"][0]["std_kN"].get<double>()).epsilon(kAnswerChangedRel));
   }
   SECTION("bad input exits 2 with one line") {
     CHECK(test::run_cli("response " + base + " --json", nullptr, &err) == 2);

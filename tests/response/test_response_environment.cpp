@@ -12,6 +12,24 @@ using namespace moorspec::response;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_response_environment -s, 2026-12-25).
+/// The solver's low-frequency grid (5e-4 rad/s steps to 4 wn) against a 400 000-point midpoint
+/// rule of the same closed-form integrand on the same range: the grid's quadrature error, measured
+/// 5.7e-5 (Harris), 7.7e-5 (API), 5.4e-5 with the Vickery admittance; 1e-3 not derived.
+constexpr double kLowFrequencyGridQuadratureRel = 1e-3;
+/// What the range [mu_min, 4 wn] leaves out: the closed form from 1e-6 to 40 wn adds this much at
+/// most (measured 0.20 % Harris, 0.16 % API, unchanged on 2026-12-25); 0.5 % not derived.
+constexpr double kLowFrequencyRangeTruncationRel = 0.005;
+/// The admitted force spectrum is the plain one times chi^2, evaluated here independently: the
+/// same products in another order, round-off only (measured 3.9e-16).
+constexpr double kAdmittanceRoundOffRel = 1e-12;
+/// December 1 wind std with the LF step halved and the points doubled: grid convergence, measured
+/// 0.126 % worst over the lines (docs/wind-current.md states 0.083 %); 1 % not derived.
+constexpr double kWindGridConvergenceRel = 0.01;
+/// B22 = 2 F2 / V read back as the difference of two systems' damping (with and without current):
+/// cancellation of the shared radiation/viscous part, measured 6.3e-13; 1e-4 not derived.
+constexpr double kCurrentDampingDifferenceRel = 1e-4;
+
 HydroDatabase still_database() {
   HydroDatabase db;
   db.source = "synthetic, no hydrodynamics";
@@ -77,7 +95,7 @@ TEST_CASE("gust response of a single degree of freedom matches the closed-form i
       exact += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * (b - a) / n;
     }
     INFO(environment::gust_spectrum_name(kind) << ": solver " << solver << " m^2, closed form " << exact);
-    CHECK(solver == Approx(exact).epsilon(1e-3));  // measured 5.7e-5 (Harris), 7.7e-5 (API)
+    CHECK(solver == Approx(exact).epsilon(kLowFrequencyGridQuadratureRel));
     // The range [mu_min, 4 wn] misses little: the closed form from 1e-6 to 40 wn adds < 0.5 %.
     double wide = 0;
     const int nw = 800000;
@@ -87,7 +105,7 @@ TEST_CASE("gust response of a single degree of freedom matches the closed-form i
       const double h2 = 1.0 / ((k - m * w * w) * (k - m * w * w) + (c * w) * (c * w));
       wide += h2 * (2 * f2 / u10) * (2 * f2 / u10) * g.density(w) * w * (lb - la) / nw;
     }
-    CHECK(wide / exact - 1.0 < 0.005);  // measured 0.20 % (Harris), 0.16 % (API)
+    CHECK(wide / exact - 1.0 < kLowFrequencyRangeTruncationRel);
   }
 }
 
@@ -118,10 +136,10 @@ TEST_CASE("gust admittance: SDOF closed form with chi^2, frontal area for surge,
   };
   for (std::size_t j : {std::size_t(10), count / 3, count - 1}) {
     const double w = step * static_cast<double>(j);
-    CHECK(admitted.s[j](0, 0) == Approx(plain.s[j](0, 0) * chi2(w, frontal)).epsilon(1e-12));
-    CHECK(admitted.s[j](1, 1) == Approx(plain.s[j](1, 1) * chi2(w, lateral)).epsilon(1e-12));
-    CHECK(admitted.s[j](2, 2) == Approx(plain.s[j](2, 2) * chi2(w, lateral)).epsilon(1e-12));
-    CHECK(admitted.s[j](0, 1) == Approx(plain.s[j](0, 1) * std::sqrt(chi2(w, frontal) * chi2(w, lateral))).epsilon(1e-12));
+    CHECK(admitted.s[j](0, 0) == Approx(plain.s[j](0, 0) * chi2(w, frontal)).epsilon(kAdmittanceRoundOffRel));
+    CHECK(admitted.s[j](1, 1) == Approx(plain.s[j](1, 1) * chi2(w, lateral)).epsilon(kAdmittanceRoundOffRel));
+    CHECK(admitted.s[j](2, 2) == Approx(plain.s[j](2, 2) * chi2(w, lateral)).epsilon(kAdmittanceRoundOffRel));
+    CHECK(admitted.s[j](0, 1) == Approx(plain.s[j](0, 1) * std::sqrt(chi2(w, frontal) * chi2(w, lateral))).epsilon(kAdmittanceRoundOffRel));
   }
   Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(1, 6);
   rows(0, 1) = 1.0;
@@ -140,7 +158,7 @@ TEST_CASE("gust admittance: SDOF closed form with chi^2, frontal area for surge,
     quasi_steady += s;
   }
   INFO("solver " << solver << " m^2, closed form " << exact << ", without admittance " << quasi_steady);
-  CHECK(solver == Approx(exact).epsilon(1e-3));  // the bound of the test above
+  CHECK(solver == Approx(exact).epsilon(kLowFrequencyGridQuadratureRel));  // the bound of the test above
   CHECK(exact < 0.9 * quasi_steady);             // a 44 s mode on 9000 m^2: a real reduction
 }
 
@@ -169,7 +187,7 @@ TEST_CASE("December 1 wind: LF grid convergence and the report's findings (7.2)"
     if (q.quantity.kind != QuantityKind::line) continue;
     // Grid: halving the difference-frequency step and doubling the LF points moves the wind std
     // by less than 1 % (measured: docs/wind-current.md).
-    CHECK(q.wind_low_frequency.std == Approx(fine.quantities[i].wind_low_frequency.std).epsilon(0.01));
+    CHECK(q.wind_low_frequency.std == Approx(fine.quantities[i].wind_low_frequency.std).epsilon(kWindGridConvergenceRel));
     const int id = q.quantity.index + 1;
     if ((id >= 3 && id <= 5) || (id >= 12 && id <= 14)) {
       INFO("breast line " << id);
@@ -201,7 +219,7 @@ TEST_CASE("current from a sea-state file: steady force in the statics and linear
   CHECK(f2 > 0);  // flows to port: pushes the ship off the jetty
   CHECK(with.equilibrium.displacement[1] > without.equilibrium.displacement[1]);
   // Beam current: B22 = 2 F2 / V added to the system's linear damping.
-  CHECK(with.system.linear_damping(1, 1) - without.system.linear_damping(1, 1) == Approx(2 * f2 / 0.4).epsilon(1e-4));
+  CHECK(with.system.linear_damping(1, 1) - without.system.linear_damping(1, 1) == Approx(2 * f2 / 0.4).epsilon(kCurrentDampingDifferenceRel));
   // A sea-state wind without a height is bad input.
   CHECK_THROWS_WITH(waves::read_sea_state(JsonView(nlohmann::json::parse(R"({"hs_m": 0.1, "tp_s": 12, "direction_deg": 180,
       "wind": {"speed_m_s": 10, "direction_deg": 90}})"), "nowind.json")), Catch::Contains("unknown height"));
