@@ -38,6 +38,11 @@ Equilibrium solve(const nlohmann::json& j, double level_m, double loading_pct) {
 // Round-off of two Newton solutions of mirrored problems: both converge to the solver's tolerance,
 // far below a newton of tension or a micro-metre of offset.
 constexpr double kMirrorRelativeTolerance = 1e-6;
+/// Absolute floors of the same comparison where the value itself is ~0 (a fender out of contact, a
+/// displacement that vanishes by symmetry): 1 mN and 1 nm, far below any meaningful force or
+/// offset; measured: every difference is exactly 0 (build/test_berth_side -s, 2026-12-25).
+constexpr double kMirrorForceFloor_N = 1e-3;
+constexpr double kMirrorDisplacementFloor = 1e-9;  // m or rad
 
 }  // namespace
 
@@ -52,11 +57,11 @@ TEST_CASE("a mirrored port-side berth reproduces the starboard-side statics", "[
     for (std::size_t i = 0; i < a.lines.size(); ++i)
       CHECK(b.lines[i].tension_N == Approx(a.lines[i].tension_N).epsilon(kMirrorRelativeTolerance));
     for (std::size_t i = 0; i < a.fenders.size(); ++i)
-      CHECK(b.fenders[i].force_N == Approx(a.fenders[i].force_N).epsilon(kMirrorRelativeTolerance).margin(1e-3));
+      CHECK(b.fenders[i].force_N == Approx(a.fenders[i].force_N).epsilon(kMirrorRelativeTolerance).margin(kMirrorForceFloor_N));
     // surge, heave, pitch keep their sign; sway, roll, yaw change it.
     const double sign[6] = {1, -1, 1, -1, 1, -1};
     for (int k = 0; k < 6; ++k)
-      CHECK(b.displacement[k] == Approx(sign[k] * a.displacement[k]).epsilon(kMirrorRelativeTolerance).margin(1e-9));
+      CHECK(b.displacement[k] == Approx(sign[k] * a.displacement[k]).epsilon(kMirrorRelativeTolerance).margin(kMirrorDisplacementFloor));
     const Vec6 ta = natural_periods_s(a.mass + a.added_mass_estimate, a.mooring_stiffness + a.hydrostatic_stiffness);
     const Vec6 tb = natural_periods_s(b.mass + b.added_mass_estimate, b.mooring_stiffness + b.hydrostatic_stiffness);
     for (int k = 0; k < 6; ++k) CHECK(tb[k] == Approx(ta[k]).epsilon(kMirrorRelativeTolerance));

@@ -43,11 +43,15 @@ TEST_CASE("moorspec tide --json reproduces the Table B.1 layout", "[cli]") {
 }
 
 TEST_CASE("moorspec yaw-estimate --json with and without a design", "[cli]") {
+  // The report's factor 1.44 (eq. 8.13, N = 35 at Tz = 17 s) is printed to two decimals: half a
+  // unit of the last digit (docs/waves-and-statistics.md derives 1.4375 from the asymptotic
+  // form; measured 1.4389, 2026-12-25).
+  constexpr double kReportEq813FactorAbs = 0.005;
   std::string out, err;
   REQUIRE(run_cli("yaw-estimate --depth 17.6 --direction 198 --tp 16.8 --hs 0.24 --tz 17 --json", &out, &err) == 0);
   auto j = nlohmann::json::parse(out);
   CHECK(j["yaw_significant_deg"].get<double>() == Approx(7.5e-6 * 17.6 * 18 * 16.8 * 8.8 * 0.24));
-  CHECK(j["yaw_mean_max_10min_deg"].get<double>() / j["yaw_significant_deg"].get<double>() == Approx(1.44).margin(0.005));
+  CHECK(j["yaw_mean_max_10min_deg"].get<double>() / j["yaw_significant_deg"].get<double>() == Approx(1.44).margin(kReportEq813FactorAbs));
   CHECK(j["warnings"].is_array());
   REQUIRE(run_cli("yaw-estimate --depth 17.6 --direction 198 --tp 16.8 --hs 0.24 --design " +
                       source_path("designs/withnell-bay/design.json") + " --loading 100 --json", &out, &err) == 0);

@@ -15,6 +15,30 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_fender_buckling -s, 2026-12-25).
+/// The shape-preserving Hermite keeps a flat segment exactly flat: round-off only (measured exactly
+/// 0), and never overshoots the largest tabulated reaction (measured: at most 0.995 of 3000 kN on
+/// the 0.001 m scan below 0.45 m).
+constexpr double kFlatSegmentRoundOffRel = 1e-12;
+constexpr double kCurveOvershootRoundOffRel = 1e-12;
+/// MonotoneCurve::solutions brackets each root to 1e-14 of the deflection; the reaction there is
+/// then exact to the slope times that width (measured 1.9e-14); 1e-9 is a margin, not derived.
+constexpr double kCurveRootReactionRel = 1e-9;
+/// The two fenders of the symmetric berth under pure sway: the Newton equilibrium stops at
+/// force_tolerance_N = 0.5 N per component (StaticOptions), a few um of deflection on the stiff
+/// rising branches; measured 3.6e-15 m (the symmetric Newton keeps the symmetry). 2 mm not derived.
+constexpr double kSymmetricFenderDeflectionAbs_m = 2e-3;
+/// Continuation steps: deflection never falls along the loading path, to the statics' step
+/// tolerance (step_tolerance_m = 1e-9, StaticOptions); measured: the smallest rise per 100 kN step
+/// is 2.5 mm, so the allowance is never used.
+constexpr double kLoadPathStepAbs_m = 1e-9;
+/// On the plateau each fender carries the tabulated 800 kN: flat segment evaluated at the
+/// equilibrium, round-off only (measured 1.1e-16).
+constexpr double kPlateauReactionRel = 1e-9;
+/// Sway balance of the ship: the statics' force tolerance, 0.5 N per generalised component
+/// (StaticOptions::force_tolerance_N), summed over fenders and lines here (measured 0.14 N).
+constexpr double kSwayBalanceAbs_N = 2.0;
+
 // Per unit: rises to the buckling peak 1000 kN at 0.10 m, falls to 800 kN at 0.15 m, a plateau
 // of 800 kN to 0.30 m, then rises to 3000 kN at 0.45 m.
 nlohmann::json buckling_design() {
@@ -48,10 +72,10 @@ TEST_CASE("buckling fender curve: flat plateau, exact peak, monotone pieces", "[
   const MonotoneCurve& c = d.fender_types.at("cell")->reaction_of_deflection;
   CHECK_FALSE(c.non_decreasing());
   CHECK(c.value(0.10) == Approx(1000e3));
-  for (double x = 0.15; x <= 0.30; x += 0.01) CHECK(c.value(x) == Approx(800e3).epsilon(1e-12));
+  for (double x = 0.15; x <= 0.30; x += 0.01) CHECK(c.value(x) == Approx(800e3).epsilon(kFlatSegmentRoundOffRel));
   for (double x = 0.0; x < 0.45; x += 0.001) {
     CHECK(c.value(x) >= 0.0);
-    CHECK(c.value(x) <= 3000e3 * (1 + 1e-12));
+    CHECK(c.value(x) <= 3000e3 * (1 + kCurveOvershootRoundOffRel));
   }
   for (double x = 0.101; x < 0.15; x += 0.005) CHECK(c.slope(x) < 0.0);
   for (double x = 0.100; x < 0.15; x += 0.005) CHECK(c.value(x + 0.001) <= c.value(x));  // falls monotonically
@@ -62,7 +86,7 @@ TEST_CASE("buckling fender curve: flat plateau, exact peak, monotone pieces", "[
   CHECK(at900[1] > 0.10);
   CHECK(at900[1] < 0.15);
   CHECK(at900[2] > 0.30);
-  for (double x : at900) CHECK(c.value(x) == Approx(900e3).epsilon(1e-9));
+  for (double x : at900) CHECK(c.value(x) == Approx(900e3).epsilon(kCurveRootReactionRel));
 }
 
 namespace {
@@ -100,12 +124,12 @@ TEST_CASE("buckling fender in statics: snap-through, plateau by hand, two equili
   for (double f = 4000; f >= 0; f -= 20) down.push_back(f);
   const Path load = load_path(d, up), unload = load_path(d, down);
   // Symmetric berth, pure sway load: both fenders deflect alike.
-  for (const auto& eq : load.eq) CHECK(eq.fenders[1].deflection_m == Approx(eq.fenders[0].deflection_m).margin(2e-3));
+  for (const auto& eq : load.eq) CHECK(eq.fenders[1].deflection_m == Approx(eq.fenders[0].deflection_m).margin(kSymmetricFenderDeflectionAbs_m));
   // Loading: the deflection grows on the first branch up to the buckling peak (0.10 m), then the
   // ship snaps through to the last rising branch (beyond 0.30 m) in one load step.
   std::size_t jump = 0;
   for (std::size_t i = 1; i < load.deflection_m.size(); ++i) {
-    CHECK(load.deflection_m[i] >= load.deflection_m[i - 1] - 1e-9);
+    CHECK(load.deflection_m[i] >= load.deflection_m[i - 1] - kLoadPathStepAbs_m);
     if (load.deflection_m[i - 1] < 0.10 && load.deflection_m[i] > 0.30) jump = i;
   }
   INFO("snap-through between " << load.load_kN[jump - 1] << " and " << load.load_kN[jump] << " kN");
@@ -123,10 +147,10 @@ TEST_CASE("buckling fender in statics: snap-through, plateau by hand, two equili
     double sway = eq.condition.external_force[1];
     for (const auto& l : eq.lines) sway += l.tension_N * (l.hook_m - l.fairlead_m).normalized().y();
     for (const auto& f : eq.fenders) {
-      CHECK(f.force_N == Approx(800e3).epsilon(1e-9));
+      CHECK(f.force_N == Approx(800e3).epsilon(kPlateauReactionRel));
       sway += f.force_N * R(1, 1);  // the reaction acts along the hull normal R e_y
     }
-    CHECK(std::abs(sway) < 2.0);  // N: the statics' force tolerance
+    CHECK(std::abs(sway) < kSwayBalanceAbs_N);
     CHECK(eq.stable);
   }
   std::string unload_path;

@@ -16,6 +16,29 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_gaussian_linearisation -s,
+// 2026-12-25).
+/// Composite 8-point Gauss-Legendre on panels at most 0.5 std wide, ends at the threshold: each
+/// panel smooth, "accurate to ~1e-9 relative" (gaussian_linearisation.hpp); the floor (1e-9 of k,
+/// of k sigma) holds where the closed form is ~0 (mean far below the gap). Measured 5e-14 relative
+/// where the value exceeds 1e-3 of its scale, at most 2e-13 of k sigma absolute.
+constexpr double kGaussLegendreRel = 1e-9;
+/// The knee passed as a breakpoint: no panel holds a kink, round-off only (measured 1.8e-14); the
+/// same floor construction.
+constexpr double kBreakpointPanelRoundOffRel = 1e-12;
+/// The knee inside a panel: an 8-point rule across a kink, "close but not to round-off" (measured
+/// 4.3e-4); 1e-3 not derived.
+constexpr double kKinkInsidePanelRel = 1e-3;
+/// Stein's lemma by a 200 000-interval trapezoid on [-10, 10] and d E[F] / d mu by a central
+/// difference (h = 1e-5 m) against the Gauss rule: the second rules' errors (measured Stein 6.0e-9
+/// fender, 1.4e-8 line; difference 2.9e-7); the 1e-3 N/m floor for laws with E[F'] ~ 0 (slack
+/// line, open fender).
+constexpr double kSecondRuleRel = 1e-6;
+constexpr double kSecondRuleFloor_N_m = 1e-3;
+/// The assembled tangent against central differences of the forces (h = 1e-5 m, 1e-6 rad):
+/// truncation O(h^2 F''') plus round-off |F| eps / h (measured 1.2e-10 of |K|); 1e-5 not derived.
+constexpr double kTangentFiniteDifferenceRel = 1e-5;
+
 double normal_cdf(double a) { return 0.5 * std::erfc(-a / std::sqrt(2.0)); }
 double normal_pdf(double a) { return std::exp(-0.5 * a * a) / std::sqrt(2.0 * units::pi); }
 
@@ -47,8 +70,8 @@ TEST_CASE("gaussian linearisation: a linear spring with a gap has k P(x > gap)",
       const GaussianLinearisation g = gaussian_linearisation(law, mu, sigma, gap);
       const double a = (mu - gap) / sigma;
       INFO("mu " << mu << " sigma " << sigma);
-      CHECK(g.equivalent_stiffness == Approx(k * normal_cdf(a)).epsilon(1e-9).margin(1e-9 * k));
-      CHECK(g.expected_force == Approx(k * ((mu - gap) * normal_cdf(a) + sigma * normal_pdf(a))).epsilon(1e-9).margin(1e-9 * k * sigma));
+      CHECK(g.equivalent_stiffness == Approx(k * normal_cdf(a)).epsilon(kGaussLegendreRel).margin(kGaussLegendreRel * k));
+      CHECK(g.expected_force == Approx(k * ((mu - gap) * normal_cdf(a) + sigma * normal_pdf(a))).epsilon(kGaussLegendreRel).margin(kGaussLegendreRel * k * sigma));
     }
   // std 0: the tangent at the mean
   CHECK(gaussian_linearisation(law, 0.2, 0.0, gap).equivalent_stiffness == k);
@@ -76,11 +99,11 @@ TEST_CASE("gaussian linearisation: a kink passed as a breakpoint integrates to t
                                             gapped(dk, b, mu, sigma).equivalent_stiffness};
       const GaussianLinearisation split = gaussian_linearisation(law, mu, sigma, g, breakpoints, 1);
       INFO("mu " << mu << " sigma " << sigma);
-      CHECK(split.expected_force == Approx(exact.expected_force).epsilon(1e-12).margin(1e-12 * k1 * sigma));
-      CHECK(split.equivalent_stiffness == Approx(exact.equivalent_stiffness).epsilon(1e-12).margin(1e-12 * k1));
+      CHECK(split.expected_force == Approx(exact.expected_force).epsilon(kBreakpointPanelRoundOffRel).margin(kBreakpointPanelRoundOffRel * k1 * sigma));
+      CHECK(split.equivalent_stiffness == Approx(exact.equivalent_stiffness).epsilon(kBreakpointPanelRoundOffRel).margin(kBreakpointPanelRoundOffRel * k1));
       // Without the breakpoint the kink sits inside a panel: still close, but not to round-off.
       const GaussianLinearisation plain = gaussian_linearisation(law, mu, sigma, g);
-      CHECK(plain.expected_force == Approx(exact.expected_force).epsilon(1e-3));
+      CHECK(plain.expected_force == Approx(exact.expected_force).epsilon(kKinkInsidePanelRel));
     }
 }
 
@@ -94,11 +117,11 @@ TEST_CASE("gaussian linearisation: fender and line laws satisfy Stein's lemma an
     for (double sigma : {0.02, 0.1}) {
       const GaussianLinearisation g = fender.expected_reaction(mu, sigma);
       INFO("fender mu " << mu << " sigma " << sigma);
-      CHECK(g.equivalent_stiffness == Approx(stein_stiffness(reaction, mu, sigma)).epsilon(1e-6).margin(1e-3));
+      CHECK(g.equivalent_stiffness == Approx(stein_stiffness(reaction, mu, sigma)).epsilon(kSecondRuleRel).margin(kSecondRuleFloor_N_m));
       const double h = 1e-5;
       const double fd = (fender.expected_reaction(mu + h, sigma).expected_force -
                          fender.expected_reaction(mu - h, sigma).expected_force) / (2 * h);
-      CHECK(g.equivalent_stiffness == Approx(fd).epsilon(1e-6).margin(1e-3));
+      CHECK(g.equivalent_stiffness == Approx(fd).epsilon(kSecondRuleRel).margin(kSecondRuleFloor_N_m));
     }
   const MooringLine& line = design.lines[0];
   const double l0 = line.unstretched_length_m();
@@ -108,7 +131,7 @@ TEST_CASE("gaussian linearisation: fender and line laws satisfy Stein's lemma an
       const double mu = l0 + stretch;
       const GaussianLinearisation g = line.expected_tension(mu, sigma);
       INFO("line stretch " << stretch << " sigma " << sigma);
-      CHECK(g.equivalent_stiffness == Approx(stein_stiffness(tension, mu, sigma)).epsilon(1e-6).margin(1e-3));
+      CHECK(g.equivalent_stiffness == Approx(stein_stiffness(tension, mu, sigma)).epsilon(kSecondRuleRel).margin(kSecondRuleFloor_N_m));
       CHECK(g.expected_force >= 0.0);
     }
 }
@@ -135,7 +158,7 @@ TEST_CASE("statics with expected element laws: the tangent is the equivalent sti
     um[j] -= h;
     const Eigen::VectorXd col = -(model.forces(up) - model.forces(um)) / (2 * h);
     INFO("column " << j);
-    CHECK((col - Kd.col(j)).norm() <= 1e-5 * Kd.norm());
+    CHECK((col - Kd.col(j)).norm() <= kTangentFiniteDifferenceRel * Kd.norm());
   }
   // Each element's stiffness is E[F'] at its mean coordinate.
   for (std::size_t i = 0; i < eq.lines.size(); ++i)

@@ -12,6 +12,14 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_mode_labels -s, 2026-12-25).
+/// Q^T Q - I of the constructed shapes: sums of products of square roots, a few ulps per entry
+/// (measured 1.1e-16).
+constexpr double kOrthonormalRoundOff = 1e-14;
+/// Periods from the generalised eigen-problem of K = M^(1/2) Q W Q^T M^(1/2) with masses 1e8..5e12:
+/// round-off amplified by the mass ratio's conditioning (measured 3.3e-16 at most); 1e-9 not derived.
+constexpr double kEigenPeriodRoundOffRel = 1e-9;
+
 // Three coupled sway-roll-yaw modes in energy coordinates q = M^(1/2) v (orthonormal columns), with
 // u = (cos b, sin b) in (roll, yaw), cos^2 b = 0.55:
 //   P = ( sqrt 0.6,  sqrt 0.4 u):  sway 0.60, roll 0.22, yaw 0.18  (the clearest sway mode)
@@ -35,7 +43,7 @@ Mat6 coupled_shapes() {
 
 TEST_CASE("labels go to the clearest mode, whatever the order of the modes", "[modes]") {
   const Mat6 q = coupled_shapes();
-  REQUIRE((q.transpose() * q - Mat6::Identity()).norm() < 1e-14);  // orthonormal by construction
+  REQUIRE((q.transpose() * q - Mat6::Identity()).norm() < kOrthonormalRoundOff);  // orthonormal by construction
   Mat6 fractions;
   for (int m = 0; m < 6; ++m) fractions.col(m) = mode_energy_fractions(Mat6::Identity(), q.col(m));
   const std::array<int, 6> label = label_modes(fractions);
@@ -71,10 +79,10 @@ TEST_CASE("natural periods without a database follow the clearest modes", "[mode
   const Mat6 k = root * q * omega2.asDiagonal() * q.transpose() * root;
   const Mat6 mass = m.asDiagonal();
   const Vec6 t = natural_periods_s(mass, k);
-  CHECK(t[0] == Approx(80).epsilon(1e-9));
-  CHECK(t[1] == Approx(25).epsilon(1e-9));  // sway: P
-  CHECK(t[2] == Approx(9).epsilon(1e-9));
-  CHECK(t[3] == Approx(12).epsilon(1e-9));  // roll: X
-  CHECK(t[4] == Approx(8).epsilon(1e-9));
-  CHECK(t[5] == Approx(40).epsilon(1e-9));  // yaw: R
+  CHECK(t[0] == Approx(80).epsilon(kEigenPeriodRoundOffRel));
+  CHECK(t[1] == Approx(25).epsilon(kEigenPeriodRoundOffRel));  // sway: P
+  CHECK(t[2] == Approx(9).epsilon(kEigenPeriodRoundOffRel));
+  CHECK(t[3] == Approx(12).epsilon(kEigenPeriodRoundOffRel));  // roll: X
+  CHECK(t[4] == Approx(8).epsilon(kEigenPeriodRoundOffRel));
+  CHECK(t[5] == Approx(40).epsilon(kEigenPeriodRoundOffRel));  // yaw: R
 }

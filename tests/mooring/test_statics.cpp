@@ -35,6 +35,35 @@ constexpr double kReportFenderStiffnessRelTol = 0.25;
 /// for the equilibrium's own force tolerance (0.5 N, moments / 100 m) over the softer DOFs.
 constexpr double kPositionAtTargetsTol_m = 1e-3;
 constexpr double kAngleAtTargetsTol_rad = 1e-5;
+// Measured values below: build/test_statics -s on 2026-12-25.
+/// Newton on the dolphin DOFs inside the finite-difference helper stops at this step: far below
+/// the 1e-4 m / 1e-6 rad differencing steps, so it adds nothing visible to the differences.
+constexpr double kDolphinRelaxationStep_m = 1e-13;
+/// Condensed 6x6 stiffness against central differences (h = 1e-4 m, 1e-6 rad) with the dolphins
+/// re-equilibrated: truncation O(h^2) over the Hermite characteristics plus the dolphins' own
+/// convergence; relative to the column's largest entry, with a 1 N/m floor for columns near zero.
+/// Measured 1.3e-3 of the bound; 1e-4 not derived.
+constexpr double kCondensedStiffnessRel = 1e-4;
+constexpr double kCondensedStiffnessFloor_N_m = 1.0;
+/// The pretension inverse stops at max |T - target| < 1 N (set_lengths_from_pretension); measured
+/// 0.31 N (Withnell Bay) to 0.92 N (small design).
+constexpr double kPretensionInverseError_N = 1.0;
+/// A line at its target after a fresh equilibrium: the inverse's 1 N plus the equilibrium's own
+/// force tolerance (0.5 N, StaticOptions); measured 0.92 N.
+constexpr double kPretensionTargetAbs_N = 2.0;
+/// Residual forces and moments of the solved equilibrium: the force tolerance 0.5 N per component,
+/// moments compared at a 100 m lever arm, i.e. 50 N m (statics.cpp); measured 0.11 N, 0.037 N m.
+constexpr double kEquilibriumForceResidual_N = 1.0;
+constexpr double kEquilibriumMomentResidual_Nm = 100.0;
+/// Report eq. 8.8 prints the yaw natural frequency as 0.382 rad/s (three digits: half a unit is
+/// 0.13 %); measured 2.1e-4 off. 1 % not derived.
+constexpr double kReportEq88YawFrequencyRel = 0.01;
+/// The Table B.1 reconstruction's rms error: a guard on the calibration of docs/withnell-bay.md
+/// (rms 0.70 t documented; measured 0.70 t), not an error bound.
+constexpr double kTableB1RmsGuard_t = 2.0;
+/// GML from the Cwp estimate against the box ship's exact I_L: the estimate's own error for
+/// Cwp = 1, "within ~10 %" (measured 9.3 %); 12 % not derived.
+constexpr double kGmlEstimateRel = 0.12;
 
 Design small_design_with_lengths() {
   Design d = design_from_json(test::small_design_json(), "small.json");
@@ -106,7 +135,7 @@ TEST_CASE("condensed 6x6 mooring stiffness equals the derivative with re-equilib
       const Eigen::MatrixXd Kd = Eigen::MatrixXd(K).bottomRightCorner(n - 6, n - 6);
       const Eigen::VectorXd du = Kd.ldlt().solve(F.tail(n - 6));
       u.tail(n - 6) += du;
-      if (du.norm() < 1e-13) break;
+      if (du.norm() < kDolphinRelaxationStep_m) break;
     }
     return Vec6(model.forces(u, nullptr, false).head<6>());
   };
@@ -120,7 +149,7 @@ TEST_CASE("condensed 6x6 mooring stiffness equals the derivative with re-equilib
   }
   for (int j = 0; j < 6; ++j) {
     INFO("column " << j);
-    CHECK((eq.mooring_stiffness.col(j) - Kfd.col(j)).cwiseAbs().maxCoeff() < 1e-4 * Kfd.col(j).cwiseAbs().maxCoeff() + 1.0);
+    CHECK((eq.mooring_stiffness.col(j) - Kfd.col(j)).cwiseAbs().maxCoeff() < kCondensedStiffnessRel * Kfd.col(j).cwiseAbs().maxCoeff() + kCondensedStiffnessFloor_N_m);
   }
 }
 
@@ -148,13 +177,13 @@ TEST_CASE("line tension Jacobians predict tension changes for small ship motions
 TEST_CASE("pretension inverse problem reaches its targets and equilibrium balances", "[statics]") {
   Design d = design_from_json(test::small_design_json(), "small.json");
   const PretensionResult r = set_lengths_from_pretension(d);
-  CHECK(r.max_error_N < 1.0);
+  CHECK(r.max_error_N < kPretensionInverseError_N);
   const Equilibrium eq = solve_equilibrium(MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}));
-  for (std::size_t i = 0; i < d.lines.size(); ++i) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(2.0));
+  for (std::size_t i = 0; i < d.lines.size(); ++i) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(kPretensionTargetAbs_N));
   // Force balance: sum of line, fender, hydrostatic forces ~ 0.
   const Eigen::VectorXd F = MooringModel(d, BerthCondition{0.0, 50.0, Vec6::Zero()}).forces(eq.state);
-  CHECK(F.head<3>().cwiseAbs().maxCoeff() < 1.0);
-  CHECK(F.segment<3>(3).cwiseAbs().maxCoeff() < 100.0);
+  CHECK(F.head<3>().cwiseAbs().maxCoeff() < kEquilibriumForceResidual_N);
+  CHECK(F.segment<3>(3).cwiseAbs().maxCoeff() < kEquilibriumMomentResidual_Nm);
   for (const auto& f : eq.fenders) CHECK(f.in_contact);
 }
 
@@ -199,18 +228,18 @@ TEST_CASE("natural periods: single-degree-of-freedom limit", "[statics]") {
   M(5, 5) = 6.85e11;
   const Vec6 T = natural_periods_s(M, K);
   CHECK(T[0] == Approx(2 * units::pi * std::sqrt(1e6 / 4e5)));
-  CHECK(T[5] == Approx(2 * units::pi / 0.382).epsilon(0.01));  // report eq. 8.8: 16.4 s
+  CHECK(T[5] == Approx(2 * units::pi / 0.382).epsilon(kReportEq88YawFrequencyRel));  // report eq. 8.8: 16.4 s
   CHECK(std::isinf(T[1]));
 }
 
 TEST_CASE("Withnell Bay reconstruction reproduces the report's stiffness figures and Table B.1", "[statics][withnell]") {
   Design d = load_design(test::source_path("designs/withnell-bay/design.json"));
   const PretensionResult pre = set_lengths_from_pretension(d);
-  CHECK(pre.max_error_N < 1.0);
+  CHECK(pre.max_error_N < kPretensionInverseError_N);
   const TideReferenceTable b1 = load_tide_reference(test::source_path("designs/withnell-bay/report-table-b1.json"));
   const TideComparison cmp = compare_tide_table(d, b1);
   // Documented in docs/withnell-bay.md; these bounds guard the calibration from regressions.
-  CHECK(cmp.rms_error_t < 2.0);
+  CHECK(cmp.rms_error_t < kTableB1RmsGuard_t);
   // Every leg changes in the same sense as the report (tension up at high water and in ballast).
   for (std::size_t r = 0; r < cmp.model.size(); ++r)
     for (std::size_t i = 0; i < cmp.model[r].delta_tension_N.size(); ++i)
@@ -239,7 +268,7 @@ TEST_CASE("GML from the waterplane's longitudinal inertia, or estimated", "[stat
   k["ship"]["laden"]["waterplane_area_m2"] = 200.0 * 32.0;
   k["ship"]["block_coefficient"] = 1.0;
   const Design e = design_from_json(k, "box2.json");
-  CHECK(e.ship.laden.gml_m == Approx(d.ship.laden.gml_m).epsilon(0.12));
+  CHECK(e.ship.laden.gml_m == Approx(d.ship.laden.gml_m).epsilon(kGmlEstimateRel));
   j["ship"]["laden"]["gml_m"] = 300.0;
   CHECK_THROWS_AS(design_from_json(j, "both.json"), InputError);
 }
@@ -335,7 +364,7 @@ TEST_CASE("stiff lines: the pretension lengths hold their targets although the l
     Design d = design_from_json(j, "stiff.json");
     const PretensionResult pre = set_lengths_from_pretension(d);
     INFO("stiffness x " << k);
-    CHECK(pre.max_error_N < 1.0);
+    CHECK(pre.max_error_N < kPretensionInverseError_N);
     const MooringModel model(d, BerthCondition{d.pretension_reference.water_level_m, d.pretension_reference.loading_pct, Vec6::Zero()});
     try {
       model.check_line_lengths();
@@ -345,7 +374,7 @@ TEST_CASE("stiff lines: the pretension lengths hold their targets although the l
     }
     const Equilibrium eq = solve_equilibrium(model);  // checked at the equilibrium
     for (std::size_t i = 0; i < d.lines.size(); ++i)
-      if (d.lines[i].pretension_N) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(2.0));
+      if (d.lines[i].pretension_N) CHECK(eq.lines[i].tension_N == Approx(*d.lines[i].pretension_N).margin(kPretensionTargetAbs_N));
     return eq.displacement;
   };
   bool unreachable = false;
