@@ -18,6 +18,12 @@ constexpr double kTruncatedTailRelTol = 3e-5;
 constexpr double kChangeOfVariableRoundOffRelTol = 1e-9;
 // sigma/U = 0.1156 printed to 4 decimals (half a unit = 4.3e-4 relative); measured 3.2e-4.
 constexpr double kPrintedFourDecimalsRelTol = 1e-3;
+// Vickery's chi^2 at x = 1 is (1 + 1)^-2 = 1/4 exactly; x is 2 f sqrt(A) / U through 2 pi and back:
+// a few ulps at most (measured exactly 0, -s on 2026-12-25).
+constexpr double kHalfPowerRoundOffRel = 1e-14;
+// At x = 100 the exact (1 + x^(4/3))^-2 lies below the asymptote x^(-8/3) by the factor
+// (1 + x^(-4/3))^-2 = 1 - 0.43 % (measured 0.43 %); 5 % not derived.
+constexpr double kFarAsymptoteRel = 0.05;
 
 // int_0^inf S(f) df by the trapezoidal rule in log f on [1e-7, 1e6] Hz (independent of variance()).
 double quadrature_variance(const GustSpectrum& g, bool per_rad) {
@@ -86,9 +92,9 @@ TEST_CASE("aerodynamic admittance (Vickery): limits, the half-power point, bad n
   const double f1 = u / (2.0 * std::sqrt(area));   // x = 1 [Hz]
   CHECK(admittance_squared(GustAdmittance::none, 2 * units::pi * f1, area, u) == 1.0);
   CHECK(admittance_squared(GustAdmittance::vickery, 0.0, area, u) == 1.0);
-  CHECK(admittance_squared(GustAdmittance::vickery, 2 * units::pi * f1, area, u) == Approx(0.25).epsilon(1e-14));
+  CHECK(admittance_squared(GustAdmittance::vickery, 2 * units::pi * f1, area, u) == Approx(0.25).epsilon(kHalfPowerRoundOffRel));
   const double far = admittance_squared(GustAdmittance::vickery, 2 * units::pi * 100 * f1, area, u);
-  CHECK(far == Approx(std::pow(100.0, -8.0 / 3.0)).epsilon(0.05));  // (1 + x^(4/3))^-2 -> x^(-8/3)
+  CHECK(far == Approx(std::pow(100.0, -8.0 / 3.0)).epsilon(kFarAsymptoteRel));  // (1 + x^(4/3))^-2 -> x^(-8/3)
   double previous = 1.0;
   for (double f = 1e-4; f < 1.0; f *= 1.3) {  // decreasing in frequency, increasing in speed
     const double c = admittance_squared(GustAdmittance::vickery, 2 * units::pi * f, area, u);

@@ -10,6 +10,13 @@
 using namespace moorspec;
 using namespace moorspec::environment;
 
+namespace {
+/// The loaded equilibrium against the tangent prediction K^-1 F at 4, 2, 1 m/s: the second-order
+/// remainder of the statics (measured 2.3e-3, 5.7e-4, 1.4e-4 on 2026-12-25 as before: first order
+/// in the load); 1 % not derived.
+constexpr double kTangentPredictionRel = 0.01;
+}  // namespace
+
 TEST_CASE("small wind loads move the equilibrium by K^-1 F (tangent at the unloaded state)", "[environment][statics]") {
   Design d = load_design(test::source_path("designs/withnell-bay/design.json"));
   set_lengths_from_pretension(d);
@@ -32,7 +39,7 @@ TEST_CASE("small wind loads move the equilibrium by K^-1 F (tangent at the unloa
     const double err = (du - predicted).norm() / predicted.norm();
     INFO("wind " << speed << " m/s: load " << f.transpose() << "\n du " << du.transpose() << "\n K^-1 F "
                  << predicted.transpose());
-    CHECK(err < 0.01);  // measured 2.3e-3, 5.7e-4, 1.4e-4: first order in the load
+    CHECK(err < kTangentPredictionRel);
     CHECK(err < previous);
     previous = err;
   }
