@@ -15,6 +15,24 @@ using namespace moorspec::timedomain;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_cummins -s, 2026-12-25).
+/// RK4 at 0.1 s with the sampled kernel against the transfer function built from the kernel's own
+/// reconstructed A, B: the integrator's error at 8 and 14 s (measured 0.53 %); 1 % not derived.
+constexpr double kIntegratorAgainstKernelRel = 0.01;
+/// The same against the database's A, B: adds the kernel's reconstruction error (retardation.hpp,
+/// 5 % on B, 10 % on A at worst; measured 4.4 % here); 6 % not derived.
+constexpr double kIntegratorAgainstDatabaseRel = 0.06;
+/// Free decay period (zero up-crossings over 8 periods) against natural_modes' fixed point:
+/// measured 0.44 % (surge, roll); 3 % not derived.
+constexpr double kDecayPeriodRel = 0.03;
+/// Decay damping from the logarithmic decrement against natural_modes' diagonal B(w_n) only: the
+/// decay has the couplings and the memory (measured 26 %, closest to its bound of the file); 30 %
+/// not derived.
+constexpr double kDecayDampingRel = 0.3;
+/// Line-tension change from 0.1 to 0.05 s as a fraction of the line std: the time-step residual
+/// (measured 0.15 %); 2 % not derived.
+constexpr double kTimeStepResidualOfStd = 0.02;
+
 struct Case {
   Design design;
   HydroDatabase db;
@@ -101,8 +119,8 @@ TEST_CASE("cummins: a single sine at steady state equals the transfer function",
                 << std::arg(got) << " / " << std::arg(expected[m]) << "; |TD - FD(kernel A,B)|/|FD| "
                 << std::abs(got - expected_rec[m]) / std::abs(expected_rec[m]));
       // integrator: against the kernel's own A, B (tight); database: within the reconstruction error
-      CHECK(std::abs(got - expected_rec[m]) < 0.01 * std::abs(expected_rec[m]));
-      CHECK(std::abs(got - expected[m]) < 0.06 * std::abs(expected[m]));
+      CHECK(std::abs(got - expected_rec[m]) < kIntegratorAgainstKernelRel * std::abs(expected_rec[m]));
+      CHECK(std::abs(got - expected[m]) < kIntegratorAgainstDatabaseRel * std::abs(expected[m]));
     }
   }
 }
@@ -140,9 +158,9 @@ TEST_CASE("cummins: free decay in surge and roll gives the natural periods and d
     const double zeta = delta / std::sqrt(4 * units::pi * units::pi + delta * delta);
     INFO(kModeNames[mode] << " decay period " << period << " s (natural_modes " << expected << " s), zeta " << zeta
                           << " (natural_modes " << c.fd.modes.damping_ratio[mode] << ")");
-    CHECK(std::abs(period - expected) < 0.03 * expected);
+    CHECK(std::abs(period - expected) < kDecayPeriodRel * expected);
     // natural_modes uses the diagonal B(w_n) only; the decay has the couplings and the memory
-    CHECK(std::abs(zeta - c.fd.modes.damping_ratio[mode]) < 0.3 * c.fd.modes.damping_ratio[mode]);
+    CHECK(std::abs(zeta - c.fd.modes.damping_ratio[mode]) < kDecayDampingRel * c.fd.modes.damping_ratio[mode]);
   }
 }
 
@@ -174,6 +192,6 @@ TEST_CASE("cummins: the default step 0.1 s is converged for the non-linear model
   }
   INFO("line-tension change / std, 0.25 -> 0.1 s: " << change[0]);
   INFO("line-tension change / std, 0.1 -> 0.05 s: " << change[1]);
-  CHECK(change[1] < 0.02);
+  CHECK(change[1] < kTimeStepResidualOfStd);
   CHECK(change[1] < change[0]);
 }

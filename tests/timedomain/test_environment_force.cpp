@@ -22,6 +22,17 @@ namespace {
 // one tabulated angle interval: the remainder is O(step^2) of cos/sin terms and rounding;
 // measured agreement 1e-9 .. 1e-7 relative.
 constexpr double kDerivativeRelTol = 1e-5;
+// Measured values below: build/test_environment_force -s, 2026-12-25.
+/// The time domain's quadratic law at rest, or at a constant gust at a fixed incidence, against
+/// the statics' load (times (1 + u/U)^2): the same coefficient evaluation, round-off only
+/// (measured exactly 0 at rest, at most 5e-16 with the gust).
+constexpr double kSameLoadRoundOffRel = 1e-12;
+/// "The roll column matters": the roll moment with the table's roll column differs by more than
+/// this from Isherwood's (measured 32 % apart); a threshold, not an error bound.
+constexpr double kRollColumnDiffersRel = 0.01;
+/// Beam-wind sway damping against 2 F2 / U: the incidence change with the sway velocity adds to it
+/// (measured 7.7e-5: at this incidence it adds little); 10 % not derived.
+constexpr double kBeamWindDampingRel = 0.1;
 
 struct WindCase {
   Design design;
@@ -56,9 +67,9 @@ TEST_CASE("environment force: at rest it is the statics' mean load", "[timedomai
   const EnvironmentForce f(env);
   const Vec6 at_rest = f.force(12.0, Vec6::Zero(), Vec6::Zero());
   INFO("time domain " << at_rest.transpose() << "\nstatics     " << env.mean_load.transpose());
-  CHECK(rel_err(at_rest, env.mean_load) < 1e-12);
-  CHECK(rel_err(f.wind(0, Vec6::Zero(), Vec6::Zero()), env.wind_load) < 1e-12);
-  CHECK(rel_err(f.current(Vec6::Zero(), Vec6::Zero()), env.current_load) < 1e-12);
+  CHECK(rel_err(at_rest, env.mean_load) < kSameLoadRoundOffRel);
+  CHECK(rel_err(f.wind(0, Vec6::Zero(), Vec6::Zero()), env.wind_load) < kSameLoadRoundOffRel);
+  CHECK(rel_err(f.current(Vec6::Zero(), Vec6::Zero()), env.current_load) < kSameLoadRoundOffRel);
 }
 
 TEST_CASE("environment force: linearised it is the frequency domain's model", "[timedomain][wind]") {
@@ -77,13 +88,13 @@ TEST_CASE("environment force: linearised it is the frequency domain's model", "[
     // second order: F(U + u) = F (1 + u/U)^2 exactly at a fixed incidence
     const double u = 3.0;
     const EnvironmentForce gusty(env, o, constant_gust(u));
-    CHECK(rel_err(gusty.wind(0, zero, zero), Vec6(env.wind_load * std::pow(1 + u / U, 2))) < 1e-12);
+    CHECK(rel_err(gusty.wind(0, zero, zero), Vec6(env.wind_load * std::pow(1 + u / U, 2))) < kSameLoadRoundOffRel);
     // default: Isherwood has no roll column, so the roll moment stays at the mean speed's
     REQUIRE_FALSE(env.load_case.wind_coefficients.has_roll());
     const EnvironmentForce by_default(env, EnvironmentForceOptions{}, constant_gust(u));
     Vec6 expected = env.wind_load * std::pow(1 + u / U, 2);
     expected[3] = env.wind_load[3];
-    CHECK(rel_err(by_default.wind(0, zero, zero), expected) < 1e-12);
+    CHECK(rel_err(by_default.wind(0, zero, zero), expected) < kSameLoadRoundOffRel);
     // a table with a roll column: the gusts act on roll too (the quadratic law in every mode)
     response::EnvironmentSetup with_roll = env;
     auto& table = with_roll.load_case.wind_coefficients;
@@ -92,8 +103,8 @@ TEST_CASE("environment force: linearised it is the frequency domain's model", "[
     with_roll.wind_load = environment::coefficient_load(environment::Medium::wind, table, env.ship, U,
                                                         env.load_case.wind.direction_rad);
     const EnvironmentForce tabulated(with_roll, EnvironmentForceOptions{}, constant_gust(u));
-    CHECK(rel_err(tabulated.wind(0, zero, zero), Vec6(with_roll.wind_load * std::pow(1 + u / U, 2))) < 1e-12);
-    CHECK(with_roll.wind_load[3] != Approx(env.wind_load[3]).epsilon(0.01));  // the roll column matters
+    CHECK(rel_err(tabulated.wind(0, zero, zero), Vec6(with_roll.wind_load * std::pow(1 + u / U, 2))) < kSameLoadRoundOffRel);
+    CHECK(with_roll.wind_load[3] != Approx(env.wind_load[3]).epsilon(kRollColumnDiffersRel));  // the roll column matters
   }
   SECTION("yaw: the coefficient slope stiffness of response plus the load turning with the ship") {
     const EnvironmentForce f(env);
@@ -132,7 +143,7 @@ TEST_CASE("environment force: linearised it is the frequency domain's model", "[
     INFO("aerodynamic damping\n" << b_wind << "\ncoefficient_damping\n" << b_aero);
     CHECK((b_wind - b_aero).norm() < kDerivativeRelTol * b_aero.norm());
     // beam wind: sway damping about 2 F2 / U (the incidence change adds a little)
-    CHECK(b_wind(1, 1) == Approx(2 * std::abs(env.wind_load[1]) / U).epsilon(0.1));
+    CHECK(b_wind(1, 1) == Approx(2 * std::abs(env.wind_load[1]) / U).epsilon(kBeamWindDampingRel));
   }
 }
 

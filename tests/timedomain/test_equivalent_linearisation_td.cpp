@@ -16,6 +16,22 @@
 using namespace moorspec;
 using namespace moorspec::timedomain;
 
+namespace {
+// Tolerances, each with where it comes from (measured: build/test_equivalent_linearisation_td -s,
+// 2026-12-25; docs/linearisation.md §7-8).
+/// Mean |error| of the equivalent element stds against the time domain: measured 2.45 % (tangent
+/// 15.06 %; docs/linearisation.md §7 says 3.0 % and 15.5 %); a 20-minute record scatters the stds
+/// by ~2-3 %, so 6 % is about two scatters.
+constexpr double kEquivalentStdMeanErrorRel = 0.06;
+/// The worst element: measured 5.9 % (docs/linearisation.md §7: 8.2 %, fender G); 15 % not derived.
+constexpr double kEquivalentStdWorstErrorRel = 0.15;
+/// Line mean 10-minute maxima through the element laws: requirement fixed before the first run
+/// (15 %; two intervals per element scatter each mean maximum by ~5-8 %); measured 2.0 %.
+constexpr double kElementLawLineMaximaRel = 0.15;
+/// Fender maxima not low on average by more than this (the same requirement; measured +32.8 %, high).
+constexpr double kElementLawFenderLowRel = 0.10;
+}  // namespace
+
 TEST_CASE("equivalent linearisation: fender and line stds against the non-linear time domain", "[timedomain][linearisation]") {
   Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
   set_lengths_from_pretension(design);
@@ -58,8 +74,8 @@ TEST_CASE("equivalent linearisation: fender and line stds against the non-linear
                                                      << " %; worst equivalent " << 100 * worst_eq << " %");
   CHECK(n >= 10);
   CHECK(err_eq < err_tan);
-  CHECK(err_eq < 0.06);     // measured 3.0 % (tangent 15.5 %); a 20-minute record scatters the stds by ~2-3 %
-  CHECK(worst_eq < 0.15);  // measured 8.2 % (fender G)
+  CHECK(err_eq < kEquivalentStdMeanErrorRel);
+  CHECK(worst_eq < kEquivalentStdWorstErrorRel);
   WARN("element std errors vs TD: tangent " << 100 * err_tan << " %, equivalent " << 100 * err_eq << " %, worst eq "
                                             << 100 * worst_eq << " %");
 
@@ -100,8 +116,8 @@ TEST_CASE("equivalent linearisation: fender and line stds against the non-linear
   INFO("line mean-max |error|: gaussian " << 100 * line_err_gauss << " %, element law " << 100 * line_err_law
                                           << " %; fender mean signed error, element law " << 100 * fender_signed_law << " %");
   CHECK(line_err_law < line_err_gauss);
-  CHECK(line_err_law < 0.15);
-  CHECK(fender_signed_law > -0.10);
+  CHECK(line_err_law < kElementLawLineMaximaRel);
+  CHECK(fender_signed_law > -kElementLawFenderLowRel);
   WARN("line mean-max |error| vs TD: gaussian " << 100 * line_err_gauss << " %, element law " << 100 * line_err_law
                                                 << " %; fenders element law " << 100 * fender_signed_law << " % (signed)");
 }

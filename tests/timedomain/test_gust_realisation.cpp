@@ -17,6 +17,17 @@ using namespace moorspec::timedomain;
 namespace {
 // Seed means: 3 standard errors (99.7 % two-sided for a Gaussian mean).
 constexpr double kStandardErrorsCovered = 3.0;
+/// dw = w_max / N with N = ceil(w_max T / 2 pi) lies within 1/N = dw / w_max (relative) of 2 pi / T;
+/// with the default w_max = 1 rad/s that is dw's value in rad/s, taken twice as a margin (the
+/// assertion passes dw itself as the relative bound: dimensionally right only for w_max = 1 rad/s).
+/// Measured 8.2e-4 against 3.0e-3.
+constexpr double kStepCeilingMarginFactor = 2.0;
+/// |sqrt(1 + x) - 1| <= |x| / 2 only to first order: 1 % added for the second-order term at the
+/// covered x (3 standard errors of a few %), not derived (measured: the std at 1.2 % of its bound).
+constexpr double kSqrtFirstOrderMargin = 1.01;
+/// The closed form of the variance error on a white band against the trapezoid of a constant:
+/// round-off only (measured exactly 0, build/test_gust_realisation -s, 2026-12-25).
+constexpr double kWhiteBandRoundOffRel = 1e-12;
 
 environment::GustSpectrum spectrum(environment::GustSpectrumKind kind, double u10) {
   environment::GustSpectrum g;
@@ -43,7 +54,7 @@ TEST_CASE("gust realisation: its variance is the band's m0 within the grid's Rie
     INFO(environment::gust_spectrum_name(kind) << ": realisation " << r.realisation_variance() << ", band "
                                                << r.band_variance() << " m^2/s^2, " << r.components() << " components");
     // dw = 2 pi / duration, N = w_max / dw
-    CHECK(r.frequency_step_rad_s() == Approx(2 * units::pi / o.duration_s).epsilon(2 * r.frequency_step_rad_s()));
+    CHECK(r.frequency_step_rad_s() == Approx(2 * units::pi / o.duration_s).epsilon(kStepCeilingMarginFactor * r.frequency_step_rad_s()));
     CHECK(r.max_frequency_rad_s() == o.max_frequency_rad_s);
     // The three spectra decrease monotonically in w (density(0) is 0 by convention: the limit 0+): |sum S(w_i) dw - int S| <= dw (S(0) - S(w_max))
     // for one point anywhere in each bin.
@@ -99,7 +110,7 @@ TEST_CASE("gust realisation: record std and spectrum match the gust spectrum ove
                           << "), standard error of the seed mean " << se << " (" << 100 * se / m0 << " %)");
   CHECK(std::abs(mean_variance - expected) < kStandardErrorsCovered * se);
   // the std itself: half the relative error of the variance
-  CHECK(std::abs(std::sqrt(mean_variance) / std::sqrt(expected) - 1) < kStandardErrorsCovered * 0.5 * se / expected * 1.01);
+  CHECK(std::abs(std::sqrt(mean_variance) / std::sqrt(expected) - 1) < kStandardErrorsCovered * 0.5 * se / expected * kSqrtFirstOrderMargin);
   for (std::size_t b = 0; b < bands.size(); ++b) {
     double mean = 0, var = 0;
     for (double v : band_values[b]) mean += v / seeds;
@@ -119,7 +130,7 @@ TEST_CASE("gust realisation: record std and spectrum match the gust spectrum ove
 TEST_CASE("gust realisation: the variance error formula on a band-limited white spectrum", "[timedomain][wind]") {
   // S = s0 on [0, B]: int S^2 = s0^2 B, m0 = s0 B, so rel SE = sqrt(4 pi / (T B)).
   Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(101, 0.0, 0.5), s = Eigen::VectorXd::Constant(101, 2.0);
-  CHECK(variance_relative_standard_error(w, s, 1000.0) == Approx(std::sqrt(4 * units::pi / (1000.0 * 0.5))).epsilon(1e-12));
+  CHECK(variance_relative_standard_error(w, s, 1000.0) == Approx(std::sqrt(4 * units::pi / (1000.0 * 0.5))).epsilon(kWhiteBandRoundOffRel));
 }
 
 TEST_CASE("gust realisation: bad options are input errors", "[timedomain][wind]") {

@@ -13,6 +13,17 @@ using namespace moorspec;
 using namespace moorspec::timedomain;
 
 namespace {
+// Tolerances, each with where it comes from (measured: build/test_retardation -s, 2026-12-25).
+/// The closed-form cosine transform of the piecewise-linear B against a 400 000-point midpoint rule:
+/// the midpoint rule's O(h^2 t^2) error at t = 60 s (h = top / 4e5), relative to K_ii(0) (measured
+/// 9.5e-12); 1e-6 not derived.
+constexpr double kMidpointRuleOfKernelRel = 1e-6;
+/// The 60 s, 0.1 s kernel's reconstruction of B and A, relative to the diagonal scale: measured
+/// B 3.1 %, A 5.2 % (as the table of docs/timedomain.md; the comment in the test says 6.5 %), B
+/// worst at 150 s where the memory truncates the slow tail; 5 % and 10 % not derived.
+constexpr double kKernelDampingReconstructionRel = 0.05;
+constexpr double kKernelAddedMassReconstructionRel = 0.10;
+
 const HydroDatabase& laden_database() {
   static const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
   return db;
@@ -44,7 +55,7 @@ TEST_CASE("retardation: closed form equals fine midpoint quadrature of the piece
       }
       const double expected = 2.0 / units::pi * sum;
       const double scale = std::abs(retardation_at(db, T, 0.0, 1.5)(i, i));
-      CHECK(std::abs(r(i, i) - expected) < 1e-6 * scale);
+      CHECK(std::abs(r(i, i) - expected) < kMidpointRuleOfKernelRel * scale);
     }
   }
 }
@@ -63,8 +74,8 @@ TEST_CASE("retardation: the sampled kernel recovers the database's B(w) and A(w)
   for (int i = 0; i < 6; ++i) INFO(kModeNames[i] << ": B " << e.damping_error_per_mode[i] << " A " << e.added_mass_error_per_mode[i]);
   // measured (docs/timedomain.md): B 3.1 %, A 6.5 % of the diagonal scale, worst at the lowest
   // frequency (150 s: the 60 s memory truncates the slow tail); a 20 s kernel must be clearly worse
-  CHECK(e.max_damping_error < 0.05);
-  CHECK(e.max_added_mass_error < 0.10);
+  CHECK(e.max_damping_error < kKernelDampingReconstructionRel);
+  CHECK(e.max_added_mass_error < kKernelAddedMassReconstructionRel);
   RetardationOptions short_memory = o;
   short_memory.memory_s = 20.0;
   const ReconstructionError e20 = check_reconstruction(make_retardation_kernel(db, T, short_memory), db, T);

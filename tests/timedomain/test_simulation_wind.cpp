@@ -16,6 +16,10 @@ using namespace moorspec::timedomain;
 
 namespace {
 constexpr double kStandardErrorsCovered = 3.0;  // 99.7 % two-sided for a Gaussian mean
+/// The gust band cut at 1 against 3 rad/s, same seeds: the harmonics above 1 rad/s in the response
+/// std, held to a third of the 3 % sampling error of the seed mean (measured at most 0.07 %;
+/// 0.065 % on 2026-12-25, build/test_simulation_wind -s).
+constexpr double kGustBandCutResidualRel = 1e-2;
 
 struct Run {
   std::vector<std::string> names;
@@ -125,7 +129,7 @@ TEST_CASE("simulation: the gust band's cut at 1 rad/s is converged", "[timedomai
     if (!(n == "sway" || n == "yaw" || n == "line 3" || n == "line 12")) continue;
     for (std::size_t s = 0; s < 2; ++s) {
       INFO(n << " seed " << s + 1 << ": to 1 rad/s " << low.td_std[q][s] << ", to 3 rad/s " << high.td_std[q][s]);
-      CHECK(std::abs(high.td_std[q][s] / low.td_std[q][s] - 1) < 1e-2);
+      CHECK(std::abs(high.td_std[q][s] / low.td_std[q][s] - 1) < kGustBandCutResidualRel);
     }
   }
 }

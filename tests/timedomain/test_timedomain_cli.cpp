@@ -15,6 +15,21 @@ using namespace moorspec;
 
 namespace {
 
+// Tolerances, each with where it comes from (measured: build/test_timedomain_cli -s, 2026-12-25).
+/// simulate's statistics against compare's of the CSV it wrote: the CSV holds 9 significant
+/// digits, so the two differ by their rounding (measured 1.7e-8); 1e-6 not derived.
+constexpr double kCsvRoundTripRel = 1e-6;
+/// The std of a 1200 s sine record (0.45 rad/s, 85.9 periods, printed with 6 digits) against
+/// amplitude / sqrt(2): the non-integer number of periods and the printing (measured 2.6e-4);
+/// 1 % not derived.
+constexpr double kFiniteSineRecordStdRel = 0.01;
+/// Mean wind and current loads: the same statics computed and printed by both commands (measured
+/// exactly equal).
+constexpr double kSameStaticsPrintedRel = 1e-9;
+/// The time domain's applied mean sway wind load against the statics': E(U + u)^2 = U^2 + sigma_u^2
+/// plus the record mean of u over 1400 s, "a few %" (measured 8.0 %); 15 % not derived.
+constexpr double kGustMeanLoadShiftRel = 0.15;
+
 const std::string kCase = " --hs 0.3 --tp 14 --gamma 5 --direction 189 --loading 100 --no-drift";
 
 std::string design() { return test::source_path("designs/withnell-bay/design.json"); }
@@ -56,9 +71,9 @@ TEST_CASE("simulate writes a series that compare reads back with the same statis
   const auto cmp = nlohmann::json::parse(out);
   // the record's statistics are the same computed by either command (CSV has 9 digits)
   CHECK(cmp["lines"][2]["time_domain"]["mean_max_10min_t"].get<double>() ==
-        Approx(sim["lines"][2]["mean_max_10min_t"].get<double>()).epsilon(1e-6));
+        Approx(sim["lines"][2]["mean_max_10min_t"].get<double>()).epsilon(kCsvRoundTripRel));
   CHECK(cmp["motions"]["roll"]["time_domain"]["std"].get<double>() ==
-        Approx(sim["motions"]["roll"]["std"].get<double>()).epsilon(1e-6));
+        Approx(sim["motions"]["roll"]["std"].get<double>()).epsilon(kCsvRoundTripRel));
   CHECK(cmp["lines"][2]["frequency_domain"]["std"].get<double>() > 0);
   CHECK(cmp["lines"][2]["spectra"]["welch"].size() == cmp["lines"][2]["spectra"]["omega_rad_s"].size());
   std::remove(csv.c_str());
@@ -73,9 +88,9 @@ TEST_CASE("compare reads another tool's record through a mapping file", "[timedo
   REQUIRE(test::run_cli("compare " + design() + kCase + " --timeseries " + csv + " --map " + map + " --json", &out, &err) == 0);
   const auto j = nlohmann::json::parse(out);
   // surge column = 0.1 * 1 * sin(...) cm: std 0.1/sqrt(2) cm = 7.07e-4 m
-  CHECK(j["motions"]["surge"]["time_domain"]["std"].get<double>() == Approx(0.1 / std::sqrt(2.0) * 0.01).epsilon(0.01));
+  CHECK(j["motions"]["surge"]["time_domain"]["std"].get<double>() == Approx(0.1 / std::sqrt(2.0) * 0.01).epsilon(kFiniteSineRecordStdRel));
   CHECK(j["lines"][0]["name"] == "line 3");
-  CHECK(j["lines"][0]["time_domain"]["std_t"].get<double>() == Approx(0.2 / std::sqrt(2.0)).epsilon(0.01));
+  CHECK(j["lines"][0]["time_domain"]["std_t"].get<double>() == Approx(0.2 / std::sqrt(2.0)).epsilon(kFiniteSineRecordStdRel));
 }
 
 TEST_CASE("simulate and compare: bad input exits 2 with a clear message", "[timedomain][cli]") {
@@ -131,14 +146,14 @@ TEST_CASE("simulate takes the wind and current of response (sea-state file and o
   CHECK(td["current"] == true);
   // the statics' mean loads are response's (same options, same case)
   for (const char* mode : {"surge_kN", "sway_kN", "yaw_kNm"}) {
-    CHECK(td["mean_wind_load"][mode].get<double>() == Approx(fd["mean_wind_load"][mode].get<double>()).epsilon(1e-9));
-    CHECK(td["mean_current_load"][mode].get<double>() == Approx(fd["mean_current_load"][mode].get<double>()).epsilon(1e-9));
+    CHECK(td["mean_wind_load"][mode].get<double>() == Approx(fd["mean_wind_load"][mode].get<double>()).epsilon(kSameStaticsPrintedRel));
+    CHECK(td["mean_current_load"][mode].get<double>() == Approx(fd["mean_current_load"][mode].get<double>()).epsilon(kSameStaticsPrintedRel));
   }
   // what the time domain applied: the quadratic law's mean is within the gusts' effect of the
   // statics' (E (U + u)^2 = U^2 + sigma_u^2 plus the record mean of u, a few % over 1400 s)
   const double applied = td["time_domain"]["mean_wind_load"]["sway_kN"].get<double>();
   const double statics = fd["mean_wind_load"]["sway_kN"].get<double>();
-  CHECK(std::abs(applied / statics - 1) < 0.15);
+  CHECK(std::abs(applied / statics - 1) < kGustMeanLoadShiftRel);
   CHECK(td["time_domain"]["gust_realisation"]["components"].get<int>() > 100);
   CHECK(td["time_domain"]["wind_relative_velocity"] == true);
   // bad input: the checks of response
