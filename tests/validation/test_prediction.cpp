@@ -9,6 +9,23 @@ using namespace moorspec;
 using namespace moorspec::validation;
 
 namespace {
+// Tolerances, each with where it comes from (measured: build/test_prediction -s, 2026-12-25).
+/// jonswap_tm01_over_tp: a 6000-interval trapezoid to 12 wp plus the analytic omega^-5 tail,
+/// against the Pierson-Moskowitz closed form (measured 2.4e-8); 1e-4 not derived.
+constexpr double kTm01TrapezoidRel = 1e-4;
+/// The report's Tm 14.0 s and Tp 16.8 s (8.1), each printed to 0.1 s: half a unit in each moves
+/// their ratio 0.8333 by up to +-0.0055; measured 3.3e-4 off 0.834.
+constexpr double kReportTm01OverTpAbs = 0.005;
+/// 15 wrapped-normal headings against 41: group maxima "within 1 %", the test's requirement
+/// (measured 0.75 %).
+constexpr double kSpreadingHeadingsRel = 0.01;
+/// The variance of 64 x 600 s records of a ~14 s process against the spectrum's: the estimate's own
+/// scatter is a few per cent (measured 3.7 % Gaussian, 3.8 % element law); 8 % not derived.
+constexpr double kRecordVarianceScatterRel = 0.08;
+/// The element-law records' mean: 64 x 600 s with the slow drift (periods ~ 100 s) scatters by
+/// ~ sigma / sqrt(400) = 0.05 sigma; three of that, in stds (measured 0.0014).
+constexpr double kRecordMeanScatterStd = 0.15;
+
 const Campaign& campaign() {
   static const Campaign c = read_campaign(test::source_path("designs/withnell-bay/campaign-1996.json"));
   return c;
@@ -23,10 +40,10 @@ const Period& period(const std::string& id) {
 TEST_CASE("Tm01 / Tp of JONSWAP: Pierson-Moskowitz analytic limit, gamma 3.3") {
   // PM: m0/m1 = Tp Gamma(5/4)^-1 ... Tm01/Tp = (5/4)^(-1/4) / Gamma(3/4) = 0.7718 (analytic).
   const double pm = std::pow(1.25, -0.25) / std::tgamma(0.75);
-  CHECK(jonswap_tm01_over_tp(1.0) == Approx(pm).epsilon(1e-4));
+  CHECK(jonswap_tm01_over_tp(1.0) == Approx(pm).epsilon(kTm01TrapezoidRel));
   const double r = jonswap_tm01_over_tp(3.3);
   CHECK(r > pm);
-  CHECK(r == Approx(0.834).margin(0.005));  // Tm 14.0 s <-> Tp 16.8 s of report 8.1
+  CHECK(r == Approx(0.834).margin(kReportTm01OverTpAbs));  // Tm 14.0 s <-> Tp 16.8 s of report 8.1
 }
 
 TEST_CASE("wrapped-normal spreading: 15 headings converged against 41 (group maxima within 1 %)") {
@@ -39,7 +56,7 @@ TEST_CASE("wrapped-normal spreading: 15 headings converged against 41 (group max
   double worst = 0;
   for (const auto& l : pa.lines) worst = std::max(worst, std::abs(l.max_mean_N / pb.find(l.id)->max_mean_N - 1.0));
   INFO("worst line difference " << worst);
-  CHECK(worst < 0.01);
+  CHECK(worst < kSpreadingHeadingsRel);
 }
 
 TEST_CASE("simulated line records have the response spectra's variance; the sampling correction is bounded") {
@@ -62,7 +79,7 @@ TEST_CASE("simulated line records have the response spectra's variance; the samp
   }
   // 64 x 600 s of a ~14 s process: the variance estimate's own scatter is a few per cent.
   INFO("worst relative variance difference " << worst);
-  CHECK(worst < 0.08);
+  CHECK(worst < kRecordVarianceScatterRel);
   CHECK(q == 16);
 
   PredictionOptions with = o;
@@ -120,8 +137,8 @@ TEST_CASE("element-law records: the line's law applied to the Gaussian distance 
   // As the Gaussian records above: the variance estimate's scatter is a few per cent; the mean of
   // 64 x 600 s with the slow drift (periods ~ 100 s) scatters by ~ sigma / sqrt(400) = 0.05 sigma:
   // bound 3 x that. Without the law the variance is 16.6 % off (measured), the mean 0.087 sigma.
-  CHECK(worst_var < 0.08);
-  CHECK(worst_mean < 0.15);
+  CHECK(worst_var < kRecordVarianceScatterRel);
+  CHECK(worst_mean < kRecordMeanScatterStd);
   CHECK(q == 16);
 }
 

@@ -15,6 +15,12 @@ using namespace moorspec;
 using namespace moorspec::validation;
 
 namespace {
+
+/// The baseline's overall bias on a null synthetic campaign (sampling correction on), per seed:
+/// origin not recorded; measured at most 2.6 % over seeds 11-20 (build/test_validation_synthetic
+/// -s, 2026-12-25).
+constexpr double kNullBaselineBiasPct = 5.0;
+
 struct Fixture {
   Campaign base = read_campaign(test::source_path("designs/withnell-bay/campaign-1996.json"));
   CampaignModel model{base, test::source_path("hydro")};
@@ -51,7 +57,7 @@ TEST_CASE("null synthetic campaigns: no significant cause in at least 90 % of se
     WARN("null seed " << seed << ": top " << candidate_spec(r.diagnosis.front().cause).name << " p "
                       << r.diagnosis.front().p_value << (r.diagnosis.front().significant ? " ALARM" : ""));
     // The sampling correction makes the baseline unbiased against its own simulated statistics.
-    CHECK(std::abs(r.errors_baseline.max_10min.overall.bias_pct) < 5.0);
+    CHECK(std::abs(r.errors_baseline.max_10min.overall.bias_pct) < kNullBaselineBiasPct);
   }
   CHECK(alarms * 10 <= seeds);
 }
