@@ -28,9 +28,9 @@ constexpr double kCurveRootReactionRel = 1e-9;
 /// force_tolerance_N = 0.5 N per component (StaticOptions), a few um of deflection on the stiff
 /// rising branches; measured 3.6e-15 m (the symmetric Newton keeps the symmetry). 2 mm not derived.
 constexpr double kSymmetricFenderDeflectionAbs_m = 2e-3;
-/// Continuation steps: deflection never falls along the loading path, to the statics' step
-/// tolerance (step_tolerance_m = 1e-9, StaticOptions); measured: the smallest rise per 100 kN step
-/// is 2.5 mm, so the allowance is never used.
+/// Continuation steps: deflection never falls along the loading path. Origin not recorded: the
+/// number equals the statics' step tolerance (step_tolerance_m = 1e-9, StaticOptions); measured:
+/// the smallest rise per 100 kN step is 2.5 mm, so the allowance is never used.
 constexpr double kLoadPathStepAbs_m = 1e-9;
 /// On the plateau each fender carries the tabulated 800 kN: flat segment evaluated at the
 /// equilibrium, round-off only (measured 1.1e-16).
