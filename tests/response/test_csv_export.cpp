@@ -134,8 +134,8 @@ TEST_CASE("spectra CSV: both bands, SI units, and the trapezoidal m0 of each col
 
 TEST_CASE("spectra CSV of a swell and a wind sea: each system's columns, and they sum to the total") {
   // Independent wave systems: S_q = sum_s S_q,s at every frequency (SystemContribution), so the
-  // per-system columns add up to the total column to the file's 9 significant digits.
-  constexpr double kNineDigitSumRel = 1e-8;  // 9 significant digits per cell, two or three cells
+  // per-system columns add up to the total column to the file's 9 significant digits
+  // (kNineDigitsRel: three printed cells; measured 6.5e-9 on 2026-12-25).
   CaseRequest q;
   q.design_path = test::source_path("designs/product-tanker/design.json");
   q.hydro = test::source_path("designs/product-tanker/hydro");
@@ -169,5 +169,5 @@ TEST_CASE("spectra CSV of a swell and a wind sea: each system's columns, and the
   }
   INFO("worst relative |swell + wind sea - total| " << worst);
   CHECK(compared > 50);
-  CHECK(worst < kNineDigitSumRel);
+  CHECK(worst < kNineDigitsRel);
 }
