@@ -133,3 +133,60 @@ TEST_CASE("simulation: the gust band's cut at 1 rad/s is converged", "[timedomai
     }
   }
 }
+
+TEST_CASE("simulation: the default step 0.1 s is converged with wind, gusts and current", "[timedomain][wind]") {
+  // As the wave-only step test (test_cummins): the same seed at 0.25, 0.1 and 0.05 s, non-linear
+  // mooring with fender friction, now with the December 1 wind (11.6 m/s across the ship, Harris-DNV
+  // gusts, relative-velocity aerodynamic damping) and a 0.3 m/s current on a 0.8 m swell. The
+  // environment forces are evaluated each step from the ship's velocity (EnvironmentForce), so
+  // they enter the integrator's error like the mooring does.
+  /// Line-tension change from 0.1 to 0.05 s over the line std: the step residual; the wave-only
+  /// bound of test_cummins (2 %, not derived; measured here 0.18 % on 2026-12-25, 1.2 % from 0.25
+  /// to 0.1 s; wave-only 0.15 %).
+  constexpr double kWindTimeStepResidualOfStd = 0.02;
+  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
+  set_lengths_from_pretension(design);
+  const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
+  BerthCondition condition;
+  condition.water_level_m = 1.3;
+  condition.loading_pct = 100.0;
+  const auto sea = waves::sea_state_from_parameters(0.8, 14, 3.3, 192, "none");
+  Eigen::MatrixXd previous;
+  std::vector<double> change;
+  for (double dt : {0.25, 0.1, 0.05}) {
+    SimulationOptions o;
+    o.response.low_frequency = false;
+    o.response.environment.wind.speed_m_s = 11.6;
+    o.response.environment.wind.direction_rad = units::to_rad(273.0);
+    o.response.environment.wind.spectrum = environment::GustSpectrumKind::harris_dnv;
+    o.response.environment.current.speed_m_s = 0.3;
+    o.response.environment.current.direction_rad = units::to_rad(200.0);
+    o.environment.wind_relative_velocity = true;
+    o.integration.time_step_s = dt;
+    o.integration.transient_s = 0;
+    o.integration.duration_s = 600;
+    o.integration.ramp_s = 50;
+    o.statistics.interval_s = 250;  // only the record is compared here
+    o.waves.seed = 3;
+    const SimulationResult r = simulate_case(design, condition, db, sea, o);
+    std::vector<int> lines;
+    for (std::size_t q = 0; q < r.quantities.size(); ++q)
+      if (r.quantities[q].quantity.kind == response::QuantityKind::line) lines.push_back(static_cast<int>(q));
+    REQUIRE(lines.size() == 16);
+    Eigen::MatrixXd tensions(r.quantities[static_cast<std::size_t>(lines[0])].series.size(), 16);
+    for (int l = 0; l < 16; ++l) tensions.col(l) = r.quantities[static_cast<std::size_t>(lines[static_cast<std::size_t>(l)])].series;
+    if (previous.size()) {
+      REQUIRE(previous.rows() == tensions.rows());  // same output step whatever the time step
+      double worst = 0;
+      for (int l = 0; l < 16; ++l) {
+        const double sd = std::sqrt((tensions.col(l).array() - tensions.col(l).mean()).square().mean());
+        worst = std::max(worst, (tensions.col(l) - previous.col(l)).cwiseAbs().maxCoeff() / sd);
+      }
+      change.push_back(worst);
+    }
+    previous = tensions;
+  }
+  WARN("wind, gusts and current: line-tension change / std, 0.25 -> 0.1 s: " << change[0] << ", 0.1 -> 0.05 s: " << change[1]);
+  CHECK(change[1] < kWindTimeStepResidualOfStd);
+  CHECK(change[1] < change[0]);
+}
