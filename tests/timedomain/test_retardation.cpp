@@ -19,7 +19,7 @@ namespace {
 /// 9.5e-12); 1e-6 not derived.
 constexpr double kMidpointRuleOfKernelRel = 1e-6;
 /// The 60 s, 0.1 s kernel's reconstruction of B and A, relative to the diagonal scale: measured
-/// B 3.1 %, A 5.2 % (as the table of docs/timedomain.md; the comment in the test says 6.5 %), B
+/// B 3.1 %, A 5.2 % (as the table of docs/timedomain.md), B
 /// worst at 150 s where the memory truncates the slow tail; 5 % and 10 % not derived.
 constexpr double kKernelDampingReconstructionRel = 0.05;
 constexpr double kKernelAddedMassReconstructionRel = 0.10;
@@ -72,7 +72,7 @@ TEST_CASE("retardation: the sampled kernel recovers the database's B(w) and A(w)
   INFO("max B error " << e.max_damping_error << " at " << e.worst_omega_rad_s << " rad/s, max A error "
                       << e.max_added_mass_error);
   for (int i = 0; i < 6; ++i) INFO(kModeNames[i] << ": B " << e.damping_error_per_mode[i] << " A " << e.added_mass_error_per_mode[i]);
-  // measured (docs/timedomain.md): B 3.1 %, A 6.5 % of the diagonal scale, worst at the lowest
+  // measured (docs/timedomain.md): B 3.1 %, A 5.2 % of the diagonal scale, worst at the lowest
   // frequency (150 s: the 60 s memory truncates the slow tail); a 20 s kernel must be clearly worse
   CHECK(e.max_damping_error < kKernelDampingReconstructionRel);
   CHECK(e.max_added_mass_error < kKernelAddedMassReconstructionRel);
