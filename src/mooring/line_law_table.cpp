@@ -61,6 +61,7 @@ LineLawTable::LineLawTable(const MooringLine& line, double tolerance_mbl, double
     self(self, a, m, depth + 1);
     self(self, m, b, depth + 1);
   };
+  breakpoint_count_ = line_.law_breakpoints(breakpoints_m_);
   std::array<double, 3> previous = node(0.0);
   if (!(previous[2] > 0.0) || !std::isfinite(previous[2]))
     throw std::invalid_argument("LineLawTable: line " + std::to_string(line.id) + " has no finite stiffness at zero tension");
@@ -72,13 +73,33 @@ LineLawTable::LineLawTable(const MooringLine& line, double tolerance_mbl, double
   }
 }
 
-double LineLawTable::tension(double distance_m) const {
-  if (distance_m <= distance_m_.front()) return 0.0;  // slack: the unstretched length
-  if (distance_m >= distance_m_.back()) return line_.tension(distance_m);
+double LineLawTable::tension(double distance_m, double* dtension_ddistance) const {
+  if (distance_m <= distance_m_.front()) {  // slack: the unstretched length
+    if (dtension_ddistance) *dtension_ddistance = 0.0;
+    return 0.0;
+  }
+  if (distance_m >= distance_m_.back()) return line_.tension(distance_m, dtension_ddistance);
   const std::size_t j =
       static_cast<std::size_t>(std::upper_bound(distance_m_.begin(), distance_m_.end(), distance_m) - distance_m_.begin()) - 1;
-  return hermite(distance_m_[j], distance_m_[j + 1], tension_N_[j], tension_N_[j + 1], slope_N_m_[j], slope_N_m_[j + 1],
-                 distance_m);
+  const double t = hermite(distance_m_[j], distance_m_[j + 1], tension_N_[j], tension_N_[j + 1], slope_N_m_[j],
+                           slope_N_m_[j + 1], distance_m);
+  // The stiffness at the interpolated tension, not the interpolant's derivative: see the header.
+  if (dtension_ddistance) *dtension_ddistance = tension_slope(line_, t);
+  return t;
+}
+
+GaussianLinearisation LineLawTable::expected_tension(double mean_distance_m, double distance_std_m) const {
+  return gaussian_linearisation([this](double d, double* k) { return tension(d, k); }, mean_distance_m, distance_std_m,
+                                distance_m_.front(), breakpoints_m_, breakpoint_count_);
+}
+
+bool LineLawTable::tabulates(const MooringLine& line) const {
+  if (distance_m_.empty() || line.segments.size() != line_.segments.size()) return false;
+  for (std::size_t s = 0; s < line.segments.size(); ++s)
+    if (line.segments[s].type != line_.segments[s].type ||
+        line.segments[s].unstretched_length_m != line_.segments[s].unstretched_length_m)
+      return false;
+  return true;
 }
 
 }  // namespace moorspec

@@ -173,15 +173,20 @@ double MooringLine::tension_from(double distance_m, double tension_guess_N, doub
   return t;
 }
 
-GaussianLinearisation MooringLine::expected_tension(double mean_distance_m, double distance_std_m) const {
-  // Breakpoints: the distances at which a segment's table has a knot (its tension there), where
-  // the tangent stiffness has a kink in its slope.
-  double knots[62];
+std::size_t MooringLine::law_breakpoints(double (&knots)[kMaxLawBreakpoints]) const {
   std::size_t n = 0;
   for (const auto& s : segments)
     for (double t : s.type->strain_of_tension.x())
-      if (t > 0 && n < 62) knots[n++] = stretched_length(t);
+      if (t > 0 && n < kMaxLawBreakpoints) knots[n++] = stretched_length(t);
   std::sort(knots, knots + n);
+  return n;
+}
+
+GaussianLinearisation MooringLine::expected_tension(double mean_distance_m, double distance_std_m) const {
+  // Breakpoints: the distances at which a segment's table has a knot (its tension there), where
+  // the tangent stiffness has a kink in its slope.
+  double knots[kMaxLawBreakpoints];
+  const std::size_t n = law_breakpoints(knots);
   return gaussian_linearisation([this](double d, double* k) { return tension(d, k); }, mean_distance_m, distance_std_m,
                                 unstretched_length_m(), knots, n);
 }

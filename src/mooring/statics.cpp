@@ -123,11 +123,27 @@ Vec3 MooringModel::fairlead_ship_frame(int i) const {
   return Vec3(f.x() - loading_.lcg_m, f.y(), f.z() - loading_.kg_m);
 }
 
+namespace {
+
+/// Fairlead-hook distance [m] of line i at the generalised displacement u, the geometry of
+/// line_states without the line's law (which, under an element std, is a Gaussian expectation:
+/// check_line_lengths needs only the distance).
+double line_distance_m(const MooringModel& model, std::size_t i, const Eigen::VectorXd& u) {
+  const MooringLine& line = model.lines()[i];
+  const Vec3 fairlead = model.reference_cog_m() + u.head<3>() +
+                        rotation_matrix(u[3], u[4], u[5]) * model.fairlead_ship_frame(static_cast<int>(i));
+  const Vec3 hook = model.design().jetty.dolphins[line.dolphin_index].hook_position_m +
+                    horizontal_embedding() * u.segment<2>(6 + 2 * line.dolphin_index);
+  return (hook - fairlead).norm();
+}
+
+}  // namespace
+
 void MooringModel::check_line_lengths(const Eigen::VectorXd* u) const {
-  const std::vector<LineState> states = line_states(u ? *u : Eigen::VectorXd::Zero(dof_count()));
+  const Eigen::VectorXd u0 = u ? *u : Eigen::VectorXd::Zero(dof_count());
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const MooringLine& line = lines_[i];
-    const double distance = states[i].distance_m;
+    const double distance = line_distance_m(*this, i, u0);
     const double l0 = line.unstretched_length_m();
     if (l0 <= 0) continue;  // not yet set (pretension inverse problem pending)
     const double strain = distance / l0 - 1.0;
@@ -152,14 +168,36 @@ void MooringModel::set_element_std(ElementMotionStd e) {
   check(e.line_distance_m, lines_.size(), "line distance");
   check(e.fender_deflection_m, design_->jetty.fenders.size(), "fender deflection");
   element_std_ = std::move(e);
+  // Tabulate once what the expectations will evaluate ~130 times per line and statics iteration
+  // (issue 9: a Newton solve over the segments at each quadrature node was 37 % of an optimiser
+  // evaluation). Tables of unchanged lines are kept: the passes of a fixed point and the sea states
+  // of one model reuse them.
+  const bool smoothed = std::any_of(element_std_.line_distance_m.begin(), element_std_.line_distance_m.end(),
+                                    [](double s) { return s > 0; });
+  if (!element_std_.tabulated_line_laws || !smoothed) return;
+  if (line_laws_.size() != lines_.size()) line_laws_.assign(lines_.size(), LineLawTable());
+  for (std::size_t i = 0; i < lines_.size(); ++i)
+    if (!line_laws_[i].tabulates(lines_[i])) line_laws_[i] = LineLawTable(lines_[i]);
+}
+
+const std::vector<LineLawTable>* MooringModel::line_law_tables() const {
+  if (line_laws_.size() != lines_.size() || lines_.empty()) return nullptr;
+  for (std::size_t i = 0; i < lines_.size(); ++i)
+    if (!line_laws_[i].tabulates(lines_[i])) return nullptr;
+  return &line_laws_;
 }
 
 double MooringModel::line_tension(std::size_t i, double distance_m, double* stiffness_N_m) const {
   const double s = i < element_std_.line_distance_m.size() ? element_std_.line_distance_m[i] : 0.0;
   if (!(s > 0)) return lines_[i].tension(distance_m, stiffness_N_m);
-  const GaussianLinearisation g = lines_[i].expected_tension(distance_m, s);
+  // The table when set_element_std built it and the line still has its segments (lines() may have
+  // changed them since): otherwise the Newton law, which is always right.
+  const bool table = element_std_.tabulated_line_laws && i < line_laws_.size() && line_laws_[i].tabulates(lines_[i]);
+  const GaussianLinearisation g =
+      table ? line_laws_[i].expected_tension(distance_m, s) : lines_[i].expected_tension(distance_m, s);
   if (stiffness_N_m) *stiffness_N_m = g.equivalent_stiffness;
-  return element_std_.expected_forces ? g.expected_force : lines_[i].tension(distance_m);
+  if (element_std_.expected_forces) return g.expected_force;
+  return table ? line_laws_[i].tension(distance_m) : lines_[i].tension(distance_m);
 }
 
 double MooringModel::fender_reaction(std::size_t i, double deflection_m, double* stiffness_N_m) const {

@@ -28,13 +28,28 @@ class LineLawTable {
 
   /// Tension [N] at fairlead-hook distance `distance_m` [m]: 0 when slack (D <= unstretched
   /// length), the Hermite interpolant up to the last node, MooringLine::tension beyond it.
-  double tension(double distance_m) const;
+  /// Optionally dT/dD [N/m] (0 when slack): the line's stiffness 1 / sum L_i strain_i'(T) at the
+  /// interpolated tension, within 4e-10 relative of MooringLine::tension's. (The interpolant's own
+  /// derivative, a power of h less accurate, was within 1.5e-7 and saved a search of each
+  /// segment's table per call, 13 % of an equivalent optimiser evaluation, but a fixed point
+  /// amplifies the stiffness error: fender sigma moved by 1.4e-6 on the product tanker.)
+  double tension(double distance_m, double* dtension_ddistance = nullptr) const;
+  /// Equivalent linearisation of the tabulated law for a Gaussian distance D ~ N(mean, std^2) [m]:
+  /// E[T(D)] [N] and E[dT/dD] [N/m], the quadrature of MooringLine::expected_tension
+  /// (gaussian_linearisation.hpp, the same breakpoints) with the table in place of the Newton
+  /// solve at each node. No allocation.
+  GaussianLinearisation expected_tension(double mean_distance_m, double distance_std_m) const;
+  /// True when `line` has the segments this table was built from (the same line types and
+  /// unstretched lengths): the table is its law.
+  bool tabulates(const MooringLine& line) const;
   /// Number of nodes (for the benchmark and the tests).
   std::size_t size() const { return distance_m_.size(); }
 
  private:
   MooringLine line_;
   std::vector<double> distance_m_, tension_N_, slope_N_m_;
+  double breakpoints_m_[MooringLine::kMaxLawBreakpoints] = {};  // MooringLine::law_breakpoints
+  std::size_t breakpoint_count_ = 0;
 };
 
 }  // namespace moorspec

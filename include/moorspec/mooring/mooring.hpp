@@ -96,6 +96,13 @@ struct MooringLine {
   /// Equivalent linearisation for a Gaussian distance D ~ N(mean, std^2) [m]: E[T(D)] [N] and
   /// E[dT/dD] [N/m] (slack below the unstretched length; gaussian_linearisation.hpp).
   GaussianLinearisation expected_tension(double mean_distance_m, double distance_std_m) const;
+  /// The breakpoints of expected_tension's quadrature: the distances [m] at which a segment's
+  /// table has a knot (the stretched length at its tension), where dT/dD has a kink in its slope;
+  /// ascending, at most kMaxLawBreakpoints (the rest dropped), written to `distances_m`. Returns
+  /// the count. The one definition for every Gaussian expectation of a line's law (the Newton law
+  /// here, LineLawTable::expected_tension). No allocation.
+  static constexpr std::size_t kMaxLawBreakpoints = 62;
+  std::size_t law_breakpoints(double (&distances_m)[kMaxLawBreakpoints]) const;
   /// Total length [m] at tension T (the sum of stretched segment lengths).
   double stretched_length(double tension_N) const;
   /// Smallest MBL of its segments [N].

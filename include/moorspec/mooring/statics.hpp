@@ -15,6 +15,7 @@
 
 #include "moorspec/core/diagnostics.hpp"
 #include "moorspec/mooring/design.hpp"
+#include "moorspec/mooring/line_law_table.hpp"
 
 namespace moorspec {
 
@@ -79,6 +80,10 @@ struct ElementMotionStd {
   std::vector<double> line_distance_m;     ///< per line of the model [m]
   std::vector<double> fender_deflection_m; ///< per fender of the design [m]
   bool expected_forces = true;
+  /// The lines' expectations through a LineLawTable per line (within 1e-10 MBL of the Newton
+  /// law; built by MooringModel::set_element_std and reused while the lines keep their segments)
+  /// instead of a Newton solve per quadrature node; false: the Newton law (for comparison).
+  bool tabulated_line_laws = true;
 };
 
 struct StaticOptions {
@@ -150,9 +155,16 @@ class MooringModel {
   void check_line_lengths(const Eigen::VectorXd* u = nullptr) const;
 
   /// Equivalent linearisation of the element laws (see ElementMotionStd); sizes must match the
-  /// lines and fenders (ModelError otherwise), values finite and >= 0.
+  /// lines and fenders (ModelError otherwise), values finite and >= 0. With
+  /// `tabulated_line_laws` and a line std > 0, tabulates every line whose table is missing or no
+  /// longer matches its segments (LineLawTable::tabulates), so the passes of a fixed point and the
+  /// sea states of one model build them once.
   void set_element_std(ElementMotionStd element_std);
   const ElementMotionStd& element_std() const { return element_std_; }
+  /// The line laws set_element_std tabulated, one per line in the order of lines(); nullptr
+  /// before it needed them or when a line's segments changed since (e.g. for
+  /// response::ElementLawEvaluation::line_laws).
+  const std::vector<LineLawTable>* line_law_tables() const;
   /// Tension [N] of line i at distance D [m] and its stiffness dT/dD [N/m], under the element std.
   double line_tension(std::size_t line_index, double distance_m, double* stiffness_N_m) const;
   /// Reaction [N] of fender i at a deflection [m] and its stiffness [N/m], under the element std.
@@ -166,6 +178,7 @@ class MooringModel {
   Vec3 cog0_;
   std::vector<MooringLine> lines_;
   ElementMotionStd element_std_;
+  std::vector<LineLawTable> line_laws_;  // set_element_std: per line, or empty
 };
 
 /// Newton equilibrium of the full non-linear model (lines tension-only, fenders compression-only).
