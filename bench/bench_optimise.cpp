@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "moorspec/core/json_input.hpp"
+#include "moorspec/mooring/line_law_table.hpp"
 #include "moorspec/optimise/design_optimiser.hpp"
 #include "moorspec/response/berth_case.hpp"
 #include "source_dir.hpp"
@@ -83,6 +84,22 @@ int main(int argc, char** argv) {
   t0 = Clock::now();
   for (int i = 0; i < reps; ++i) (void)assessor_equivalent.assess(x);
   const double t_assess_equivalent = seconds_since(t0) / reps;
+  // The same with a Newton solve per quadrature node instead of the tabulated line laws (what the
+  // equivalent path did before issue 9), and what tabulating one candidate's lines costs (the
+  // evaluator does it once per evaluate(), each candidate having its own lines).
+  EvaluatorOptions equivalent_newton = equivalent;
+  equivalent_newton.linearisation.tabulated_line_laws = false;
+  const SpectralEvaluator ev_equivalent_newton(c.design, c.condition, c.database->database, spec.seas, equivalent_newton);
+  const DesignAssessor assessor_equivalent_newton(c.design_json, design_file, spec, ev_equivalent_newton);
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) (void)assessor_equivalent_newton.assess(x);
+  const double t_assess_equivalent_newton = seconds_since(t0) / reps;
+  std::size_t table_nodes = 0;
+  t0 = Clock::now();
+  for (int i = 0; i < reps; ++i)
+    for (const MooringLine& line : c.design.lines) table_nodes += LineLawTable(line).size();
+  const double t_tables = seconds_since(t0) / reps;
+  table_nodes /= static_cast<std::size_t>(reps);
   // One sea state's solve (what each pass after the first costs besides the statics).
   t0 = Clock::now();
   for (int i = 0; i < reps; ++i) ev.solve_sea_moments(e.equilibrium.mooring_stiffness, all_rows, 0, m);
@@ -108,6 +125,10 @@ int main(int argc, char** argv) {
             << "  the same with Gaussian-force maxima:               " << t_assess_gaussian * 1e3 << " ms\n"
             << "  the same with the equivalent linearisation:        " << t_assess_equivalent * 1e3 << " ms (element-law maxima, "
             << passes << " passes over the " << spec.seas.size() << " sea states)\n"
+            << "  the same with a Newton solve per quadrature node:  " << t_assess_equivalent_newton * 1e3
+            << " ms (the line laws not tabulated)\n"
+            << "  tabulating the " << c.design.lines.size() << " line laws (" << table_nodes << " nodes):      "
+            << t_tables * 1e3 << " ms\n"
             << "  one sea state's solve (a pass after the first):    " << t_solve_sea * 1e3 << " ms\n"
             << "  response::analyse per sea state x " << spec.seas.size() << " (for comparison): " << t_analyse * 1e3 << " ms\n";
   return 0;

@@ -280,6 +280,7 @@ MooringEvaluation SpectralEvaluator::evaluate(const Design& design) const {
     ms.assign(m.begin() + static_cast<std::ptrdiff_t>(s * n_rows), m.begin() + static_cast<std::ptrdiff_t>((s + 1) * n_rows));
     ElementMotionStd used;
     used.expected_forces = lin.mean_offset_shift;
+    used.tabulated_line_laws = lin.tabulated_line_laws;
     used.line_distance_m.assign(n_lines, 0.0);
     used.fender_deflection_m.assign(n_elements - n_lines, 0.0);
     model.set_element_std(used);
@@ -298,7 +299,7 @@ MooringEvaluation SpectralEvaluator::evaluate(const Design& design) const {
     }
     if (!report.converged)
       e.warnings.push_back(response::equivalent_linearisation_not_converged(lin, report, "sea state " + seas_[s].name));
-    e.stats.push_back(statistics_of(design, eq, quantities, ms.data(), true));
+    e.stats.push_back(statistics_of(design, eq, quantities, ms.data(), true, model.line_law_tables()));
     e.linearisation.push_back(std::move(report));
     e.sea_equilibria.push_back(std::move(eq));
   }
@@ -335,7 +336,8 @@ std::vector<QuantitySeaStatistics> SpectralEvaluator::sea_statistics(const Desig
 std::vector<QuantitySeaStatistics> SpectralEvaluator::statistics_of(const Design& design, const Equilibrium& equilibrium,
                                                                     const std::vector<response::Quantity>& quantities,
                                                                     const statistics::SpectralMoments* ms,
-                                                                    bool element_rows) const {
+                                                                    bool element_rows,
+                                                                    const std::vector<LineLawTable>* line_laws) const {
   const bool element_law = options_.linearisation.maxima == response::ElementMaxima::element_law;
   const std::size_t nq = quantities.size(), n_lines = equilibrium.lines.size();
   if (element_law && !element_rows) throw ModelError("SpectralEvaluator: element-law maxima without the element rows");
@@ -349,7 +351,7 @@ std::vector<QuantitySeaStatistics> SpectralEvaluator::statistics_of(const Design
       // (the element's own law; the equilibrium gives the mean and the slope of the linearisation).
       const std::size_t element = static_cast<std::size_t>(quantity.index) + (line ? 0 : n_lines);
       response::apply_element_law_maxima(design.lines, design.jetty.fenders, equilibrium, element, ms[nq + element],
-                                         options_.statistics, st);
+                                         options_.statistics, st, 0.0, {line_laws});
     }
     out[q] = {st.mean, st.std, st.significant, st.tz_s, st.mean_max_interval, st.max_duration};
   }

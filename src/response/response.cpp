@@ -779,6 +779,7 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
   const std::size_t n_elements = n_lines + n_fenders;
   ElementMotionStd element_std;
   element_std.expected_forces = o.linearisation.mean_offset_shift;
+  element_std.tabulated_line_laws = o.linearisation.tabulated_line_laws;
   element_std.line_distance_m.assign(n_lines, 0.0);
   element_std.fender_deflection_m.assign(n_fenders, 0.0);
   std::vector<NamedPoint> points = reported_points(design, r.equilibrium.loading);
@@ -945,9 +946,11 @@ ResponseResult analyse(const Design& design, const BerthCondition& condition_in,
     if (element_law && (res.quantity.kind == QuantityKind::line || res.quantity.kind == QuantityKind::fender)) {
       const bool line = res.quantity.kind == QuantityKind::line;
       const std::size_t e = static_cast<std::size_t>(res.quantity.index) + (line ? 0 : n_lines);
-      // The laws: the model's lines (lengths as the statics set them) and the design's fenders.
+      // The laws: the model's lines (lengths as the statics set them) and the design's fenders;
+      // the lines through the tables the equivalent statics built (none with the tangent method).
       const QuantityStatistics xs = apply_element_law_maxima(model.lines(), design.jetty.fenders, r.equilibrium, e,
-                                                             element_moments[e], o.statistics, res.combined);
+                                                             element_moments[e], o.statistics, res.combined, 0.0,
+                                                             {model.line_law_tables()});
       if (!line) fender_max_deflection_m = xs.mean + xs.max_duration;
     }
     const double lower = res.quantity.mean - 3.0 * res.combined.std;

@@ -184,7 +184,8 @@ class SpectralEvaluator {
              std::vector<statistics::SpectralMoments>& moments) const;
   std::vector<QuantitySeaStatistics> statistics_of(const Design& design, const Equilibrium& equilibrium,
                                                    const std::vector<response::Quantity>& quantities,
-                                                   const statistics::SpectralMoments* moments, bool element_rows) const;
+                                                   const statistics::SpectralMoments* moments, bool element_rows,
+                                                   const std::vector<LineLawTable>* line_laws = nullptr) const;
   // buffers of solve_moments
   mutable Eigen::Matrix<Complex, 6, Eigen::Dynamic> rhs_, sol_;
   mutable Eigen::MatrixXcd out_, rows_c_;

@@ -427,6 +427,10 @@ struct LinearisationOptions {
   /// tangent linearisation.
   ElementMaxima maxima = ElementMaxima::element_law;
   bool mean_offset_shift = true;       ///< equilibrium of E[F(x)] (equivalent only)
+  /// Equivalent only: the lines' Gaussian expectations in the statics and their element-law
+  /// maxima through a LineLawTable per line (ElementMotionStd::tabulated_line_laws; within 1e-10
+  /// MBL of the Newton law) built once per model; false: a Newton solve per quadrature node.
+  bool tabulated_line_laws = true;
   double relaxation = 0.6;             ///< (0, 1] [-]
   double relative_tolerance = 0.005;   ///< (0, 1) [-]
   double absolute_tolerance_m = 1e-4;  ///< >= 0 [m]
