@@ -32,6 +32,11 @@ std::string criteria_table(const nlohmann::json& criteria_array);
 double number(const nlohmann::json& j, const char* key);
 /// Text of a JSON value: the string, "" when absent or null, else its JSON text.
 std::string text(const nlohmann::json& j, const char* key);
+/// The linearisation of the lines and fenders and the kind of their maxima that a sweep or an
+/// optimise result records ("linearisation": tangent | equivalent, "maxima": element_law |
+/// gaussian_force; optionally "linearisation_not_converged_evaluations") as one paragraph; ""
+/// when the result records neither (results written before they were recorded).
+std::string linearisation_paragraph(const nlohmann::json& result);
 /// The result's "warnings" (strings or diagnostics with a "message") as a list; "" when none.
 std::string warnings_section(const nlohmann::json& result);
 /// Plots of moored RAO amplitudes (a `rao --json` object): CoG translations, rotations, manifold and

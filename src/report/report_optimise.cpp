@@ -41,7 +41,7 @@ std::string render_optimise(const nlohmann::json& r, const ReportContext& ctx) {
        std::to_string(alg.value("seed", 0)) + ")";
   if (r.contains("stages"))
     for (const auto& s : r["stages"]) h += "; " + xml_escape(s.get<std::string>());
-  h += ".</p>\n<p class=\"note\">" + xml_escape(r.value("first_order_only", "")) + "</p>\n";
+  h += ".</p>\n<p class=\"note\">" + xml_escape(r.value("first_order_only", "")) + "</p>\n" + linearisation_paragraph(r);
   std::vector<std::vector<std::string>> rows;
   for (const auto& s : r.value("sea_states", nlohmann::json::array()))
     rows.push_back({s.value("name", ""), fmt(number(s, "probability"), 3)});

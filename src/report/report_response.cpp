@@ -24,6 +24,29 @@ std::string warnings_section(const nlohmann::json& r) {
   return h + "</ul>\n";
 }
 
+std::string linearisation_paragraph(const nlohmann::json& r) {
+  if (!r.is_object() || (!r.contains("linearisation") && !r.contains("maxima"))) return "";
+  const std::string method = text(r, "linearisation"), maxima = text(r, "maxima");
+  std::string h = "<p class=\"linearisation\">Lines and fenders: ";
+  if (method == "tangent")
+    h += "tangent linearisation at the static mean";
+  else if (method == "equivalent")
+    h += "equivalent (Gaussian) linearisation, iterated to consistency with each sea state's response";
+  else
+    h += "linearisation " + xml_escape(method.empty() ? "not recorded" : method);
+  h += " (docs/linearisation.md &sect;7); maxima ";
+  if (maxima == "element_law")
+    h += "through the element laws";
+  else if (maxima == "gaussian_force")
+    h += "of the linearised force taken Gaussian";
+  else
+    h += xml_escape(maxima.empty() ? "not recorded" : maxima);
+  h += " (&sect;8)";
+  const double unconverged = number(r, "linearisation_not_converged_evaluations");
+  if (unconverged > 0) h += "; " + fmt(unconverged, 0) + " evaluations did not converge (the last iterate used)";
+  return h + ".</p>\n";
+}
+
 Equilibrium equilibrium_at(const Design& design, const nlohmann::json& r) {
   BerthCondition c;
   if (r.contains("water_level_m") && r["water_level_m"].is_number()) c.water_level_m = r["water_level_m"];

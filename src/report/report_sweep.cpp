@@ -41,7 +41,7 @@ std::string render_sweep(const nlohmann::json& r, const ReportContext&) {
       h += "<p>sea: " + xml_escape(s.value("spectrum", "")) + ", direction " + fmt(number(s, "direction_deg"), 0) + " deg (" +
            xml_escape(s.value("spreading", "")) + ")</p>\n";
   h += "<p class=\"note\">" + xml_escape(r.value("first_order_only", "")) + ". Maxima: expected 3-hour maxima of the deviation "
-       "from the mean (eq. 6.4/6.5); line totals add the static tension.</p>\n";
+       "from the mean (eq. 6.4/6.5); line totals add the static tension.</p>\n" + linearisation_paragraph(r);
   const std::vector<double> x = column(points, "value");
   h += line_plot({{"yaw, expected 3-h max [deg]", x, column(points, "yaw_max_3h_deg"), "", false},
                   {"yaw, significant [deg]", x, column(points, "yaw_significant_deg"), "", false}},

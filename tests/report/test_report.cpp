@@ -127,3 +127,32 @@ TEST_CASE("a sea of two systems gets the wave-systems table with each system's s
   REQUIRE(test::run_cli("response " + design + hydro + " --hs 1 --tp 12 --direction 180 --json", &out, &err) == 0);
   CHECK(render_report(nlohmann::json::parse(out), "one.json").find("Wave systems") == std::string::npos);
 }
+
+TEST_CASE("sweep and optimise reports state the linearisation and the maxima their results record") {
+  ReportOptions o;
+  nlohmann::json points = nlohmann::json::array();
+  points.push_back({{"value", 2.0}, {"failure", "not evaluated (report test)"}});
+  points.push_back({{"value", 4.0}, {"failure", "not evaluated (report test)"}});
+  const nlohmann::json sweep = {{"kind", "sweep"},        {"vary", "k66"},           {"unit", "GN m/rad"},
+                                {"points", points},       {"linearisation", "equivalent"}, {"maxima", "element_law"}};
+  const std::string html_sweep = render_report(sweep, "/tmp/sweep.json", o);
+  CHECK(html_sweep.find("class=\"linearisation\"") != std::string::npos);
+  CHECK(html_sweep.find("equivalent (Gaussian) linearisation") != std::string::npos);
+  CHECK(html_sweep.find("through the element laws") != std::string::npos);
+  const nlohmann::json optimise = {{"kind", "optimise"},
+                                   {"baseline", nlohmann::json::object()},
+                                   {"optimised", nlohmann::json::object()},
+                                   {"variables", nlohmann::json::array()},
+                                   {"linearisation", "tangent"},
+                                   {"maxima", "gaussian_force"},
+                                   {"linearisation_not_converged_evaluations", 3}};
+  const std::string html_optimise = render_report(optimise, "/tmp/optimise.json", o);
+  CHECK(html_optimise.find("tangent linearisation at the static mean") != std::string::npos);
+  CHECK(html_optimise.find("of the linearised force taken Gaussian") != std::string::npos);
+  CHECK(html_optimise.find("3 evaluations did not converge") != std::string::npos);
+  // A result from before the keys were recorded: no paragraph rather than a guess.
+  nlohmann::json old = sweep;
+  old.erase("linearisation");
+  old.erase("maxima");
+  CHECK(render_report(old, "/tmp/sweep.json", o).find("class=\"linearisation\"") == std::string::npos);
+}
