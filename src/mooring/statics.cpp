@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "sparse_cholesky.hpp"
 
@@ -176,8 +177,16 @@ void MooringModel::set_element_std(ElementMotionStd e) {
                                     [](double s) { return s > 0; });
   if (!element_std_.tabulated_line_laws || !smoothed) return;
   if (line_laws_.size() != lines_.size()) line_laws_.assign(lines_.size(), LineLawTable());
-  for (std::size_t i = 0; i < lines_.size(); ++i)
-    if (!line_laws_[i].tabulates(lines_[i])) line_laws_[i] = LineLawTable(lines_[i]);
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    if (line_laws_[i].tabulates(lines_[i])) continue;
+    try {
+      line_laws_[i] = LineLawTable(lines_[i]);
+    } catch (const std::invalid_argument&) {
+      // A law the table cannot represent (no finite stiffness at zero tension): this line keeps
+      // its Newton law, as without tables, and line_law_tables() gives none.
+      line_laws_[i] = LineLawTable();
+    }
+  }
 }
 
 const std::vector<LineLawTable>* MooringModel::line_law_tables() const {

@@ -51,7 +51,11 @@ BerthCase prepare(const std::string& design, const std::string& hydro) {
   request.design_path = test::source_path(design);
   request.hydro = test::source_path(hydro);
   request.require_database = true;
-  return prepare_case(request);
+  BerthCase c = prepare_case(request);
+  // The case's own database, not the MOORSPEC_HYDRO that ctest sets (Withnell Bay's).
+  REQUIRE(c.hydro_found_by == "--hydro");
+  REQUIRE(c.hydro_path.find(hydro) != std::string::npos);
+  return c;
 }
 
 ResponseResult run(const Case& c, bool tabulated) {
