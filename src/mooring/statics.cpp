@@ -169,10 +169,10 @@ void MooringModel::set_element_std(ElementMotionStd e) {
   check(e.line_distance_m, lines_.size(), "line distance");
   check(e.fender_deflection_m, design_->jetty.fenders.size(), "fender deflection");
   element_std_ = std::move(e);
-  // Tabulate once what the expectations will evaluate ~130 times per line and statics iteration
-  // (issue 9: a Newton solve over the segments at each quadrature node was 37 % of an optimiser
-  // evaluation). Tables of unchanged lines are kept: the passes of a fixed point and the sea states
-  // of one model reuse them.
+  // Tabulate once what the expectations evaluate at >= 256 quadrature nodes per line and statics
+  // iteration (issue 9: a Newton solve over the segments at each node was 66 % of an equivalent
+  // optimiser evaluation, docs/optimisation.md §1). Tables of unchanged lines are kept: the passes
+  // of a fixed point and the sea states of one model reuse them.
   const bool smoothed = std::any_of(element_std_.line_distance_m.begin(), element_std_.line_distance_m.end(),
                                     [](double s) { return s > 0; });
   if (!element_std_.tabulated_line_laws || !smoothed) return;
