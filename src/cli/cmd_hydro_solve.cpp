@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "moorspec/bem/database_builder.hpp"
 #include "moorspec/bem/gdf.hpp"
+#include "moorspec/batch/progress.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -18,7 +19,7 @@ struct SolveArgs {
   std::optional<double> draft_m, kg_m;
   double roll_damping_kNms_rad = 0.0;
   int panels_length = 60, panels_girth = 20;
-  bool infinite_frequency = false, parallel_frequencies = false, json = false, quiet = false;
+  bool infinite_frequency = false, parallel_frequencies = false, json = false, quiet = false, progress = false;
   bool lid = false, no_drift = false;
 };
 
@@ -58,7 +59,7 @@ void run(const SolveArgs& a) {
   o.irregular_frequency_lid = a.lid;
   o.mean_drift = !a.no_drift;
   o.external_damping(3, 3) = a.roll_damping_kNms_rad * 1e3;
-  if (!a.quiet && !a.json) o.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
+  if (batch::progress_enabled(a.quiet, a.progress)) o.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
   bem::Mesh mesh;
   if (!a.hull_file.empty()) {
     if (!a.draft_m) throw InputError("<command line>", "--draft", "--hull needs --draft M");
@@ -143,6 +144,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--infinite-frequency", a->infinite_frequency, "also write the omega -> inf added-mass row (PER = 0)");
   sub->add_flag("--parallel-frequencies", a->parallel_frequencies, "solve frequencies concurrently (one thread each)");
   sub->add_flag("--quiet", a->quiet, "no per-frequency progress on stderr");
+  sub->add_flag("--progress", a->progress, "per-frequency progress on stderr even when it is not a terminal");
   sub->add_flag("--json", a->json, "print one JSON object (the build record)");
   for (const auto& [option, field] : std::initializer_list<std::pair<const char*, const char*>>{
            {"--depth", "DatabaseBuildOptions::water_depth_m"}, {"--periods", "DatabaseBuildOptions::periods_s"},

@@ -8,6 +8,7 @@
 #include "case_request.hpp"
 #include "common.hpp"
 #include "moorspec/optimise/design_optimiser.hpp"
+#include "moorspec/batch/progress.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -19,7 +20,7 @@ struct OptimiseArgs {
   std::string design, spec, seas, hydro, out;
   std::string linearisation = "tangent";  ///< of the lines and fenders (case_args.hpp)
   std::string maxima = "element-law";  ///< of the objective and constraints (case_args.hpp)
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, progress_forced = false;
 };
 
 CommandRegistration reg([](CLI::App& app) {
@@ -34,6 +35,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--maxima", a->maxima, "element-law (default, as `response`) | gaussian-force: maxima of the line and fender forces through their laws or of the linearised force taken Gaussian (docs/linearisation.md §8)");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--progress", a->progress_forced, "progress on stderr even when it is not a terminal");
   sub->callback([a, sub] {
     const auto t0 = std::chrono::steady_clock::now();
     const response::ElementMaxima maxima = element_maxima_option(a->maxima);  // checked first
@@ -57,8 +59,9 @@ CommandRegistration reg([](CLI::App& app) {
     const SpectralEvaluator evaluator(c.design, c.condition, c.database->database, spec.seas, eo);
     const DesignAssessor assessor(c.design_json, a->design, spec, evaluator);
     auto last = std::chrono::steady_clock::now();
+    const bool show_progress = batch::progress_enabled(a->quiet, a->progress_forced);
     auto progress = [&](const OptimisationProgress& p) {
-      if (a->quiet) return;
+      if (!show_progress) return;
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last).count() < 1.0) return;
       last = now;

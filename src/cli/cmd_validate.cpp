@@ -5,6 +5,7 @@
 #include "case_args.hpp"
 #include "common.hpp"
 #include "moorspec/validation/diagnosis.hpp"
+#include "moorspec/batch/progress.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -14,7 +15,7 @@ using namespace moorspec::validation;
 
 struct ValidateArgs {
   std::string campaign, predict, hydro, maxima = "element-law";
-  bool json = false, include_wind = false;
+  bool json = false, include_wind = false, quiet = false, progress = false;
   double alpha = 0.05;
 };
 
@@ -61,6 +62,8 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_flag("--include-wind-periods", a->include_wind, "diagnose periods marked dominant_load wind too");
   sub->add_option("--maxima", a->maxima, kValidationMaximaHelp);
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
+  sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
   sub->callback([a] {
     if (!(a->alpha > 0 && a->alpha < 1)) throw InputError("<command line>", "--alpha", "expected a level in (0, 1)");
     const response::ElementMaxima maxima = element_maxima_option(a->maxima);
@@ -72,7 +75,7 @@ CommandRegistration reg([](CLI::App& app) {
     o.alpha = a->alpha;
     o.include_wind_periods = a->include_wind;
     o.prediction.response.linearisation.maxima = maxima;
-    o.progress = [](const std::string& s) { std::cerr << s << std::endl; };
+    if (batch::progress_enabled(a->quiet, a->progress)) o.progress = [](const std::string& s) { std::cerr << s << std::endl; };
     const ValidationResult r = validate(c, hydro, o);
     std::optional<ValidationResult> pr;
     if (other) pr = predict_campaign(*other, r.extension, hydro, o);

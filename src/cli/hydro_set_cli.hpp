@@ -12,18 +12,21 @@
 #include "moorspec/bem/berth_database.hpp"
 #include "registry.hpp"
 
+#include "moorspec/batch/progress.hpp"
+
 namespace moorspec::cli::hydro {
 
 struct DatabaseSetFlags {
   std::string only;
-  bool list = false, parallel_frequencies = false, json = false, quiet = false;
+  bool list = false, parallel_frequencies = false, json = false, quiet = false, progress = false;
 };
 
 inline void add_database_set_flags(CLI::App* sub, DatabaseSetFlags& f) {
   sub->add_option("--only", f.only, "build only the databases whose stem contains this text (no manifest)");
   sub->add_flag("--list", f.list, "list the databases that would be built and exit");
   sub->add_flag("--parallel-frequencies", f.parallel_frequencies, "solve frequencies concurrently");
-  sub->add_flag("--quiet", f.quiet, "no progress output");
+  sub->add_flag("--quiet", f.quiet, "no progress on stderr");
+  sub->add_flag("--progress", f.progress, "progress on stderr even when it is not a terminal");
   sub->add_flag("--json", f.json, "print one JSON object (the manifest)");
 }
 
@@ -36,7 +39,8 @@ inline void build_and_print(const bem::DefaultDatabaseSpec& spec, const std::str
   if (!hull_base_dir.empty()) o.hull_base_dir = hull_base_dir;
   o.only = f.only;
   o.parallel_frequencies = f.parallel_frequencies;
-  if (!f.quiet && !f.json) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  // Progress as every long command (batch/progress.hpp): on a terminal, or when asked; never quiet.
+  if (batch::progress_enabled(f.quiet, f.progress)) o.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   std::vector<bem::BuiltDatabaseEntry> entries;
   const nlohmann::json manifest = bem::build_database_set(spec, out_dir, o, command, &entries);
   if (f.json) {
