@@ -96,8 +96,9 @@ Diagnostics check_database_matches_ship(const DatabaseChoice& choice, const std:
       throw ModelError(ModelErrorCode::database_mismatch,
                        text + ": the database is of another ship or loading (refused above " +
                            num(100 * o.refuse_fraction, 3) +
-                           " %); build one for this design (moorspec hydro solve), give --hydro none for the "
-                           "design's added-mass estimate, or --force-hydro to use it anyway");
+                           " %); build one for this design (moorspec hydro build), " +
+                           (o.database_optional ? "give --hydro none for the design's added-mass estimate, " : "") +
+                           "or --force-hydro to use it anyway");
     if (d > o.refuse_fraction)
       out.push_back(warning("database_mismatch", "database", text + " (above the refusal limit, forced)", d,
                             o.refuse_fraction, "-"));
@@ -188,7 +189,9 @@ BerthCase prepare_case(const CaseRequest& request) {
   c.database = choose_database(path, c.loading.draft_m, c.water_depth_m);
   c.hydro_path = path;
   append(c.warnings, c.database->warnings);
-  append(c.warnings, check_database_matches_ship(*c.database, path, c.design, c.loading, request.match));
+  DatabaseMatchOptions match = request.match;
+  if (request.require_database) match.database_optional = false;  // --hydro none is no way out here
+  append(c.warnings, check_database_matches_ship(*c.database, path, c.design, c.loading, match));
   c.added_mass_source = "hydro database: " + c.database->description + " (found by " + c.hydro_found_by + ")";
   return c;
 }

@@ -47,6 +47,13 @@
 
 namespace moorspec::batch {
 
+/// The batch needs excitation: a refused database cannot be replaced by `--hydro none`.
+inline response::DatabaseMatchOptions batch_match_options() {
+  response::DatabaseMatchOptions o;
+  o.database_optional = false;
+  return o;
+}
+
 struct BatchOptions {
   /// Hydro database stem or directory (response::choose_database per condition). Required.
   std::string hydro;
@@ -87,7 +94,7 @@ struct BatchOptions {
   response::LineTending tending = response::LineTending::held;
   /// The database-to-ship comparison per condition (response/berth_case.hpp): a database of
   /// another ship fails that condition's cases with the reason, unless forced.
-  response::DatabaseMatchOptions match;
+  response::DatabaseMatchOptions match = batch_match_options();
   int threads = 1;                     ///< worker threads (>= 1)
 };
 

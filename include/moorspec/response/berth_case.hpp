@@ -41,6 +41,9 @@ struct DatabaseMatchOptions {
   /// matches the draft exactly; displacement differs by the hull model's form).
   double warn_fraction = 0.03;
   bool force = false;  ///< accept a database beyond refuse_fraction (warned)
+  /// The command can run without a database (`--hydro none`: static, the added-mass estimate);
+  /// false (batch, response): the refusal message does not offer it.
+  bool database_optional = true;
 };
 
 /// How the lines meet a condition other than their pretension reference (issue 15).
