@@ -77,6 +77,19 @@ response::ResponseResult analyse_case(const batch::BatchSession& s, const batch:
                            waves::sea_state_from_parameters(c.hs_m, c.tp_s, c.gamma, c.direction_deg, c.spreading), o);
 }
 
+// The statistics of each case on two sessions of the same cases (differing by one option),
+// handed to `compare(case, statistics_a, statistics_b)`.
+template <class Compare>
+void compare_sessions(const batch::BatchSession& a, const batch::BatchSession& b, Compare compare) {
+  batch::CaseWorkspace ws_a, ws_b;
+  for (const auto& c : a.cases()) {
+    const std::vector<response::QuantityStatistics> sa = a.runner().statistics(c, ws_a);
+    const std::vector<response::QuantityStatistics>& sb = b.runner().statistics(c, ws_b);
+    REQUIRE(sa.size() == sb.size());
+    compare(c, sa, sb);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("bad rows are kept as failed cases with their row number; the batch does not stop") {
@@ -304,19 +317,15 @@ TEST_CASE("the slow-drift grid step is converged: a step four times finer change
   const batch::BatchSession coarse(j, batch::read_cases_csv(csv, "drift.csv"));
   j.options.drift_step_rad_s = 0.25 * batch::BatchOptions{}.drift_step_rad_s;
   const batch::BatchSession fine(j, batch::read_cases_csv(csv, "drift.csv"));
-  batch::CaseWorkspace ws_coarse, ws_fine;
   double worst = 0;
-  for (const auto& c : coarse.cases()) {
-    const auto a = coarse.runner().statistics(c, ws_coarse);
-    const auto b = fine.runner().statistics(c, ws_fine);
-    REQUIRE(a.size() == b.size());
+  compare_sessions(coarse, fine, [&](const batch::SeaCase&, const auto& a, const auto& b) {
     for (std::size_t q = 0; q < a.size(); ++q) {
       if (b[q].std == 0) continue;
       // Means (the linearised mean drift) against the quantity's sigma: motions have a mean near 0.
       worst = std::max({worst, rel(a[q].std, b[q].std), rel(a[q].max_duration, b[q].max_duration),
                         std::abs(a[q].mean - b[q].mean) / b[q].std});
     }
-  }
+  });
   WARN("slow-drift grid " << batch::BatchOptions{}.drift_step_rad_s << " against a quarter of it: worst relative std / 3-h max / mean (over sigma) "
        << worst);
   CHECK(worst > 0);  // the step matters at all
@@ -336,11 +345,8 @@ TEST_CASE("without interval maxima the lines' and fenders' 3-hour maxima are the
   j.options.element_interval_maxima = batch::BatchOptions{}.element_interval_maxima;
   REQUIRE_FALSE(j.options.element_interval_maxima);
   const batch::BatchSession duration_only(j, batch::read_cases_csv(csv, "cases.csv"));
-  batch::CaseWorkspace ws_both, ws_duration;
   int elements = 0;
-  for (const auto& c : both.cases()) {
-    const auto a = both.runner().statistics(c, ws_both);
-    const auto b = duration_only.runner().statistics(c, ws_duration);
+  compare_sessions(both, duration_only, [&](const batch::SeaCase& c, const auto& a, const auto& b) {
     const auto& quantities = both.runner().condition(c).quantities;
     for (std::size_t q = 0; q < a.size(); ++q) {
       const bool element = quantities[q].kind == response::QuantityKind::line || quantities[q].kind == response::QuantityKind::fender;
@@ -356,7 +362,7 @@ TEST_CASE("without interval maxima the lines' and fenders' 3-hour maxima are the
         CHECK(b[q].mean_max_interval == a[q].mean_max_interval);
       }
     }
-  }
+  });
   CHECK(elements > 0);
 }
 

@@ -8,6 +8,7 @@
 #include "moorspec/hydro/wamit.hpp"
 #include "moorspec/response/response.hpp"
 #include "moorspec/timedomain/simulation.hpp"
+#include "record_comparison.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -180,14 +181,7 @@ TEST_CASE("cummins: the default step 0.1 s is converged for the non-linear model
     const SimulationResult r = simulate_case(c.design, c.condition, c.db, sea, o);
     Eigen::MatrixXd lines(r.columns.rows(), 16);
     for (int l = 0; l < 16; ++l) lines.col(l) = r.quantities[9 + l].series;
-    if (previous.size()) {
-      double worst = 0;
-      for (int l = 0; l < 16; ++l) {
-        const double sd = std::sqrt((lines.col(l).array() - lines.col(l).mean()).square().mean());
-        worst = std::max(worst, (lines.col(l) - previous.col(l)).cwiseAbs().maxCoeff() / sd);
-      }
-      change.push_back(worst);
-    }
+    if (previous.size()) change.push_back(test::worst_change_over_std(lines, previous));
     previous = lines;
   }
   INFO("line-tension change / std, 0.25 -> 0.1 s: " << change[0]);

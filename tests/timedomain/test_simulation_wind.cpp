@@ -9,6 +9,7 @@
 #include "moorspec/hydro/wamit.hpp"
 #include "moorspec/response/response.hpp"
 #include "moorspec/timedomain/simulation.hpp"
+#include "record_comparison.hpp"
 #include "test_paths.hpp"
 
 using namespace moorspec;
@@ -177,12 +178,7 @@ TEST_CASE("simulation: the default step 0.1 s is converged with wind, gusts and 
     for (int l = 0; l < 16; ++l) tensions.col(l) = r.quantities[static_cast<std::size_t>(lines[static_cast<std::size_t>(l)])].series;
     if (previous.size()) {
       REQUIRE(previous.rows() == tensions.rows());  // same output step whatever the time step
-      double worst = 0;
-      for (int l = 0; l < 16; ++l) {
-        const double sd = std::sqrt((tensions.col(l).array() - tensions.col(l).mean()).square().mean());
-        worst = std::max(worst, (tensions.col(l) - previous.col(l)).cwiseAbs().maxCoeff() / sd);
-      }
-      change.push_back(worst);
+      change.push_back(test::worst_change_over_std(tensions, previous));
     }
     previous = tensions;
   }
