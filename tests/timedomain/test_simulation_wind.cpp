@@ -29,14 +29,32 @@ struct Run {
   std::vector<std::vector<double>> td_std;        // per quantity, per seed
 };
 
+// The December 1 berth: Withnell Bay laden at +1.3 m (report Table 6.3), its laden database.
+struct DecemberBerth {
+  Design design;
+  HydroDatabase db;
+  BerthCondition condition;
+};
+
+const DecemberBerth& december_berth() {
+  static const DecemberBerth berth = [] {
+    DecemberBerth b;
+    b.design = load_design(test::source_path("designs/withnell-bay/design.json"));
+    set_lengths_from_pretension(b.design);
+    b.db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
+    b.condition.water_level_m = 1.3;
+    b.condition.loading_pct = 100.0;
+    return b;
+  }();
+  return berth;
+}
+
 Run gust_runs(bool linear, bool aerodynamic_damping, EnvironmentForceOptions::GustRoll gust_roll, int seeds, double duration_s,
               double wind_m_s, double gust_max_frequency_rad_s = GustRealisationOptions{}.max_frequency_rad_s) {
-  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
-  set_lengths_from_pretension(design);
-  const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
-  BerthCondition condition;
-  condition.water_level_m = 1.3;
-  condition.loading_pct = 100.0;
+  const DecemberBerth& berth = december_berth();
+  const Design& design = berth.design;
+  const HydroDatabase& db = berth.db;
+  const BerthCondition& condition = berth.condition;
   // no waves: the smallest sea state accepted (Hs 1e-6 m: wave forces ~1e-6 of a 1 m sea's)
   const auto sea = waves::sea_state_from_parameters(waves::min_significant_wave_height_m, 13.0, 3.3, 192.0, "none");
   Run run;
@@ -145,12 +163,10 @@ TEST_CASE("simulation: the default step 0.1 s is converged with wind, gusts and 
   /// bound of test_cummins (2 %, not derived; measured here 0.18 % on 2026-12-25, 1.2 % from 0.25
   /// to 0.1 s; wave-only 0.15 %).
   constexpr double kWindTimeStepResidualOfStd = 0.02;
-  Design design = load_design(test::source_path("designs/withnell-bay/design.json"));
-  set_lengths_from_pretension(design);
-  const HydroDatabase db = wamit::read_database(test::source_path("hydro/nw-laden-t10.95-h16.5"));
-  BerthCondition condition;
-  condition.water_level_m = 1.3;
-  condition.loading_pct = 100.0;
+  const DecemberBerth& berth = december_berth();
+  const Design& design = berth.design;
+  const HydroDatabase& db = berth.db;
+  const BerthCondition& condition = berth.condition;
   const auto sea = waves::sea_state_from_parameters(0.8, 14, 3.3, 192, "none");
   Eigen::MatrixXd previous;
   std::vector<double> change;
