@@ -4,6 +4,7 @@
 
 #include "case_args.hpp"
 #include "moorspec/optimise/sweep.hpp"
+#include "moorspec/batch/progress.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -19,7 +20,7 @@ struct SweepArgs {
   double water_level_m = 0.0, loading_pct = 50.0;
   std::string linearisation = "tangent";  ///< of the lines and fenders (case_args.hpp)
   std::string maxima = "element-law";  ///< of the line maxima (case_args.hpp)
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, progress = false;
 };
 
 CommandRegistration reg([](CLI::App& app) {
@@ -38,6 +39,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--maxima", a->maxima, "element-law (default, as `response`) | gaussian-force: maxima of the line and fender forces through their laws or of the linearised force taken Gaussian (docs/linearisation.md §8)");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
   sub->callback([a, sub] {
     const response::ElementMaxima maxima = element_maxima_option(a->maxima);  // checked first
     const response::MooringLinearisation linearisation = mooring_linearisation_option(a->linearisation);
@@ -56,7 +58,7 @@ CommandRegistration reg([](CLI::App& app) {
     eo.linearisation.maxima = maxima;
     eo.linearisation.method = linearisation;
     const SpectralEvaluator ev(berth.design, c, berth.database->database, seas, eo);
-    if (!a->quiet && a->steps > 50) std::cerr << "sweep: " << a->steps << " evaluations of " << a->vary << "\n";
+    if (batch::progress_enabled(a->quiet, a->progress) && a->steps > 50) std::cerr << "sweep: " << a->steps << " evaluations of " << a->vary << "\n";
     const SweepResult r = run_sweep(berth, ev, a->vary, a->from, a->to, a->steps);
     if (a->json) {
       print_json(to_json(r, berth, seas.front().sea));

@@ -6,6 +6,7 @@
 #include "moorspec/optimise/yaw_fit.hpp"
 #include "moorspec/response/yaw.hpp"
 #include "case_request.hpp"
+#include "moorspec/batch/progress.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -16,7 +17,7 @@ using namespace moorspec::optimise;
 struct YawFitArgs {
   std::string design, hydro, depths, directions, tp;
   YawFitOptions options;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, progress = false;
 };
 
 CommandRegistration reg([](CLI::App& app) {
@@ -33,13 +34,14 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--fail-threshold", a->options.failure_threshold, "flag axis values whose mean C departs more [fraction, default 0.25]");
   sub->add_flag("--json", a->json, "print one JSON object");
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
+  sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
   sub->callback([a] {
     if (!a->depths.empty()) a->options.depths_m = parse_number_list(a->depths, "--depths");
     if (!a->directions.empty()) a->options.directions_deg = parse_number_list(a->directions, "--directions");
     if (!a->tp.empty()) a->options.tp_s = parse_number_list(a->tp, "--tp");
     if (!(a->options.failure_threshold > 0 && a->options.failure_threshold < 10))
       throw InputError("<command line>", "--fail-threshold", "expected a fraction in (0, 10)");
-    if (!a->quiet)
+    if (batch::progress_enabled(a->quiet, a->progress))
       std::cerr << "yaw-fit: " << a->options.depths_m.size() * a->options.directions_deg.size() * a->options.tp_s.size()
                 << " spectral runs over " << a->options.depths_m.size() << " depths\n";
     const YawFitResult r = fit_yaw_expression(a->design, a->hydro, a->options);
