@@ -5,6 +5,7 @@
 #include "case_args.hpp"
 #include "moorspec/optimise/sweep.hpp"
 #include "moorspec/batch/progress.hpp"
+#include "case_request.hpp"
 #include "registry.hpp"
 
 namespace moorspec::cli {
@@ -38,6 +39,7 @@ CommandRegistration reg([](CLI::App& app) {
   sub->add_option("--linearisation", a->linearisation, "tangent (default) | equivalent: stiffness of the lines and fenders, the tangent at the static mean or the equivalent (Gaussian) one iterated with each sea state's response, as `response` (docs/linearisation.md §7)");
   sub->add_option("--maxima", a->maxima, "element-law (default, as `response`) | gaussian-force: maxima of the line and fender forces through their laws or of the linearised force taken Gaussian (docs/linearisation.md §8)");
   sub->add_flag("--json", a->json, "print one JSON object (units in the keys)");
+  add_tending_option(sub);
   sub->add_flag("--quiet", a->quiet, "no progress on stderr");
   sub->add_flag("--progress", a->progress, "progress on stderr even when it is not a terminal");
   sub->callback([a, sub] {

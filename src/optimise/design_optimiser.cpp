@@ -439,7 +439,7 @@ nlohmann::json to_json(const OptimisationResult& r, const OptimisationSpec& spec
   out["optimised_design"] = files.optimised_design;
   out["hydro"] = c.database->description;
   out["berth"] = {{"water_level_m", spec.berth.water_level_m}, {"loading_pct", spec.berth.loading_pct},
-                  {"water_depth_m", c.water_depth_m}};
+                  {"water_depth_m", c.water_depth_m}, {"line_tending", response::to_string(c.tending)}};
   nlohmann::json seas = nlohmann::json::array();
   for (const auto& s : evaluator.sea_states()) seas.push_back({{"name", s.name}, {"probability", s.probability}});
   out["sea_states"] = seas;

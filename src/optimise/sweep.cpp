@@ -138,6 +138,7 @@ nlohmann::json to_json(const SweepResult& r, const response::BerthCase& berth, c
   out["linearisation"] = r.linearisation == response::MooringLinearisation::equivalent ? "equivalent" : "tangent";
   out["water_level_m"] = berth.condition.water_level_m;
   out["loading_pct"] = berth.condition.loading_pct;
+  out["line_tending"] = response::to_string(berth.tending);
   out["line_ids"] = r.line_ids;
   out["line_groups"] = r.line_groups;
   nlohmann::json pts = nlohmann::json::array();

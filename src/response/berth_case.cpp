@@ -153,6 +153,12 @@ BerthCase prepare_case(const CaseRequest& request) {
   if (c.tending == LineTending::retensioned) {
     c.design.pretension_reference.water_level_m = c.condition.water_level_m;
     c.design.pretension_reference.loading_pct = c.condition.loading_pct;
+    // The document too: what is rebuilt from it (sweep and optimisation variants, a written
+    // optimised design) is re-tensioned at this condition as well.
+    nlohmann::json& reference = c.design_json["pretension_reference"];
+    if (!reference.is_object()) reference = nlohmann::json::object();
+    reference["water_level_m"] = c.condition.water_level_m;
+    reference["loading_pct"] = c.condition.loading_pct;
   }
   c.pretension = request.check_reach_at_converged_lengths_only ? set_lengths_from_pretension_checked(c.design)
                                                                : set_lengths_from_pretension(c.design);

@@ -197,6 +197,10 @@ TEST_CASE("catalogue: values the library rejects, reported under the option's na
       {"response " + d + " --hs 1 --tp 12 --tending retension", {"--tending", "held or retensioned"}},
       {"simulate " + d + " --hs 1 --tp 12 --duration 1200 --tending 1", {"--tending", "held or retensioned"}},
       {"ocimf " + d + " --tending both", {"--tending", "held or retensioned"}},
+      {"sweep " + d + " --vary k66 --from 50 --to 150 --steps 3 --hs 0.5 --tp 16 --tending loose", {"--tending", "held or retensioned"}},
+      {"optimise " + d + " --spec " + moorspec::test::source_path("designs/withnell-bay/optimisation-swell.json") +
+           " --seas " + moorspec::test::source_path("designs/withnell-bay/swell-seas.json") + " --out " + out +
+           "/never_opt.json --quiet --tending slack", {"--tending", "held or retensioned"}},
       {"batch " + d + " --cases " + write_file("lin_cases.json", R"({"cases": []})") + " --tending always --out " + out +
            "/never.json", {"--tending", "held or retensioned"}},
       {"operability " + d + " --hindcast " + write_file("lin_hindcast.csv", "id,hs_m,tp_s\n") + " --criteria " +

@@ -271,3 +271,40 @@ TEST_CASE("yaw-fit on a small box gives a finite C_yaw and rejects Tp <= 8 s") {
   CHECK(test::run_cli("yaw-fit " + kDesign + " --tp 8 --quiet", &out, &err) == 2);
   CHECK(err.find("Tp > 8 s") != std::string::npos);
 }
+
+TEST_CASE("sweep --tending retensioned: every variant re-tensioned at the condition, as response") {
+  // At +1.5 m laden (the design's reference is 0 m, 50 %) the held and re-tensioned lines differ;
+  // the sweep's unscaled point (value 1) must give response --tending's line maxima for each
+  // tending, within the evaluator-vs-response grid bound (2e-3, the optimise test above) times the
+  // elasticity of element-law maxima to sigma, at most 2 (tests/batch/test_batch.cpp): 4e-3
+  // (measured over all 16 lines 2.6e-3 for both tendings, 2026-12-25), and the two tendings must
+  // differ by far more than that.
+  constexpr double kGridElementMaximaRelTol = 2 * 2e-3;
+  constexpr double kTendingDiffersRel = 0.02;  // held vs re-tensioned breast maxima: measured 7 %
+  const std::string condition = " --hs 0.5 --tp 16 --water-level 1.5 --loading 100";
+  std::vector<double> breast_max;
+  for (const char* tending : {"held", "retensioned"}) {
+    std::string sweep_out, response_out;
+    REQUIRE(test::run_cli("sweep " + kDesign + " --vary 'group:breast fwd.stiffness_scale' --from 0.8 --to 1.2 --steps 3" +
+                              condition + " --tending " + tending + " --json --quiet",
+                          &sweep_out) == 0);
+    REQUIRE(test::run_cli("response " + kDesign + condition + " --tending " + tending + " --json", &response_out) == 0);
+    const auto sweep = nlohmann::json::parse(sweep_out);
+    const auto response = nlohmann::json::parse(response_out);
+    CHECK(sweep["line_tending"] == tending);
+    CHECK(response["line_tending"] == tending);
+    const auto& point = sweep["points"][1];
+    REQUIRE(point["value"].get<double>() == 1.0);
+    const auto& lines = response["lines"];
+    REQUIRE(point["line_max_3h_t"].size() == lines.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double a = point["line_max_3h_t"][i], b = lines[i]["max_3h_t"];
+      worst = std::max(worst, std::abs(a / b - 1));
+    }
+    INFO(tending << ": sweep vs response line maxima, worst relative " << worst);
+    CHECK(worst < kGridElementMaximaRelTol);
+    breast_max.push_back(point["breast_max_3h_t"]);
+  }
+  CHECK(std::abs(breast_max[1] / breast_max[0] - 1) > kTendingDiffersRel);
+}
