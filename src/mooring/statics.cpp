@@ -126,25 +126,31 @@ Vec3 MooringModel::fairlead_ship_frame(int i) const {
 
 namespace {
 
-/// Fairlead-hook distance [m] of line i at the generalised displacement u, the geometry of
-/// line_states without the line's law (which, under an element std, is a Gaussian expectation:
-/// check_line_lengths needs only the distance).
-double line_distance_m(const MooringModel& model, std::size_t i, const Eigen::VectorXd& u) {
+/// The two ends of line i [m, earth axes] with the CoG at G and the ship rotated by R, the
+/// dolphins displaced by u (its dolphin entries): one geometry for line_states and
+/// check_line_lengths (which needs the distance only, not the line's law: under an element std
+/// that is a Gaussian expectation).
+struct LineEnds {
+  Vec3 fairlead_m, hook_m;
+};
+
+LineEnds line_ends(const MooringModel& model, std::size_t i, const Vec3& G, const Mat3& R, const Eigen::VectorXd& u) {
   const MooringLine& line = model.lines()[i];
-  const Vec3 fairlead = model.reference_cog_m() + u.head<3>() +
-                        rotation_matrix(u[3], u[4], u[5]) * model.fairlead_ship_frame(static_cast<int>(i));
-  const Vec3 hook = model.design().jetty.dolphins[line.dolphin_index].hook_position_m +
-                    horizontal_embedding() * u.segment<2>(6 + 2 * line.dolphin_index);
-  return (hook - fairlead).norm();
+  return {G + R * model.fairlead_ship_frame(static_cast<int>(i)),
+          model.design().jetty.dolphins[line.dolphin_index].hook_position_m +
+              horizontal_embedding() * u.segment<2>(6 + 2 * line.dolphin_index)};
 }
 
 }  // namespace
 
 void MooringModel::check_line_lengths(const Eigen::VectorXd* u) const {
   const Eigen::VectorXd u0 = u ? *u : Eigen::VectorXd::Zero(dof_count());
+  const Vec3 G = cog0_ + u0.head<3>();
+  const Mat3 R = rotation_matrix(u0[3], u0[4], u0[5]);
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const MooringLine& line = lines_[i];
-    const double distance = line_distance_m(*this, i, u0);
+    const LineEnds ends = line_ends(*this, i, G, R, u0);
+    const double distance = (ends.hook_m - ends.fairlead_m).norm();
     const double l0 = line.unstretched_length_m();
     if (l0 <= 0) continue;  // not yet set (pretension inverse problem pending)
     const double strain = distance / l0 - 1.0;
@@ -334,15 +340,14 @@ std::vector<LineState> MooringModel::line_states(const Eigen::VectorXd& u) const
   std::vector<LineState> out;
   const Vec3 G = cog0_ + u.head<3>();
   const Mat3 R = rotation_matrix(u[3], u[4], u[5]);
-  const Mat32& P = horizontal_embedding();
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const MooringLine& line = lines_[i];
     LineState s;
     s.id = line.id;
     s.group = line.group;
-    s.fairlead_m = G + R * fairlead_ship_frame(static_cast<int>(i));
-    s.hook_m = design_->jetty.dolphins[line.dolphin_index].hook_position_m +
-               P * u.segment<2>(6 + 2 * line.dolphin_index);
+    const LineEnds ends = line_ends(*this, i, G, R, u);
+    s.fairlead_m = ends.fairlead_m;
+    s.hook_m = ends.hook_m;
     const Vec3 dvec = s.hook_m - s.fairlead_m;
     s.distance_m = dvec.norm();
     s.unstretched_length_m = line.unstretched_length_m();
