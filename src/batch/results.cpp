@@ -58,10 +58,10 @@ constexpr criteria::Measure kAllMeasures[] = {
 std::string case_csv(const BatchRunner& runner, const CaseOutcome& o) {
   const SeaCase& c = o.input;
   const Design& d = runner.design();
+  const BerthCondition bc = runner.condition_of(c);
   std::vector<std::string> cells = {std::to_string(c.row), csv_cell(c.id), status_of(o), csv_cell(o.reason),
                                     g9(c.hs_m), g9(c.tp_s), g9(c.gamma), g9(c.direction_deg), csv_cell(c.spreading),
-                                    g9(runner.condition_of(c).water_level_m), g9(runner.condition_of(c).loading_pct),
-                                    g9(c.weight), std::to_string(c.month)};
+                                    g9(bc.water_level_m), g9(bc.loading_pct), g9(c.weight), std::to_string(c.month)};
   const bool ok = o.ok;
   cells.push_back(ok && o.measures.worst_line >= 0 ? std::to_string(d.lines[static_cast<std::size_t>(o.measures.worst_line)].id) : "");
   cells.push_back(ok && o.measures.worst_fender >= 0 ? d.jetty.fenders[static_cast<std::size_t>(o.measures.worst_fender)].id : "");
@@ -110,9 +110,9 @@ nlohmann::json case_json(const BatchRunner& runner, const CaseOutcome& o) {
   j["id"] = c.id;
   j["status"] = status_of(o);
   if (!o.ok) j["reason"] = o.reason;
+  const BerthCondition bc = runner.condition_of(c);
   j["input"] = {{"hs_m", c.hs_m}, {"tp_s", c.tp_s}, {"gamma", c.gamma}, {"direction_deg", c.direction_deg},
-                {"spreading", c.spreading}, {"water_level_m", runner.condition_of(c).water_level_m},
-                {"loading_pct", runner.condition_of(c).loading_pct},
+                {"spreading", c.spreading}, {"water_level_m", bc.water_level_m}, {"loading_pct", bc.loading_pct},
                 {"weight", c.weight}, {"month", c.month}};
   if (!o.ok) return j;
   nlohmann::json m;

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -81,17 +80,13 @@ inline std::string database_line(const batch::BatchSession& session) {
 /// other failed cases (the first 20, then a count).
 inline void report_failures(const char* command, const batch::BatchSession& session,
                             const std::vector<batch::CaseOutcome>& outcomes) {
-  std::vector<std::string> condition_errors;
-  for (const batch::ConditionModel* m : session.runner().conditions())
-    if (!m->error.empty()) {
-      condition_errors.push_back(m->error);
-      std::cerr << "moorspec " << command << ": every case of this condition fails: " << m->error << "\n";
-    }
+  const batch::BatchRunner& runner = session.runner();
+  for (const batch::ConditionModel* m : runner.conditions())
+    if (!m->error.empty()) std::cerr << "moorspec " << command << ": every case of this condition fails: " << m->error << "\n";
   std::size_t shown = 0, more = 0;
   for (const auto& o : outcomes) {
-    if (o.ok || std::any_of(condition_errors.begin(), condition_errors.end(),
-                            [&](const std::string& e) { return o.reason.find(e) != std::string::npos; }))
-      continue;
+    // A readable row was prepared: its condition says whether that is why it failed.
+    if (o.ok || (o.input.error.empty() && !runner.condition(o.input).error.empty())) continue;
     if (shown < 20) {
       std::cerr << "moorspec " << command << ": failed case: " << o.reason << "\n";
       ++shown;
